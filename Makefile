@@ -1,0 +1,70 @@
+# pathbot: `make run` opens the simulator, `make test` runs every test. Both do all set-up.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+BUILD := build/host
+ROBOT_SIM := $(BUILD)/robot-sim
+MAP ?= maps/m02.json
+APT_PKGS := cmake g++ make libgtest-dev libasio-dev xvfb xauth
+FUZZ_SECONDS ?= 60
+
+.PHONY: all setup sysdeps venv firmware run test pytest ctest lint bench fuzz clean
+
+all: test
+
+setup: sysdeps venv firmware
+
+# System packages through apt-get, only when some are missing.
+sysdeps:
+	@missing=""; for p in $(APT_PKGS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	$(PYTHON) -c 'import ensurepip, venv' 2>/dev/null || missing="$$missing python3-venv"; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing system packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	fi
+
+venv: $(VENV)/.installed
+
+$(VENV)/.installed: pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q -e '.[dev]'
+	touch $@
+
+firmware: sysdeps
+	cmake -S firmware/host -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD) -j2
+
+run: setup
+	$(PY) -m pathbot.cli sim $(MAP) --robot-sim $(ROBOT_SIM)
+
+ctest: firmware
+	ctest --test-dir $(BUILD) --output-on-failure
+
+pytest: venv
+	ROBOT_SIM=$(abspath $(ROBOT_SIM)) SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy $(PY) -m pytest -q
+
+lint: venv
+	$(VENV)/bin/ruff check src tests tools benchmarks
+
+test: setup
+	$(MAKE) --no-print-directory ctest
+	$(MAKE) --no-print-directory lint
+	$(MAKE) --no-print-directory pytest
+
+bench: setup
+	$(PY) -m pip install -q -e '.[dev,bench]'
+	$(PY) benchmarks/planner_vs_peers.py
+	$(PY) benchmarks/robot_sim_load.py --robot-sim $(ROBOT_SIM)
+	SDL_VIDEODRIVER=dummy $(PY) benchmarks/gui_frames.py
+
+fuzz: sysdeps
+	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)
+	cmake -S firmware/host -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DROBOT_FUZZ=ON >/dev/null
+	cmake --build build/fuzz --target fuzz_protocol -j2
+	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus
+
+clean:
+	rm -rf build $(VENV) .pytest_cache .hypothesis

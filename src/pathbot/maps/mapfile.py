@@ -1,0 +1,206 @@
+"""The project's map format: a JSON file (``map`` and ``robot`` sections) beside a text grid."""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from ..planning import Grid, PlanOptions
+from .errors import MapError
+from .movingai import atomic_write
+
+WALL, FREE = "#", "."
+
+
+@dataclass
+class RobotParams:
+    """The ``robot`` section: P gain, radius (m), arrival tolerance (cells), top speed (m/s)."""
+
+    speed: float = 2.0
+    radius: float = 0.0
+    tolerance: float = 0.3
+    max_speed: float = 0.5
+
+
+@dataclass
+class MapDoc:
+    """Everything a map file holds; the path is never stored, it is computed."""
+
+    grid: Grid
+    start: tuple[int, int] | None = None
+    goal: tuple[int, int] | None = None
+    cell_size: float = 0.1
+    tile_size: int = 20
+    robot: RobotParams = field(default_factory=RobotParams)
+    options: PlanOptions = field(default_factory=PlanOptions)
+    path: Path | None = None
+    grid_name: str | None = None
+
+
+def _line_of(text: str, key: str) -> int | None:
+    """First line (1-based) on which ``"key"`` appears, for error messages."""
+    needle = f'"{key}"'
+    for n, line in enumerate(text.splitlines(), 1):
+        if needle in line:
+            return n
+    return None
+
+
+class _Fields:
+    """Typed access to a JSON object, with errors that name the file and line."""
+
+    def __init__(self, path: Path, text: str, section: str, obj: Any) -> None:
+        self.path, self.text, self.section = path, text, section
+        if not isinstance(obj, dict):
+            raise MapError(path, f"section {section!r} must be an object", _line_of(text, section))
+        self.obj = obj
+
+    def err(self, key: str, msg: str) -> MapError:
+        return MapError(self.path, f"{self.section}.{key}: {msg}", _line_of(self.text, key))
+
+    def number(self, key: str, default: float | None = None, positive: bool = False) -> float:
+        if key not in self.obj:
+            if default is None:
+                raise MapError(self.path, f"{self.section}.{key} is missing",
+                               _line_of(self.text, self.section))
+            return default
+        v = self.obj[key]
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise self.err(key, f"expected a number, got {json.dumps(v)}")
+        if v < 0 or (positive and v == 0):
+            raise self.err(key, f"must be {'positive' if positive else '>= 0'}, got {v}")
+        return float(v)
+
+    def cell(self, key: str) -> tuple[int, int] | None:
+        v = self.obj.get(key)
+        if v is None:
+            return None
+        if (not isinstance(v, list) or len(v) != 2
+                or not all(isinstance(c, int) and not isinstance(c, bool) for c in v)):
+            raise self.err(key, f"expected [x, y] whole numbers, got {json.dumps(v)}")
+        return v[0], v[1]
+
+    def string(self, key: str, default: str | None = None) -> str:
+        v = self.obj.get(key, default)
+        if not isinstance(v, str):
+            raise self.err(key, f"expected a string, got {json.dumps(v)}")
+        return v
+
+    def flag(self, key: str, default: bool) -> bool:
+        v = self.obj.get(key, default)
+        if not isinstance(v, bool):
+            raise self.err(key, f"expected true or false, got {json.dumps(v)}")
+        return v
+
+
+def parse_grid_text(text: str, path: str | Path) -> Grid:
+    """A text grid: one line a row, ``.`` free and ``#`` wall; every row the same length."""
+    rows = text.splitlines()
+    while rows and not rows[-1].strip():
+        rows.pop()
+    if not rows:
+        raise MapError(path, "grid file is empty", 1)
+    width = len(rows[0])
+    if width == 0:
+        raise MapError(path, "first row is empty", 1)
+    grid = Grid(width, len(rows))
+    for y, row in enumerate(rows):
+        if len(row) != width:
+            raise MapError(path, f"row has {len(row)} cells, expected {width} like row 1", y + 1)
+        for x, ch in enumerate(row):
+            if ch == WALL:
+                grid.set_blocked(x, y)
+            elif ch != FREE:
+                raise MapError(path, f"unknown cell character {ch!r} at column {x + 1} "
+                                     f"(use '{FREE}' free, '{WALL}' wall)", y + 1)
+    return grid
+
+
+def _read_text(path: Path) -> str:
+    try:
+        return path.read_bytes().decode("utf-8")
+    except FileNotFoundError:
+        raise MapError(path, "file not found") from None
+    except IsADirectoryError:
+        raise MapError(path, "is a directory, not a map file") from None
+    except UnicodeDecodeError as e:
+        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
+    except OSError as e:
+        raise MapError(path, e.strerror or str(e)) from None
+
+
+def load_json_map(path: str | Path) -> MapDoc:
+    """Read a project map (JSON + grid text); every problem is a MapError."""
+    path = Path(path)
+    text = _read_text(path)
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
+    except RecursionError:
+        raise MapError(path, "bad JSON: nested too deeply") from None
+    if not isinstance(data, dict):
+        raise MapError(path, "top level must be an object with 'map' and 'robot'", 1)
+    if "map" not in data:
+        raise MapError(path, "no 'map' section", 1)
+    m = _Fields(path, text, "map", data["map"])
+    r = _Fields(path, text, "robot", data.get("robot", {}))
+    grid_name = m.string("grid")
+    grid_path = path.parent / grid_name
+    grid = parse_grid_text(_read_text(grid_path), grid_path)
+    doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
+                 tile_size=int(m.number("tile_size", 20, positive=True)),
+                 start=m.cell("start"), goal=m.cell("goal"), path=path, grid_name=grid_name)
+    for key in ("start", "goal"):
+        cell = getattr(doc, key)
+        if cell is not None and not grid.in_bounds(*cell):
+            raise m.err(key, f"{list(cell)} is off the {grid.width}x{grid.height} grid")
+        if cell is not None and not grid.is_free(*cell):
+            raise m.err(key, f"{list(cell)} is on a wall")
+    doc.robot = RobotParams(speed=r.number("speed", 2.0), radius=r.number("radius", 0.0),
+                            tolerance=r.number("tolerance", 0.3),
+                            max_speed=r.number("max_speed", 0.5, positive=True))
+    doc.options = _planner_options(path, text, data.get("planner", {}), doc)
+    return doc
+
+
+def _planner_options(path: Path, text: str, obj: Any, doc: MapDoc) -> PlanOptions:
+    p = _Fields(path, text, "planner", obj)
+    inflate = p.flag("inflate", False)
+    try:
+        return PlanOptions(algorithm=p.string("algorithm", "astar"),
+                           heuristic=p.string("heuristic", "octile"),
+                           weight=p.number("weight", 1.0), diagonal=p.flag("diagonal", True),
+                           corner_correction=p.flag("corner_correction", True),
+                           inflation=doc.robot.radius / doc.cell_size if inflate else 0.0)
+    except ValueError as e:
+        raise MapError(path, f"planner: {e}", _line_of(text, "planner")) from None
+
+
+def map_json(doc: MapDoc, grid_name: str) -> str:
+    """The JSON text of a map document."""
+    o = doc.options
+    data = {
+        "map": {"grid": grid_name, "cell_size": doc.cell_size, "tile_size": doc.tile_size,
+                "start": list(doc.start) if doc.start else None,
+                "goal": list(doc.goal) if doc.goal else None},
+        "robot": asdict(doc.robot),
+        "planner": {"algorithm": o.algorithm, "heuristic": o.heuristic, "weight": o.weight,
+                    "diagonal": o.diagonal, "corner_correction": o.corner_correction,
+                    "inflate": o.inflation > 0},
+    }
+    return json.dumps(data, indent=2) + "\n"
+
+
+def save_json_map(doc: MapDoc, path: str | Path) -> None:
+    """Write the JSON and its grid text, each through a temporary file renamed over the target."""
+    path = Path(path)
+    grid_name = doc.grid_name if doc.path and doc.path.resolve() == path.resolve() and doc.grid_name \
+        else path.with_suffix(".txt").name
+    grid_text = "\n".join(doc.grid.to_rows(WALL, FREE)) + "\n"
+    atomic_write(path.parent / grid_name, grid_text.encode("ascii"))
+    atomic_write(path, map_json(doc, grid_name).encode("utf-8"))
+    doc.path, doc.grid_name = path, grid_name

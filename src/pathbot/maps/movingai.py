@@ -1,0 +1,143 @@
+"""MovingAI grid benchmark files: ``.map`` grids and ``.scen`` scenario lists."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+from ..planning.grid import Grid
+from .errors import MapError
+
+FREE = set(".GS")
+BLOCKED = set("@OTW")
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """One line of a ``.scen`` file."""
+
+    index: int
+    bucket: int
+    map_name: str
+    width: int
+    height: int
+    start: tuple[int, int]
+    goal: tuple[int, int]
+    optimal: float
+    optimal_text: str
+
+
+def _read_lines(path: Path) -> list[str]:
+    try:
+        return path.read_text(encoding="ascii", errors="strict").splitlines()
+    except FileNotFoundError:
+        raise MapError(path, "file not found") from None
+    except UnicodeDecodeError as e:
+        raise MapError(path, f"not an ASCII text file (byte {e.start})") from None
+    except OSError as e:
+        raise MapError(path, e.strerror or str(e)) from None
+
+
+def parse_map(text_lines: list[str], path: str | Path = "<map>") -> Grid:
+    """Parse the lines of a MovingAI ``.map`` file into a Grid."""
+    header: dict[str, str] = {}
+    i = 0
+    while i < len(text_lines):
+        line = text_lines[i].strip()
+        i += 1
+        if line == "map":
+            break
+        parts = line.split()
+        if len(parts) != 2:
+            raise MapError(path, f"expected a 'key value' header line, got {line!r}", i)
+        header[parts[0]] = parts[1]
+    else:
+        raise MapError(path, "no 'map' line: not a MovingAI map", len(text_lines) or None)
+    try:
+        width, height = int(header["width"]), int(header["height"])
+    except KeyError as e:
+        raise MapError(path, f"header lacks {e.args[0]!r}", 1) from None
+    except ValueError:
+        raise MapError(path, "width and height must be whole numbers", 1) from None
+    if width < 1 or height < 1:
+        raise MapError(path, f"bad size {width}x{height}", 1)
+    rows = text_lines[i:i + height]
+    if len(rows) < height:
+        raise MapError(path, f"expected {height} rows, found {len(rows)}", len(text_lines))
+    grid = Grid(width, height)
+    for y, row in enumerate(rows):
+        row = row.rstrip("\r\n")
+        if len(row) != width:
+            raise MapError(path, f"row has {len(row)} cells, expected {width}", i + y + 1)
+        for x, ch in enumerate(row):
+            if ch in BLOCKED:
+                grid.set_blocked(x, y)
+            elif ch not in FREE:
+                raise MapError(path, f"unknown cell character {ch!r} at column {x + 1}", i + y + 1)
+    return grid
+
+
+def load_map(path: str | Path) -> Grid:
+    """Read a MovingAI ``.map`` file."""
+    path = Path(path)
+    return parse_map(_read_lines(path), path)
+
+
+def format_map(grid: Grid) -> str:
+    """MovingAI ``.map`` text for a grid (``.`` free, ``@`` blocked)."""
+    rows = grid.to_rows(wall="@", free=".")
+    return "type octile\nheight %d\nwidth %d\nmap\n%s\n" % (grid.height, grid.width, "\n".join(rows))
+
+
+def save_map(grid: Grid, path: str | Path) -> None:
+    """Write a MovingAI ``.map`` file atomically."""
+    atomic_write(Path(path), format_map(grid).encode("ascii"))
+
+
+def load_scenarios(path: str | Path) -> list[Scenario]:
+    """Read a MovingAI ``.scen`` file (version 1 header, tab-separated lines)."""
+    path = Path(path)
+    out = []
+    for n, line in enumerate(_read_lines(path), 1):
+        line = line.strip()
+        if not line or line.lower().startswith("version"):
+            continue
+        parts = line.split()
+        if len(parts) != 9:
+            raise MapError(path, f"expected 9 fields, got {len(parts)}", n)
+        try:
+            b, w, h, sx, sy, gx, gy = (int(p) for p in (parts[0], *parts[2:8]))
+            opt = float(parts[8])
+        except ValueError:
+            raise MapError(path, "fields must be numbers", n) from None
+        out.append(Scenario(len(out), b, parts[1], w, h, (sx, sy), (gx, gy), opt, parts[8]))
+    return out
+
+
+def matches_optimal(cost: float | None, scen: Scenario) -> bool:
+    """Within 1e-6 relative, or half a unit of the file's last printed digit."""
+    if cost is None:
+        return False
+    text = scen.optimal_text
+    decimals = len(text.split(".", 1)[1]) if "." in text else 0
+    tol = max(1e-6 * abs(scen.optimal), 0.5 * 10.0 ** -decimals)
+    return abs(cost - scen.optimal) <= tol
+
+
+def atomic_write(path: Path, data: bytes) -> None:
+    """Write to a temporary file beside ``path`` and rename it over, so a crash leaves the old file."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise

@@ -1,0 +1,100 @@
+"""Occupancy grid with padded flat storage: (0, 0) is top-left, x right, y down."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Sequence
+
+Cell = tuple[int, int]
+
+
+class Grid:
+    """A width x height grid of free (1) and blocked (0) cells.
+
+    Storage is a flat ``bytearray`` with a one-cell blocked border, so the
+    planners never need bounds checks: cell (x, y) lives at
+    ``(y + 1) * stride + (x + 1)`` where ``stride = width + 2``.
+    """
+
+    __slots__ = ("width", "height", "stride", "cells")
+
+    def __init__(self, width: int, height: int, cells: bytearray | None = None) -> None:
+        if width < 1 or height < 1:
+            raise ValueError(f"grid size must be positive, got {width}x{height}")
+        self.width = width
+        self.height = height
+        self.stride = width + 2
+        size = self.stride * (height + 2)
+        if cells is None:
+            cells = bytearray(size)
+            for y in range(height):
+                start = (y + 1) * self.stride + 1
+                cells[start:start + width] = b"\x01" * width
+        elif len(cells) != size:
+            raise ValueError("padded cell buffer has the wrong size")
+        self.cells = cells
+
+    @classmethod
+    def from_rows(cls, rows: Sequence[str] | Sequence[Sequence[bool]],
+                  blocked: str = "#@OTW") -> Grid:
+        """Build from text rows (chars in ``blocked`` are walls) or rows of booleans (True = wall)."""
+        if not rows:
+            raise ValueError("grid needs at least one row")
+        height, width = len(rows), len(rows[0])
+        grid = cls(width, height)
+        for y, row in enumerate(rows):
+            if len(row) != width:
+                raise ValueError(f"row {y} has {len(row)} cells, expected {width}")
+            for x, v in enumerate(row):
+                wall = (v in blocked) if isinstance(v, str) else bool(v)
+                if wall:
+                    grid.set_blocked(x, y, True)
+        return grid
+
+    @classmethod
+    def from_blocked(cls, width: int, height: int, walls: Iterable[Cell]) -> Grid:
+        """Build a free grid of the given size with the listed cells blocked."""
+        grid = cls(width, height)
+        for x, y in walls:
+            grid.set_blocked(x, y, True)
+        return grid
+
+    def index(self, x: int, y: int) -> int:
+        """Flat index of cell (x, y)."""
+        return (y + 1) * self.stride + x + 1
+
+    def coords(self, i: int) -> Cell:
+        """Cell (x, y) of a flat index."""
+        y, x = divmod(i, self.stride)
+        return x - 1, y - 1
+
+    def in_bounds(self, x: int, y: int) -> bool:
+        return 0 <= x < self.width and 0 <= y < self.height
+
+    def is_free(self, x: int, y: int) -> bool:
+        """True if (x, y) is on the grid and not blocked."""
+        return self.in_bounds(x, y) and self.cells[self.index(x, y)] == 1
+
+    def set_blocked(self, x: int, y: int, blocked: bool = True) -> None:
+        if not self.in_bounds(x, y):
+            raise IndexError(f"cell ({x}, {y}) is off the {self.width}x{self.height} grid")
+        self.cells[self.index(x, y)] = 0 if blocked else 1
+
+    def blocked_cells(self) -> list[Cell]:
+        """Every blocked cell, row by row."""
+        return [(x, y) for y in range(self.height) for x in range(self.width)
+                if self.cells[self.index(x, y)] == 0]
+
+    def copy(self) -> Grid:
+        return Grid(self.width, self.height, bytearray(self.cells))
+
+    def to_rows(self, wall: str = "#", free: str = ".") -> list[str]:
+        """Text rows, one character a cell."""
+        return ["".join(free if self.is_free(x, y) else wall for x in range(self.width))
+                for y in range(self.height)]
+
+    def __eq__(self, other: object) -> bool:
+        return (isinstance(other, Grid) and self.width == other.width
+                and self.height == other.height and self.cells == other.cells)
+
+    def __repr__(self) -> str:
+        return f"Grid({self.width}x{self.height})"

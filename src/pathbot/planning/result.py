@@ -1,0 +1,85 @@
+"""Planner options, the result of one planning call, and the no-path reasons."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from enum import Enum
+
+from .heuristics import NAMES, SQRT2
+
+Cell = tuple[int, int]
+ALGORITHMS = ("astar", "dijkstra", "jps")
+
+
+class NoPath(str, Enum):
+    """Why a planning call found no path."""
+
+    START_OFF_GRID = "start is off the grid"
+    GOAL_OFF_GRID = "goal is off the grid"
+    START_BLOCKED = "start is on a wall"
+    GOAL_BLOCKED = "goal is on a wall"
+    START_INFLATED = "start is inside the robot-radius inflation"
+    GOAL_INFLATED = "goal is inside the robot-radius inflation"
+    UNREACHABLE = "goal is in another connected region"
+
+
+@dataclass(frozen=True)
+class PlanOptions:
+    """Every planner option; all of them combine."""
+
+    algorithm: str = "astar"
+    heuristic: str = "octile"
+    weight: float = 1.0
+    diagonal: bool = True
+    corner_correction: bool = True
+    d1: float = 1.0
+    d2: float = SQRT2
+    inflation: float = 0.0
+    """Robot radius in cells; cells whose centre is closer than this to a wall are blocked."""
+
+    def __post_init__(self) -> None:
+        if self.algorithm not in ALGORITHMS:
+            raise ValueError(f"unknown algorithm {self.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
+        if self.heuristic not in NAMES:
+            raise ValueError(f"unknown heuristic {self.heuristic!r}; choose one of {', '.join(NAMES)}")
+        for name in ("weight", "d1", "d2", "inflation"):
+            v = getattr(self, name)
+            if not (v == v and abs(v) != float("inf")) or v < 0:
+                raise ValueError(f"{name} must be a finite number >= 0, got {v!r}")
+
+
+@dataclass
+class PlanResult:
+    """What one planning call returns."""
+
+    path: list[Cell]
+    cost: float | None
+    expanded: int
+    explored: list[Cell]
+    elapsed_s: float
+    admissible: bool
+    algorithm: str
+    """The algorithm that actually ran (JPS falls back to A* where it does not apply)."""
+    reason: NoPath | None = None
+    note: str = ""
+    options: PlanOptions = field(default_factory=PlanOptions)
+
+    @property
+    def found(self) -> bool:
+        return self.cost is not None
+
+    def cost_m(self, cell_size: float) -> float | None:
+        """Path cost in metres for a given cell size."""
+        return None if self.cost is None else self.cost * cell_size
+
+    def summary(self, cell_size: float | None = None) -> str:
+        """A one-line human readout."""
+        if not self.found:
+            return f"no path: {self.reason.value if self.reason else 'unknown'}"
+        text = f"cost {self.cost:.4f} cells"
+        if cell_size:
+            text += f" ({self.cost * cell_size:.3f} m)"
+        text += (f", {len(self.path)} cells, {self.expanded} expanded, "
+                 f"{self.elapsed_s * 1000:.2f} ms, "
+                 f"{'admissible' if self.admissible else 'not admissible'}")
+        return text

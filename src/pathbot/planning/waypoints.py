@@ -1,0 +1,86 @@
+"""Turn a cell path into straight segments, with an optional line-of-sight shortcut."""
+
+from __future__ import annotations
+
+from .grid import Cell, Grid
+
+
+def turn_points(path: list[Cell]) -> list[Cell]:
+    """Keep the start, the goal and every cell where the direction changes."""
+    if len(path) <= 2:
+        return list(path)
+    out = [path[0]]
+    for prev, cur, nxt in zip(path, path[1:], path[2:]):
+        if (cur[0] - prev[0], cur[1] - prev[1]) != (nxt[0] - cur[0], nxt[1] - cur[1]):
+            out.append(cur)
+    out.append(path[-1])
+    return out
+
+
+def segment_cells(a: Cell, b: Cell) -> tuple[list[Cell], list[tuple[Cell, Cell]]]:
+    """Cells the segment between the centres of ``a`` and ``b`` passes through.
+
+    Returns (cells, corners): ``cells`` are entered through an edge or contain
+    the segment; ``corners`` lists, for each grid corner the segment crosses
+    exactly, the two side cells it squeezes between (it touches neither's inside).
+    """
+    x0, y0 = a
+    x1, y1 = b
+    dx, dy = abs(x1 - x0), abs(y1 - y0)
+    sx = 1 if x1 > x0 else -1
+    sy = 1 if y1 > y0 else -1
+    x, y = x0, y0
+    cells = [(x, y)]
+    corners: list[tuple[Cell, Cell]] = []
+    # Parametrise by t in [0, 2*dx*dy]; next vertical line at tx, horizontal at ty.
+    tx = dy if dx else None  # crossing x = x0 + 0.5*sx at t = dy (in units of 1/(2 dx dy))
+    ty = dx if dy else None
+    step_x, step_y = 2 * dy, 2 * dx
+    for _ in range(dx + dy):
+        if ty is None or (tx is not None and tx < ty):
+            x += sx
+            tx += step_x
+        elif tx is None or ty < tx:
+            y += sy
+            ty += step_y
+        else:  # exactly through a corner
+            corners.append(((x + sx, y), (x, y + sy)))
+            x += sx
+            y += sy
+            tx += step_x
+            ty += step_y
+        cells.append((x, y))
+        if (x, y) == (x1, y1):
+            break
+    return cells, corners
+
+
+def line_of_sight(grid: Grid, a: Cell, b: Cell, corner_correction: bool) -> bool:
+    """True if a point robot can drive straight from the centre of ``a`` to that of ``b``."""
+    cells, corners = segment_cells(a, b)
+    if not all(grid.is_free(x, y) for x, y in cells):
+        return False
+    if corner_correction:
+        return all(grid.is_free(*p) and grid.is_free(*q) for p, q in corners)
+    return True
+
+
+def shortcut(grid: Grid, path: list[Cell], corner_correction: bool = True) -> list[Cell]:
+    """Line-of-sight waypoints: from each waypoint, go on along the path while it stays visible."""
+    if len(path) <= 2:
+        return list(path)
+    out = [path[0]]
+    i = 0
+    last = len(path) - 1
+    while i < last:
+        j = i + 1
+        while j < last and line_of_sight(grid, path[i], path[j + 1], corner_correction):
+            j += 1
+        out.append(path[j])
+        i = j
+    return out
+
+
+def to_metres(points: list[Cell], cell_size: float) -> list[tuple[float, float]]:
+    """Cell centres in metres in the map frame: x = (col + 0.5) * size, y = (row + 0.5) * size."""
+    return [((x + 0.5) * cell_size, (y + 0.5) * cell_size) for x, y in points]
