@@ -88,7 +88,8 @@ def load_map(path: str | Path) -> Grid:
 def format_map(grid: Grid) -> str:
     """MovingAI ``.map`` text for a grid (``.`` free, ``@`` blocked)."""
     rows = grid.to_rows(wall="@", free=".")
-    return "type octile\nheight %d\nwidth %d\nmap\n%s\n" % (grid.height, grid.width, "\n".join(rows))
+    body = "\n".join(rows)
+    return f"type octile\nheight {grid.height}\nwidth {grid.width}\nmap\n{body}\n"
 
 
 def save_map(grid: Grid, path: str | Path) -> None:

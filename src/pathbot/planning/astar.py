@@ -1,21 +1,112 @@
-"""A* (and Dijkstra, A* with the zero heuristic) on a padded flat grid."""
+"""A* (and Dijkstra, A* with the zero heuristic) on a padded flat grid.
+
+The inner loop is specialised once per (heuristic, moves, corner rule) from
+the template below, with the heuristic and the eight neighbour checks written
+out inline: no per-node objects, no per-neighbour function calls.
+
+The open list is a heap of distinct f values, each with a bucket (a list)
+of the cells that have it; a bucket pops last-in first-out, which prefers
+the deeper node among equal f. Octile costs repeat a lot, so the heap stays
+small and holds plain floats. Stale entries are skipped with a closed flag;
+a node whose cost improves after it was closed is reopened.
+"""
 
 from __future__ import annotations
 
+from functools import cache
 from heapq import heappop, heappush
 
 from .grid import Grid
-from .heuristics import SQRT2, make_index_heuristic
+from .heuristics import NAMES, SQRT2
+
+_TEMPLATE = '''
+def search(cells, start, goal, stride, a, b, k):
+    inf = float("inf")
+    size = len(cells)
+    g = [inf] * size
+    parent = [-1] * size
+    closed = bytearray(size)
+    gy, gx = divmod(goal, stride)
+    push, pop = heappush, heappop
+    g[start] = 0.0
+    nb = start
+{H}
+    fheap = [hv]
+    buckets = {hv: [start]}
+    bget = buckets.get
+    expanded = []
+    record = expanded.append
+    E, W, S, N = 1, -1, stride, -stride
+    while fheap:
+        f = fheap[0]
+        bucket = buckets[f]
+        cur = bucket.pop()
+        if not bucket:
+            del buckets[f]
+            pop(fheap)
+        if closed[cur]:
+            continue
+        closed[cur] = 1
+        gc = g[cur]
+        record(cur)
+        if cur == goal:
+            return parent, gc, expanded
+{NEIGHBOURS}
+    return None, None, expanded
+'''
+
+_STEP = '''
+        nb = cur + {off}
+        if {cond}:
+            ng = gc + {cost}
+            if ng < g[nb]:
+                g[nb] = ng
+                parent[nb] = cur
+                closed[nb] = 0
+{H}
+                f = ng + hv
+                bucket = bget(f)
+                if bucket is None:
+                    buckets[f] = [nb]
+                    push(fheap, f)
+                else:
+                    bucket.append(nb)'''
+
+# Each heuristic computes hv for cell nb; a = k * d1, b = k * (d2 - 2 * d1).
+_HEURISTIC = {
+    "zero": "hv = 0.0",
+    "euclidean": "dx = nb % stride - gx; dy = nb // stride - gy; hv = k * (dx * dx + dy * dy) ** 0.5",
+    "manhattan": "dx = nb % stride - gx; dy = nb // stride - gy; "
+                 "hv = k * ((dx if dx > 0 else -dx) + (dy if dy > 0 else -dy))",
+    "chebyshev": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
+                 "dy = dy if dy > 0 else -dy; hv = k * (dx if dx > dy else dy)",
+    "octile": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
+              "dy = dy if dy > 0 else -dy; hv = a * (dx + dy) + b * (dx if dx < dy else dy)",
+}
 
 
-def neighbour_moves(stride: int, diagonal: bool) -> list[tuple[int, float, int, int]]:
-    """(offset, cost, ortho_a, ortho_b) per move; ortho offsets are 0 for straight moves."""
-    moves = [(1, 1.0, 0, 0), (-1, 1.0, 0, 0), (stride, 1.0, 0, 0), (-stride, 1.0, 0, 0)]
+def _indent(code: str, spaces: int) -> str:
+    return "\n".join(" " * spaces + line.strip() for line in code.split(";"))
+
+
+@cache
+def _compile(heuristic: str, diagonal: bool, corner_correction: bool):
+    """Build the specialised search function for one combination of options."""
+    h = _HEURISTIC[heuristic]
+    lines = ["        e, w, s, n = cells[cur + E], cells[cur + W], cells[cur + S], cells[cur + N]"]
+    straight = [("E", "e"), ("W", "w"), ("S", "s"), ("N", "n")]
+    for off, flag in straight:
+        lines.append(_STEP.format(off=off, cond=flag, cost="1.0", H=_indent(h, 16)))
     if diagonal:
-        for dx in (1, -1):
-            for dy in (stride, -stride):
-                moves.append((dx + dy, SQRT2, dx, dy))
-    return moves
+        for ox, fx in (("E", "e"), ("W", "w")):
+            for oy, fy in (("S", "s"), ("N", "n")):
+                cond = f"{fx} and {fy} and cells[nb]" if corner_correction else "cells[nb]"
+                lines.append(_STEP.format(off=f"{ox} + {oy}", cond=cond, cost=repr(SQRT2),
+                                          H=_indent(h, 16)))
+    src = _TEMPLATE.replace("{H}", _indent(h, 4)).replace("{NEIGHBOURS}", "\n".join(lines))
+    scope = {"heappush": heappush, "heappop": heappop}
+    exec(compile(src, f"<astar {heuristic} diag={diagonal} corr={corner_correction}>", "exec"), scope)
+    return scope["search"]
 
 
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
@@ -26,49 +117,20 @@ def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: floa
     Nodes whose cost improves after expansion are reopened, so any admissible
     heuristic (consistent or not) yields an optimal cost.
     """
-    cells = grid.cells
-    h = make_index_heuristic(heuristic, weight, goal, grid.stride, d1, d2)
-    straight = neighbour_moves(grid.stride, False)
-    diag = neighbour_moves(grid.stride, diagonal)[4:]
-    inf = float("inf")
-    g = [inf] * len(cells)
-    parent = {start: -1}
-    g[start] = 0.0
-    open_heap: list[tuple[float, float, int]] = [(h(start), 0.0, start)]
-    expanded: list[int] = []
-    push, pop, record = heappush, heappop, expanded.append
-    while open_heap:
-        _, neg_g, cur = pop(open_heap)
-        gc = -neg_g
-        if gc > g[cur]:
-            continue  # stale entry
-        record(cur)
-        if cur == goal:
-            return _walk_back(parent, goal), gc, expanded
-        for off, cost, _, _ in straight:
-            nb = cur + off
-            if cells[nb]:
-                ng = gc + cost
-                if ng < g[nb]:
-                    g[nb] = ng
-                    parent[nb] = cur
-                    push(open_heap, (ng + h(nb), -ng, nb))
-        for off, cost, oa, ob in diag:
-            nb = cur + off
-            if cells[nb] and (not corner_correction or (cells[cur + oa] and cells[cur + ob])):
-                ng = gc + cost
-                if ng < g[nb]:
-                    g[nb] = ng
-                    parent[nb] = cur
-                    push(open_heap, (ng + h(nb), -ng, nb))
-    return [], None, expanded
-
-
-def _walk_back(parent: dict[int, int], goal: int) -> list[int]:
-    path = []
+    if heuristic not in NAMES:
+        raise ValueError(f"unknown heuristic {heuristic!r}")
+    if weight == 0.0:
+        heuristic = "zero"
+    search = _compile(heuristic, diagonal, corner_correction)
+    k = float(weight)
+    parent, cost, expanded = search(grid.cells, start, goal, grid.stride,
+                                    k * d1, k * (d2 - 2.0 * d1), k)
+    if parent is None:
+        return [], None, expanded
+    path = [goal]
     node = goal
-    while node != -1:
-        path.append(node)
+    while node != start:
         node = parent[node]
+        path.append(node)
     path.reverse()
-    return path
+    return path, cost, expanded

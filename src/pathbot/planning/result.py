@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from enum import Enum
+from enum import StrEnum
 
 from .heuristics import NAMES, SQRT2
 
@@ -11,7 +11,7 @@ Cell = tuple[int, int]
 ALGORITHMS = ("astar", "dijkstra", "jps")
 
 
-class NoPath(str, Enum):
+class NoPath(StrEnum):
     """Why a planning call found no path."""
 
     START_OFF_GRID = "start is off the grid"
