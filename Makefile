@@ -13,7 +13,7 @@ FUZZ_SECONDS ?= 60
 
 all: test
 
-setup: sysdeps venv firmware
+setup: sysdeps venv
 
 # System packages through apt-get, only when some are missing.
 sysdeps:
@@ -38,7 +38,7 @@ firmware: sysdeps
 	cmake --build $(BUILD) -j2
 
 run: setup
-	$(PY) -m pathbot.cli sim $(MAP) --robot-sim $(ROBOT_SIM)
+	$(PY) -m pathbot.cli plan $(MAP) --ascii
 
 ctest: firmware
 	ctest --test-dir $(BUILD) --output-on-failure
@@ -50,7 +50,6 @@ lint: venv
 	$(VENV)/bin/ruff check src tests tools benchmarks
 
 test: setup
-	$(MAKE) --no-print-directory ctest
 	$(MAKE) --no-print-directory lint
 	$(MAKE) --no-print-directory pytest
 

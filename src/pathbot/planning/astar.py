@@ -109,6 +109,11 @@ def _compile(heuristic: str, diagonal: bool, corner_correction: bool):
     return scope["search"]
 
 
+def prepare(heuristic: str, weight: float, diagonal: bool, corner_correction: bool) -> None:
+    """Build (once) the search function these options will use."""
+    _compile("zero" if weight == 0.0 else heuristic, diagonal, corner_correction)
+
+
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
                  diagonal: bool, corner_correction: bool, d1: float = 1.0,
                  d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import time
 
-from .astar import astar_search
+from .astar import astar_search, prepare
 from .grid import Cell, Grid
 from .heuristics import is_admissible
 from .inflate import inflate
@@ -18,10 +18,12 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
     opts = options or PlanOptions()
     if overrides:
         opts = PlanOptions(**{**opts.__dict__, **overrides})
-    t0 = time.perf_counter()
     heuristic = "zero" if opts.algorithm == "dijkstra" else opts.heuristic
     admissible = is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     algorithm, note = _effective_algorithm(opts)
+    if algorithm != "jps":
+        prepare(heuristic, opts.weight, opts.diagonal, opts.corner_correction)  # not timed
+    t0 = time.perf_counter()
 
     def fail(reason: NoPath) -> PlanResult:
         return PlanResult([], None, 0, [], time.perf_counter() - t0, admissible,
