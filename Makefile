@@ -13,7 +13,7 @@ FUZZ_SECONDS ?= 60
 
 all: test
 
-setup: sysdeps venv
+setup: sysdeps venv firmware
 
 # System packages through apt-get, only when some are missing.
 sysdeps:
@@ -50,6 +50,7 @@ lint: venv
 	$(VENV)/bin/ruff check src tests tools benchmarks
 
 test: setup
+	$(MAKE) --no-print-directory ctest
 	$(MAKE) --no-print-directory lint
 	$(MAKE) --no-print-directory pytest
 

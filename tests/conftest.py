@@ -15,3 +15,54 @@ def movingai_dir() -> Path:
     if not MOVINGAI.is_dir():
         pytest.skip("../shared/benchmarks/movingai is not present")
     return MOVINGAI
+
+
+import os  # noqa: E402
+import subprocess  # noqa: E402
+
+
+class RobotSim:
+    """A running robot-sim process on an ephemeral loopback port."""
+
+    def __init__(self, time_scale: float = 1.0, seed: int = 1) -> None:
+        exe = Path(os.environ.get("ROBOT_SIM", ROOT / "build" / "host" / "robot-sim"))
+        if not exe.exists():
+            pytest.fail(f"{exe} is missing: run 'make firmware' (make test does it)")
+        self.proc = subprocess.Popen(
+            [str(exe), "--port", "0", "--bind", "127.0.0.1", "--time-scale", str(time_scale),
+             "--seed", str(seed), "--quiet"],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = self.proc.stdout.readline().split()
+        if len(line) != 2 or line[0] != "LISTENING":
+            self.stop()
+            pytest.fail(f"robot-sim did not start: {line} {self.proc.stderr.read()}")
+        self.host, self.port = "127.0.0.1", int(line[1])
+        self.time_scale = time_scale
+
+    @property
+    def address(self) -> str:
+        return f"{self.host}:{self.port}"
+
+    def stop(self) -> None:
+        if self.proc.poll() is None:
+            self.proc.terminate()
+            try:
+                self.proc.wait(5)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait(5)
+
+
+@pytest.fixture
+def robot_sim():
+    sim = RobotSim(time_scale=1.0)
+    yield sim
+    sim.stop()
+
+
+@pytest.fixture
+def fast_sim():
+    """robot-sim with simulated time 10 times faster than real time."""
+    sim = RobotSim(time_scale=10.0)
+    yield sim
+    sim.stop()

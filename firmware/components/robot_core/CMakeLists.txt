@@ -1,0 +1,13 @@
+# robot_core: portable C++17, no ESP-IDF and no Asio. Built by ESP-IDF as a component
+# and by firmware/host as a plain static library.
+set(ROBOT_CORE_SRCS
+    src/line_framer.cpp src/protocol.cpp src/pid.cpp src/odometry.cpp
+    src/follower.cpp src/wheel.cpp src/robot.cpp)
+
+if(ESP_PLATFORM)
+    idf_component_register(SRCS ${ROBOT_CORE_SRCS} INCLUDE_DIRS include)
+else()
+    add_library(robot_core STATIC ${ROBOT_CORE_SRCS})
+    target_include_directories(robot_core PUBLIC include)
+    target_compile_features(robot_core PUBLIC cxx_std_17)
+endif()

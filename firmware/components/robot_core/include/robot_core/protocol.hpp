@@ -1,0 +1,27 @@
+// Request lines to words and numbers, with the exact error texts of docs/PROTOCOL.md.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace robot {
+
+// Words of a line split on spaces and tabs; empty words are dropped.
+std::vector<std::string_view> split_words(std::string_view line);
+
+// A number that parses in full and is finite, or nothing.
+std::optional<double> parse_number(std::string_view word);
+
+// Formats a double the way every reply does (fixed, 6 decimals; -0 becomes 0).
+std::string fmt(double v);
+
+struct Reply {
+    std::string text;      // without the newline
+    bool close = false;    // close the connection after sending
+    static Reply ok() { return {"ok", false}; }
+    static Reply error(std::string_view reason) { return {"error " + std::string(reason), false}; }
+};
+
+}  // namespace robot

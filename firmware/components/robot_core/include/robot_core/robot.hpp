@@ -1,0 +1,83 @@
+// The robot: modes, commands, the control step, deadman and the waypoint follower.
+// It starts no threads; the platform calls handle() for each request line and
+// control_step() every period, from one thread (or under one lock).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "robot_core/config.hpp"
+#include "robot_core/follower.hpp"
+#include "robot_core/hal.hpp"
+#include "robot_core/kinematics.hpp"
+#include "robot_core/line_framer.hpp"
+#include "robot_core/odometry.hpp"
+#include "robot_core/protocol.hpp"
+#include "robot_core/wheel.hpp"
+
+namespace robot {
+
+enum class Mode { Manual, Auto };
+enum class State { Idle, Driving, Arrived, Stopped };
+
+const char* to_string(Mode m);
+const char* to_string(State s);
+
+class Robot {
+public:
+    // Extra commands of a platform (robot-sim's simTruePose): return true if handled.
+    using Extension = std::function<bool(const std::vector<std::string_view>& words, Reply& reply)>;
+    using PoseHook = std::function<void(const Pose&)>;
+
+    Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right,
+          Encoder& left_enc, Encoder& right_enc, Clock& clock);
+
+    Reply handle(int client, std::string_view line);
+    static Reply frame_error(FrameError e);
+    void control_step();
+    void client_disconnected(int client);
+    void stop_all();                 // every motion stops, the path is dropped
+    void set_extension(Extension e) { extension_ = std::move(e); }
+    void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
+    void set_clients(int n) { clients_ = n; }
+
+    Mode mode() const { return mode_; }
+    State state() const { return state_; }
+    const Pose& pose() const { return odom_.pose(); }
+    const Wheel& left() const { return left_; }
+    const Wheel& right() const { return right_; }
+    uint32_t deadman_ms() const { return deadman_ms_; }
+    std::string status() const;
+    uint64_t steps() const { return steps_; }
+    double last_dt() const { return last_dt_; }
+
+private:
+    Reply dispatch(int client, const std::vector<std::string_view>& w);
+    Reply manual_drive(int client, double left, double right);
+    Reply path_command(const std::vector<std::string_view>& w);
+    void set_mode(Mode m);
+
+    const RobotConfig& cfg_;
+    Clock& clock_;
+    Wheel left_, right_;
+    Odometry odom_;
+    DiffDrive drive_;
+    Follower follower_;
+    Mode mode_ = Mode::Manual;
+    State state_ = State::Idle;
+    double manual_speed_;
+    uint32_t deadman_ms_;
+    uint64_t last_manual_us_ = 0;
+    int motion_owner_ = -1;          // client whose manual command is moving the robot
+    uint64_t last_step_us_;
+    uint64_t steps_ = 0;
+    double last_dt_ = 0.0;
+    int clients_ = 0;
+    Extension extension_;
+    PoseHook pose_hook_;
+};
+
+}  // namespace robot

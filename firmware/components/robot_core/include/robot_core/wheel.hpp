@@ -1,0 +1,37 @@
+// One wheel: speed from encoder deltas, a PID with feedforward, duty to the motor.
+#pragma once
+
+#include <cstdint>
+
+#include "robot_core/config.hpp"
+#include "robot_core/hal.hpp"
+#include "robot_core/pid.hpp"
+
+namespace robot {
+
+class Wheel {
+public:
+    Wheel(const RobotConfig& cfg, MotorOutput& motor, Encoder& encoder);
+
+    void set_target(double rad_s);          // clamped to +-max_wheel_speed
+    double target() const { return target_; }
+    double speed() const { return speed_; } // measured, rad/s
+    double duty() const { return duty_; }
+    // Read the encoder, update the measured speed; returns the tick delta (for odometry).
+    int64_t sense(double dt);
+    // Run the PID for the current target and drive the motor.
+    void actuate(double dt);
+    void stop();                            // target 0, PID reset, motor off
+
+private:
+    const RobotConfig& cfg_;
+    MotorOutput& motor_;
+    Encoder& encoder_;
+    Pid pid_;
+    int64_t last_count_;
+    double target_ = 0.0;
+    double speed_ = 0.0;
+    double duty_ = 0.0;
+};
+
+}  // namespace robot

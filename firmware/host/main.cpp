@@ -1,0 +1,148 @@
+// robot-sim: the firmware's core and TCP server on Linux, with simulated motors and encoders.
+#include <asio.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+#include <string>
+
+#include "robot_core/robot.hpp"
+#include "robot_net/server.hpp"
+#include "sim_hal.hpp"
+
+namespace {
+
+struct Options {
+    std::string bind = "127.0.0.1";
+    int port = 3333;
+    double time_scale = 1.0;
+    uint32_t seed = 1;
+    bool quiet = false;
+};
+
+[[noreturn]] void usage(int code) {
+    std::fprintf(code ? stderr : stdout,
+                 "usage: robot-sim [--port P] [--bind ADDR] [--time-scale N] [--seed S] [--quiet]\n"
+                 "  --port P        TCP port (default 3333; 0 picks a free one)\n"
+                 "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
+                 "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
+                 "  --seed S        seed of the motor and encoder noise (default 1)\n"
+                 "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
+    std::exit(code);
+}
+
+Options parse(int argc, char** argv) {
+    Options o;
+    for (int i = 1; i < argc; ++i) {
+        std::string a = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usage(2);
+            return argv[++i];
+        };
+        try {
+            if (a == "--port") o.port = std::stoi(value());
+            else if (a == "--bind") o.bind = value();
+            else if (a == "--time-scale") o.time_scale = std::stod(value());
+            else if (a == "--seed") o.seed = static_cast<uint32_t>(std::stoul(value()));
+            else if (a == "--quiet") o.quiet = true;
+            else if (a == "--help" || a == "-h") usage(0);
+            else usage(2);
+        } catch (const std::exception&) {
+            usage(2);
+        }
+    }
+    if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000)) usage(2);
+    return o;
+}
+
+struct PeriodStats {
+    uint64_t count = 0;
+    double sum = 0, min = 1e9, max = 0;
+    void add(double ms) {
+        ++count;
+        sum += ms;
+        min = std::min(min, ms);
+        max = std::max(max, ms);
+    }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const Options opt = parse(argc, argv);
+    robot::RobotConfig cfg;
+    sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed);
+    robot::Robot bot(cfg, world.left_motor, world.right_motor, world.left_encoder,
+                     world.right_encoder, world.clock);
+    PeriodStats stats;
+    bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
+    bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
+        if (w[0] == "simTruePose") {
+            if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
+            else {
+                const auto& p = world.true_pose();
+                r = {robot::fmt(p.x) + " " + robot::fmt(p.y) + " " + robot::fmt(p.theta)};
+            }
+            return true;
+        }
+        if (w[0] == "simStats") {
+            const double mean = stats.count ? stats.sum / stats.count : 0.0;
+            r = {"steps=" + std::to_string(stats.count) + " period_ms_mean=" + robot::fmt(mean) +
+                 " period_ms_min=" + robot::fmt(stats.count ? stats.min : 0.0) +
+                 " period_ms_max=" + robot::fmt(stats.max) + " time_scale=" + robot::fmt(opt.time_scale)};
+            if (w.size() == 2 && w[1] == "reset") stats = PeriodStats{};
+            return true;
+        }
+        return false;
+    });
+
+    asio::io_context io;
+    std::unique_ptr<robot_net::Server> server;
+    try {
+        server = std::make_unique<robot_net::Server>(io, bot, cfg, opt.bind,
+                                                     static_cast<uint16_t>(opt.port));
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "robot-sim: cannot listen on %s:%d: %s\n", opt.bind.c_str(), opt.port, e.what());
+        return 1;
+    }
+
+    using clock = std::chrono::steady_clock;
+    const auto real_period = std::chrono::duration_cast<clock::duration>(
+        std::chrono::duration<double, std::milli>(cfg.period_ms / opt.time_scale));
+    asio::steady_timer timer(io);
+    auto next = clock::now() + real_period;
+    auto last = clock::now();
+    std::function<void(std::error_code)> tick = [&](std::error_code ec) {
+        if (ec) return;
+        const auto now = clock::now();
+        const double real_ms = std::chrono::duration<double, std::milli>(now - last).count();
+        last = now;
+        stats.add(real_ms * opt.time_scale);
+        // simulated time follows real time, scaled: load shows up as a longer dt
+        world.advance(static_cast<uint64_t>(real_ms * 1000.0 * opt.time_scale));
+        bot.control_step();
+        next += real_period;
+        if (next < now) next = now + real_period;  // fell behind: do not burst
+        timer.expires_at(next);
+        timer.async_wait(tick);
+    };
+    timer.expires_at(next);
+    timer.async_wait(tick);
+
+    asio::signal_set signals(io, SIGINT, SIGTERM);
+    signals.async_wait([&](std::error_code, int) {
+        server->close_all();
+        timer.cancel();
+        io.stop();
+    });
+
+    std::printf("LISTENING %u\n", server->port());
+    std::fflush(stdout);
+    if (!opt.quiet)
+        std::fprintf(stderr, "robot-sim: listening on %s:%u, time scale %g\n", opt.bind.c_str(),
+                     server->port(), opt.time_scale);
+    io.run();
+    return 0;
+}

@@ -1,0 +1,26 @@
+// A robot on simulated hardware with a fake clock that the test advances.
+#pragma once
+
+#include <string>
+
+#include "robot_core/robot.hpp"
+#include "sim_hal.hpp"
+
+struct SimRobot {
+    robot::RobotConfig cfg;
+    sim::SimWorld world{cfg, sim::MotorParams{}, 7};
+    robot::Robot bot{cfg, world.left_motor, world.right_motor, world.left_encoder,
+                     world.right_encoder, world.clock};
+
+    SimRobot() {
+        bot.set_pose_hook([this](const robot::Pose& p) { world.set_true_pose(p); });
+    }
+    std::string cmd(const std::string& line, int client = 1) { return bot.handle(client, line).text; }
+    // Run the control loop for the given simulated time.
+    void run_ms(int ms) {
+        for (int t = 0; t < ms; t += static_cast<int>(cfg.period_ms)) {
+            world.advance(cfg.period_ms * 1000ull);
+            bot.control_step();
+        }
+    }
+};

@@ -1,0 +1,95 @@
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fixture.hpp"
+
+TEST(Commands, SeedCommands) {
+    SimRobot r;
+    EXPECT_EQ(r.cmd("ping"), "pong");
+    EXPECT_EQ(r.cmd("getRadialEngineSpeed"), "0.000000 0.000000");
+    EXPECT_EQ(r.cmd("setMode manual"), "ok");
+    EXPECT_EQ(r.cmd("setWheelRadialSpeed 5"), "ok");
+    for (const char* c : {"forward", "backwards", "turnLeft", "turnRight", "noMovment", "stop"})
+        EXPECT_EQ(r.cmd(c), "ok") << c;
+    auto close = r.bot.handle(1, "close");
+    EXPECT_EQ(close.text, "ok");
+    EXPECT_TRUE(close.close);
+}
+
+TEST(Commands, AddedCommands) {
+    SimRobot r;
+    EXPECT_EQ(r.cmd("setPose 1.5 -2 0.25"), "ok");
+    EXPECT_EQ(r.cmd("getPose"), "1.500000 -2.000000 0.250000");
+    EXPECT_EQ(r.cmd("setSpeed 1 -1"), "ok");
+    EXPECT_EQ(r.cmd("setDeadman 0"), "ok");
+    EXPECT_EQ(r.cmd("path clear"), "ok");
+    EXPECT_EQ(r.cmd("path add 0.5 0.5"), "ok");
+    EXPECT_EQ(r.cmd("setMode auto"), "ok");
+    EXPECT_EQ(r.cmd("path start"), "ok");
+    const std::string st = r.cmd("getStatus");
+    for (const char* key : {"mode=auto", "state=driving", "wp=0", "wps=1", "deadman=0"})
+        EXPECT_NE(st.find(key), std::string::npos) << key << " in " << st;
+    EXPECT_NE(r.cmd("help").find("setSpeed"), std::string::npos);
+}
+
+TEST(Commands, EveryErrorClass) {
+    SimRobot r;
+    EXPECT_EQ(r.cmd("fly"), "error unknown command: fly");
+    EXPECT_EQ(r.cmd(""), "error empty line");
+    EXPECT_EQ(r.cmd("   "), "error empty line");
+    EXPECT_EQ(r.cmd("ping now"), "error wrong number of arguments: ping takes 0");
+    EXPECT_EQ(r.cmd("setSpeed 1"), "error wrong number of arguments: setSpeed takes 2");
+    EXPECT_EQ(r.cmd("path add 1"), "error wrong number of arguments: path add takes 2");
+    EXPECT_EQ(r.cmd("setSpeed 1 abc"), "error bad number: abc");
+    EXPECT_EQ(r.cmd("setSpeed 1 2x"), "error bad number: 2x");
+    EXPECT_EQ(r.cmd("setSpeed nan 1"), "error bad number: nan");
+    EXPECT_EQ(r.cmd("setSpeed inf 1"), "error bad number: inf");
+    EXPECT_EQ(r.cmd("setSpeed 1e999 1"), "error bad number: 1e999");
+    EXPECT_EQ(r.cmd("setSpeed 0x10 1"), "error bad number: 0x10");
+    EXPECT_EQ(r.cmd("setWheelRadialSpeed -1").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("setDeadman 1.5").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("setDeadman -1").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("setMode fast").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("setPose 1e9 0 0").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("path start"), "error wrong mode: path start needs setMode auto");
+    EXPECT_EQ(r.cmd("setMode auto"), "ok");
+    EXPECT_EQ(r.cmd("path start"), "error empty path: add waypoints first");
+    EXPECT_EQ(r.cmd("forward"), "error wrong mode: manual drive needs setMode manual");
+    EXPECT_EQ(r.cmd("setSpeed 1 1"), "error wrong mode: manual drive needs setMode manual");
+}
+
+TEST(Commands, SpeedsAreClamped) {
+    SimRobot r;
+    EXPECT_EQ(r.cmd("setSpeed 1000 -1000"), "ok");
+    EXPECT_DOUBLE_EQ(r.bot.left().target(), r.cfg.max_wheel_speed);
+    EXPECT_DOUBLE_EQ(r.bot.right().target(), -r.cfg.max_wheel_speed);
+    EXPECT_EQ(r.cmd("setWheelRadialSpeed 99"), "ok");
+    EXPECT_EQ(r.cmd("forward"), "ok");
+    EXPECT_DOUBLE_EQ(r.bot.left().target(), r.cfg.max_wheel_speed);
+}
+
+TEST(Commands, StopDropsThePathInAnyMode) {
+    SimRobot r;
+    r.cmd("setMode auto");
+    r.cmd("path add 1 0");
+    r.cmd("path start");
+    r.run_ms(500);
+    EXPECT_EQ(r.bot.state(), robot::State::Driving);
+    EXPECT_EQ(r.cmd("stop"), "ok");
+    EXPECT_EQ(r.bot.state(), robot::State::Stopped);
+    EXPECT_NE(r.cmd("getStatus").find("wps=0"), std::string::npos);
+    EXPECT_EQ(r.cmd("path start"), "error empty path: add waypoints first");
+}
+
+TEST(Commands, ManualWheelSpeedsFollowTheSetpoint) {
+    SimRobot r;
+    r.cmd("setDeadman 0");
+    r.cmd("setSpeed 8 -4");
+    r.run_ms(1500);  // feedforward gets close at once
+    EXPECT_NEAR(r.bot.left().speed(), 8.0, 8.0 * 0.15);
+    EXPECT_NEAR(r.bot.right().speed(), -4.0, 4.0 * 0.15);
+    r.run_ms(30000);  // the seed's gains are mostly integral and slow: about 6 s to settle
+    EXPECT_NEAR(r.bot.left().speed(), 8.0, 0.3);
+    EXPECT_NEAR(r.bot.right().speed(), -4.0, 0.3);
+}

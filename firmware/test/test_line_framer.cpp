@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "robot_core/line_framer.hpp"
+
+using robot::FrameError;
+using robot::LineFramer;
+
+namespace {
+struct Collect {
+    std::vector<std::string> lines;
+    std::vector<FrameError> errors;
+    LineFramer::Sink sink() {
+        return [this](std::string_view l, FrameError e) {
+            lines.emplace_back(l);
+            errors.push_back(e);
+        };
+    }
+};
+}  // namespace
+
+TEST(LineFramer, SplitAcrossReads) {
+    LineFramer f;
+    Collect c;
+    f.feed("pi", c.sink());
+    EXPECT_TRUE(c.lines.empty());
+    f.feed("ng\r", c.sink());
+    f.feed("\n", c.sink());
+    ASSERT_EQ(c.lines.size(), 1u);
+    EXPECT_EQ(c.lines[0], "ping");
+    EXPECT_EQ(c.errors[0], FrameError::None);
+}
+
+TEST(LineFramer, CoalescedAndByteAtATime) {
+    LineFramer f;
+    Collect c;
+    f.feed("ping\nstop\r\ngetPose\n", c.sink());
+    const std::string s = "a b\nc\n";
+    for (char ch : s) f.feed(&ch, 1, c.sink());
+    EXPECT_EQ(c.lines, (std::vector<std::string>{"ping", "stop", "getPose", "a b", "c"}));
+}
+
+TEST(LineFramer, OversizedLineIsOneErrorThenRecovers) {
+    LineFramer f(256);
+    Collect c;
+    f.feed(std::string(256, 'x') + "\n", c.sink());
+    EXPECT_EQ(c.errors.back(), FrameError::None);
+    EXPECT_EQ(c.lines.back().size(), 256u);
+    f.feed(std::string(256, 'x') + "\r\n", c.sink());
+    EXPECT_EQ(c.errors.back(), FrameError::None);
+    f.feed(std::string(1000000, 'y'), c.sink());
+    EXPECT_LE(f.buffered(), 257u);
+    f.feed("more\nping\n", c.sink());
+    ASSERT_EQ(c.lines.size(), 4u);
+    EXPECT_EQ(c.errors[2], FrameError::TooLong);
+    EXPECT_EQ(c.lines[3], "ping");
+    EXPECT_EQ(c.errors[3], FrameError::None);
+}
+
+TEST(LineFramer, NulAndControlBytesAreRejected) {
+    LineFramer f;
+    Collect c;
+    f.feed(std::string("pi\0ng\n", 6), c.sink());
+    f.feed("a\x01" "b\n", c.sink());
+    f.feed("x\ry\n", c.sink());
+    f.feed("tab\tok\n", c.sink());
+    f.feed("\x7f\n", c.sink());
+    ASSERT_EQ(c.errors.size(), 5u);
+    EXPECT_EQ(c.errors[0], FrameError::BadByte);
+    EXPECT_EQ(c.errors[1], FrameError::BadByte);
+    EXPECT_EQ(c.errors[2], FrameError::BadByte);
+    EXPECT_EQ(c.errors[3], FrameError::None);
+    EXPECT_EQ(c.errors[4], FrameError::BadByte);
+}
+
+TEST(LineFramer, EmptyLinesAreLines) {
+    LineFramer f;
+    Collect c;
+    f.feed("\n\r\n", c.sink());
+    EXPECT_EQ(c.lines, (std::vector<std::string>{"", ""}));
+}
