@@ -62,6 +62,7 @@ bench: setup
 
 fuzz: sysdeps
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)
+	mkdir -p build/fuzz/corpus
 	cmake -S firmware/host -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DROBOT_FUZZ=ON >/dev/null
 	cmake --build build/fuzz --target fuzz_protocol -j2
 	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus

@@ -208,5 +208,5 @@ def test_client_that_stops_reading_is_dropped(robot_sim):
         dropped = True
     assert other.ask("ping") == "pong"
     if not dropped:
-        assert wait_until(lambda: status(other)["clients"] == "1", 5)
+        assert wait_until(lambda: status(other)["clients"] == "1", 10)
     hog.close()

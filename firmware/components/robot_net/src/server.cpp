@@ -5,7 +5,8 @@
 namespace robot_net {
 
 Session::Session(asio::ip::tcp::socket socket, Server& server, int id)
-    : socket_(std::move(socket)), server_(server), id_(id), framer_(server.cfg_.max_line) {}
+    : socket_(std::move(socket)), server_(server), id_(id), framer_(server.cfg_.max_line),
+      write_timer_(server.io_) {}
 
 void Session::start() { read(); }
 
@@ -21,47 +22,58 @@ void Session::read() {
             robot::Reply r = err == robot::FrameError::None ? server_.robot_.handle(id_, line)
                                                            : robot::Robot::frame_error(err);
             if (r.close) closing_ = true;
-            send(std::move(r.text));
+            send(r.text);
         });
-        if (!closing_ && !closed_) read();
+        if (closing_ || closed_) return;
+        if (backlog() > Server::kMaxQueuedBytes) paused_ = true;  // resumes in on_written
+        else read();
     });
 }
 
-void Session::send(std::string text) {
-    text.push_back('\n');
-    queued_bytes_ += text.size();
-    if (queued_bytes_ > Server::kMaxQueuedBytes) {
-        close();  // the client stopped reading its replies
-        return;
-    }
-    queue_.push_back(std::move(text));
-    if (!writing_) write_next();
+void Session::send(const std::string& text) {
+    pending_ += text;
+    pending_.push_back('\n');
+    if (!writing_) flush();
 }
 
-void Session::write_next() {
+void Session::flush() {
     if (closed_) return;
-    if (queue_.empty()) {
+    if (pending_.empty()) {
         writing_ = false;
         if (closing_) close();
         return;
     }
     writing_ = true;
+    inflight_.swap(pending_);
+    pending_.clear();
     auto self = shared_from_this();
-    asio::async_write(socket_, asio::buffer(queue_.front()),
-                      [this, self](std::error_code ec, std::size_t) {
-                          if (ec) {
-                              close();
-                              return;
-                          }
-                          queued_bytes_ -= queue_.front().size();
-                          queue_.pop_front();
-                          write_next();
-                      });
+    write_timer_.expires_after(Server::kWriteTimeout);
+    write_timer_.async_wait([this, self](std::error_code ec) {
+        if (!ec) close();  // no progress: the client stopped reading
+    });
+    asio::async_write(socket_, asio::buffer(inflight_), [this, self](std::error_code ec, std::size_t) {
+        write_timer_.cancel();
+        if (ec) {
+            close();
+            return;
+        }
+        on_written();
+    });
+}
+
+void Session::on_written() {
+    inflight_.clear();
+    flush();
+    if (paused_ && !closed_ && !closing_ && backlog() <= Server::kMaxQueuedBytes / 2) {
+        paused_ = false;
+        read();
+    }
 }
 
 void Session::close() {
     if (closed_) return;
     closed_ = true;
+    write_timer_.cancel();
     std::error_code ignored;
     socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
     socket_.close(ignored);

@@ -4,8 +4,8 @@
 
 #include <asio.hpp>
 
+#include <chrono>
 #include <cstdint>
-#include <deque>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,16 +27,20 @@ public:
 
 private:
     void read();
-    void send(std::string text);
-    void write_next();
+    void send(const std::string& text);
+    void flush();
+    void on_written();
+    std::size_t backlog() const { return pending_.size() + inflight_.size(); }
 
     asio::ip::tcp::socket socket_;
     Server& server_;
     int id_;
     robot::LineFramer framer_;
-    std::deque<std::string> queue_;
-    std::size_t queued_bytes_ = 0;
+    std::string pending_;     // replies not yet handed to the socket
+    std::string inflight_;    // replies being written, all in one write
+    asio::steady_timer write_timer_;
     bool writing_ = false;
+    bool paused_ = false;     // reading stopped until the backlog drains
     bool closing_ = false;  // reply "ok" to close, then shut the connection
     bool closed_ = false;
     char buf_[1024];
@@ -50,8 +54,10 @@ public:
     std::uint16_t port() const { return acceptor_.local_endpoint().port(); }
     std::size_t clients() const { return sessions_.size(); }
     void close_all();
-    // A client whose unsent replies exceed this is dropped (it stopped reading).
+    // Reading from a client pauses while its unsent replies exceed this (backpressure)...
     static constexpr std::size_t kMaxQueuedBytes = 64 * 1024;
+    // ...and a client whose replies make no progress for this long is dropped.
+    static constexpr std::chrono::milliseconds kWriteTimeout{3000};
 
 private:
     friend class Session;
