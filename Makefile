@@ -38,7 +38,7 @@ firmware: sysdeps
 	cmake --build $(BUILD) -j2
 
 run: setup
-	$(PY) -m pathbot.cli plan $(MAP) --ascii
+	$(PY) -m pathbot.cli sim $(MAP) --robot-sim $(ROBOT_SIM)
 
 ctest: firmware
 	ctest --test-dir $(BUILD) --output-on-failure

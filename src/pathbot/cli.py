@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import statistics
 import sys
 from pathlib import Path
@@ -146,6 +147,70 @@ def cmd_bench(args: argparse.Namespace) -> int:
     return 0
 
 
+def _address(text: str) -> tuple[str, int]:
+    host, _, port = text.rpartition(":")
+    try:
+        return (host or "127.0.0.1"), int(port)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}") from None
+
+
+def cmd_sim(args: argparse.Namespace) -> int:
+    from .app.app import run_app
+    sim = None
+    address = args.robot
+    if args.robot_sim:
+        sim, port = _start_robot_sim(args.robot_sim)
+        address = ("127.0.0.1", port)
+    try:
+        return run_app(args.map, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
+                       frames=args.frames, screenshot=args.screenshot,
+                       frame_stats=args.frame_stats, save=not args.no_save, robot_address=address)
+    finally:
+        if sim is not None:
+            sim.terminate()
+            sim.wait(5)
+
+
+def _start_robot_sim(exe: str, port: int = 3333):
+    """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken); (process, port)."""
+    import subprocess
+    for p in (port, 0):
+        proc = subprocess.Popen([exe, "--port", str(p), "--quiet"], stdout=subprocess.PIPE, text=True)
+        words = proc.stdout.readline().split()
+        if len(words) == 2 and words[0] == "LISTENING":
+            print(f"robot-sim listening on 127.0.0.1:{words[1]}")
+            return proc, int(words[1])
+        proc.wait(5)
+    raise OSError(f"could not start {exe}")
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    from .app.compare import compare
+    for line in compare(args.map, args.out):
+        print(line)
+    print(f"wrote {args.out}")
+    return 0
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    from .maps.loader import load_any, save_any
+    doc = load_any(args.input)
+    if args.cell_size:
+        doc.cell_size = args.cell_size
+    doc.path = None
+    save_any(doc, args.output)
+    print(f"wrote {args.output} ({doc.grid.width}x{doc.grid.height}, "
+          f"{len(doc.grid.blocked_cells())} blocked cells)")
+    return 0
+
+
+def cmd_send(args: argparse.Namespace) -> int:
+    from .link.send import send_map
+    return send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
+                    shortcut_on=args.shortcut)
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pathbot", description=(
         "Plan paths on grid maps, simulate a robot driving them, and send them to the robot."))
@@ -172,11 +237,52 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--quiet", "-q", action="store_true", help="no progress bar on stderr")
     add_planner_options(b)
     b.set_defaults(func=cmd_bench)
+
+    s = sub.add_parser("sim", help="open the editor and simulator window",
+                       description="The desktop editor and simulator. Headless flags run the real "
+                                   "app without a display (tests, screenshots).")
+    s.add_argument("map", nargs="?", default="maps/m02.json", help="map file (default maps/m02.json)")
+    s.add_argument("--headless", action="store_true", help="no window (SDL dummy video driver)")
+    s.add_argument("--plan", action="store_true", help="find the path at start")
+    s.add_argument("--simulate", action="store_true", help="plan and start the robot simulation")
+    s.add_argument("--frames", type=int, help="run this many frames, then quit")
+    s.add_argument("--screenshot", help="save the last frame to this PNG")
+    s.add_argument("--frame-stats", action="store_true", help="print frame-time median and p95")
+    s.add_argument("--no-save", action="store_true", help="do not save the map on close")
+    s.add_argument("--robot", type=_address, help="robot address for the Connect button, HOST:PORT")
+    s.add_argument("--robot-sim", help="start this robot-sim binary first and connect to it")
+    s.set_defaults(func=cmd_sim)
+
+    c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
+                       description="Plan the map's query with every setting of the seed's tests "
+                                   "and draw the panels side by side.")
+    c.add_argument("map", help="map file with a start and goal (.json)")
+    c.add_argument("--out", required=True, help="PNG to write")
+    c.set_defaults(func=cmd_compare)
+
+    v = sub.add_parser("convert", help="convert maps between .json, .map and ROS .yaml",
+                       description="Convert by file extension: .json (pathbot), .map (MovingAI), "
+                                   ".yaml (ROS map_server, with a .pgm beside it).")
+    v.add_argument("input")
+    v.add_argument("output")
+    v.add_argument("--cell-size", type=float, help="metres per cell for the output")
+    v.set_defaults(func=cmd_convert)
+
+    d = sub.add_parser("send", help="plan a map and send the path to the robot",
+                       description="Plan with the map's settings, send the path, start; with "
+                                   "--wait, poll until the robot arrives.")
+    d.add_argument("map", help="map file (.json)")
+    d.add_argument("--robot", type=_address, default=("127.0.0.1", 3333), help="HOST:PORT")
+    d.add_argument("--wait", action="store_true", help="wait for arrival; exit 0 only on arrival")
+    d.add_argument("--timeout", type=float, default=120.0, help="seconds to wait (default 120)")
+    d.add_argument("--shortcut", action="store_true", help="line-of-sight shortcut waypoints")
+    d.set_defaults(func=cmd_send)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``pathbot`` console script."""
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
@@ -184,6 +290,9 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
     except ValueError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except OSError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
 

@@ -1,0 +1,1 @@
+"""The desktop editor and simulator (pygame + pygame_gui)."""

@@ -1,0 +1,636 @@
+"""The simulator window: map view on the left, panel on the right, status line at the bottom."""
+
+from __future__ import annotations
+
+import math
+import os
+import statistics
+import time
+from pathlib import Path
+
+import pygame
+import pygame_gui
+
+from ..link import LinkWorker
+from ..maps import MapError
+from ..maps.loader import load_any, save_any
+from ..maps.mapfile import MapDoc
+from ..planning import (
+    Grid,
+    PlanOptions,
+    PlanResult,
+    inflate,
+    inflated_cells,
+    plan,
+    shortcut,
+    to_metres,
+    turn_points,
+)
+from ..sim import DiscRobot
+from . import colors as C
+from .panel import Panel
+from .view import MapView
+
+SIZE = (1280, 800)
+PANEL_W = 330
+STATUS_H = 26
+DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
+              pygame.K_d: "turnRight"}
+DRIVE_REPEAT_S = 0.15  # resend while a key is held, well inside the robot's 500 ms deadman
+
+
+class App:
+    """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
+
+    def __init__(self, map_path: str | None, save_on_close: bool = True, fps: int = 60,
+                 robot_address: tuple[str, int] | None = None) -> None:
+        pygame.display.init()
+        pygame.font.init()
+        pygame.display.set_caption("pathbot")
+        self.screen = pygame.display.set_mode(SIZE)
+        self.clock = pygame.time.Clock()
+        self.fps = fps
+        self.manager = pygame_gui.UIManager(SIZE)
+        self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
+        self.font = pygame.font.Font(None, 22)
+        self.status = ""
+        self.status_error = False
+        self.save_on_close = save_on_close
+        self.running = True
+        self.frame_times: list[float] = []
+        self.result: PlanResult | None = None
+        self.waypoints: list[tuple[int, int]] = []
+        self.inflated: list[tuple[int, int]] = []
+        self.edit_mode = False
+        self.placing: str | None = None     # "start" or "goal" after a Set button
+        self.dragging: str | None = None    # "start", "goal", "paint", "erase" or "pan"
+        self.last_cell: tuple[int, int] | None = None
+        self.dirty_map = False
+        self.link = LinkWorker()
+        self.link_state = "not connected"
+        self.telemetry: dict = {}
+        self.reported_trail: list[tuple[float, float]] = []
+        self.held_drive: str | None = None
+        self.last_drive_sent = 0.0
+        self.doc = self._load(map_path)
+        self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
+                           self.doc.options)
+        if robot_address:
+            self.panel.host.set_text(robot_address[0])
+            self.panel.port.set_text(str(robot_address[1]))
+        self.robot = DiscRobot()
+        self._apply_doc()
+
+    # -- map documents ----------------------------------------------------------------------
+    def _load(self, path: str | None) -> MapDoc:
+        if path:
+            try:
+                return load_any(path)
+            except MapError as e:
+                self.set_status(f"could not load map: {e}", error=True)
+        return MapDoc(grid=Grid(35, 35), start=(1, 1), goal=(33, 33))  # no path: never saved over
+
+    def _apply_doc(self) -> None:
+        d = self.doc
+        self.robot.gain = d.robot.speed
+        self.robot.max_speed = d.robot.max_speed / d.cell_size
+        self.robot.tolerance = d.robot.tolerance
+        self.clear_plan()
+        self.view.fit(d.grid)
+        title = f"pathbot — {d.path.name if d.path else 'new map'}"
+        pygame.display.set_caption(title)
+
+    def save(self) -> bool:
+        """Save the map where it came from (atomically); False if it has no file yet."""
+        if self.doc.path is None:
+            self.set_status("this map has no file to save to (it was not loaded)", error=True)
+            return False
+        self.doc.options = self.options()
+        try:
+            save_any(self.doc, self.doc.path)
+        except (OSError, MapError) as e:
+            self.set_status(f"save failed: {e}", error=True)
+            return False
+        self.dirty_map = False
+        self.set_status(f"saved {self.doc.path}")
+        return True
+
+    # -- planning ---------------------------------------------------------------------------
+    def options(self) -> PlanOptions:
+        p = self.panel
+        try:
+            k = float(p.gain.get_text())
+        except ValueError:
+            k = -1.0
+        if not (math.isfinite(k) and k >= 0):
+            self.set_status(f"gain K must be a number >= 0, not {p.gain.get_text()!r}; using 1",
+                            error=True)
+            k = 1.0
+        radius = self.doc.robot.radius / self.doc.cell_size if p.inflate.get_state() else 0.0
+        return PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
+                           diagonal=p.diagonal.get_state(),
+                           corner_correction=p.correction.get_state(), inflation=radius)
+
+    def find_path(self) -> PlanResult | None:
+        d = self.doc
+        if d.start is None or d.goal is None:
+            self.set_status("set a start and a goal first", error=True)
+            return None
+        opts = self.options()
+        self.result = plan(d.grid, d.start, d.goal, opts)
+        self.inflated = inflated_cells(d.grid, opts.inflation) if opts.inflation > 0 else []
+        if self.result.found:
+            work = inflate(d.grid, opts.inflation) if opts.inflation > 0 else d.grid
+            self.waypoints = (shortcut(work, self.result.path, opts.corner_correction)
+                              if self.panel.shortcut.get_state() else turn_points(self.result.path))
+            self.set_status(f"path found: {len(self.waypoints)} waypoints"
+                            + (f" ({self.result.note})" if self.result.note else ""))
+        else:
+            self.waypoints = []
+            self.set_status(f"no path: {self.result.reason.value}", error=True)
+        self.robot.load(self.waypoints or ([d.start] if d.start else []))
+        self._update_readout()
+        self._rebuild()
+        return self.result
+
+    def clear_plan(self) -> None:
+        self.result = None
+        self.waypoints = []
+        self.inflated = []
+        self.robot.load([self.doc.start] if self.doc.start else [])
+        self._update_readout()
+        self._rebuild()
+
+    def _update_readout(self) -> None:
+        r = self.result
+        lines = ["", "", ""]
+        if r is not None and r.found:
+            lines = [f"cost {r.cost:.3f} cells = {r.cost * self.doc.cell_size:.3f} m",
+                     f"{r.expanded} expanded, {r.elapsed_s * 1000:.2f} ms ({r.algorithm})",
+                     "admissible: optimal" if r.admissible else "not admissible: may be longer"]
+        elif r is not None:
+            lines = ["no path:", r.reason.value, f"{r.expanded} expanded"]
+        for lab, text in zip(self.panel.readout, lines):
+            lab.set_text(text)
+
+    def _rebuild(self) -> None:
+        r = self.result
+        explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
+        path = r.path if r is not None and self.panel.show_path.get_state() else []
+        self.view.rebuild(self.doc.grid, self.inflated, explored, path)
+
+    # -- status -----------------------------------------------------------------------------
+    def set_status(self, text: str, error: bool = False) -> None:
+        self.status = text
+        self.status_error = error
+
+    # -- the loop -----------------------------------------------------------------------------
+    def run(self, frames: int | None = None) -> None:
+        n = 0
+        while self.running and (frames is None or n < frames):
+            self.frame()
+            n += 1
+
+    def frame(self, dt: float | None = None) -> None:
+        """One frame: events, update, draw. dt defaults to the real frame time."""
+        real = self.clock.tick(self.fps) / 1000.0
+        t0 = time.perf_counter()
+        dt = real if dt is None else dt
+        for event in pygame.event.get():
+            self.handle(event)
+        self.manager.update(dt)
+        self.update(dt)
+        self.draw()
+        pygame.display.flip()
+        self.frame_times.append(time.perf_counter() - t0)
+
+    def frame_stats(self) -> tuple[float, float]:
+        """Median and 95th percentile of the frame work time, in ms (first frames skipped)."""
+        ts = sorted(self.frame_times[5:] or self.frame_times)
+        if not ts:
+            return 0.0, 0.0
+        return statistics.median(ts) * 1000, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000
+
+    def update(self, dt: float) -> None:
+        self.robot.step(dt)
+        for ev in self.link.events():
+            self.on_link_event(ev)
+        if self.held_drive and time.monotonic() - self.last_drive_sent > DRIVE_REPEAT_S:
+            self.send_drive(self.held_drive)
+
+    def close(self) -> None:
+        """Save (unless disabled), stop the robot link and leave pygame."""
+        if self.save_on_close and self.doc.path is not None:
+            self.save()
+        if self.link.connected:
+            self.link.call("stop", lambda c: c.stop())
+            time.sleep(0.05)
+        self.link.close()
+        pygame.quit()
+
+    # -- events -----------------------------------------------------------------------------
+    def handle(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.QUIT:
+            self.running = False
+            return
+        consumed = self.manager.process_events(event)
+        if event.type == pygame_gui.UI_BUTTON_PRESSED:
+            self.on_button(event.ui_element)
+        elif event.type in (pygame_gui.UI_CHECK_BOX_CHECKED, pygame_gui.UI_CHECK_BOX_UNCHECKED):
+            self.on_option_changed(event.ui_element)
+        elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
+            self.on_option_changed(event.ui_element)
+        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element is self.panel.gain:
+            self.on_option_changed(event.ui_element)
+        if consumed:
+            return
+        if event.type in (pygame.KEYDOWN, pygame.KEYUP):
+            self.on_key(event)
+        elif event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP, pygame.MOUSEMOTION,
+                            pygame.MOUSEWHEEL):
+            self.on_mouse(event)
+
+    def on_option_changed(self, element) -> None:
+        p = self.panel
+        if element in (p.show_path, p.show_explored):
+            self._rebuild()
+        elif self.result is not None:
+            self.find_path()  # re-plan so the change shows at once
+
+    def on_button(self, b) -> None:
+        p = self.panel
+        actions = {
+            p.find: self.find_path, p.clear_path: self.clear_plan,
+            p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
+            p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
+            p.set_start: lambda: self.begin_placing("start"),
+            p.set_goal: lambda: self.begin_placing("goal"),
+            p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
+            p.connect: self.toggle_connect, p.send_path: self.send_path,
+            p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
+            p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
+            p.halt: lambda: self.send_drive("noMovment"),
+            p.fwd: lambda: self.send_drive("forward"), p.back: lambda: self.send_drive("backwards"),
+            p.left: lambda: self.send_drive("turnLeft"), p.right: lambda: self.send_drive("turnRight"),
+        }
+        if b in actions:
+            actions[b]()
+
+    def typing(self) -> bool:
+        focus = self.manager.get_focus_set() or set()
+        return any(isinstance(e, pygame_gui.elements.UITextEntryLine) for e in focus)
+
+    def on_key(self, event: pygame.event.Event) -> None:
+        if self.typing():
+            return
+        if event.key in DRIVE_KEYS:
+            cmd = DRIVE_KEYS[event.key]
+            if event.type == pygame.KEYDOWN:
+                self.held_drive = cmd
+                self.send_drive(cmd)
+            elif self.held_drive == cmd:
+                self.held_drive = None
+                self.send_drive("noMovment")
+        elif event.type == pygame.KEYDOWN:
+            if event.key == pygame.K_SPACE:
+                self.find_path()
+            elif event.key == pygame.K_e:
+                self.toggle_edit()
+            elif event.key == pygame.K_ESCAPE:
+                self.placing = None
+
+    # -- mouse: editing, markers, zoom and pan ----------------------------------------------
+    def on_mouse(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.MOUSEWHEEL:
+            pos = pygame.mouse.get_pos()
+            if self.view.area.collidepoint(pos):
+                self.view.zoom(1.15 ** event.y, pos)
+            return
+        if event.type == pygame.MOUSEBUTTONDOWN:
+            if not self.view.area.collidepoint(event.pos):
+                return
+            cell = self.view.to_cell(event.pos)
+            if event.button == 2 or (event.button == 1 and not self.edit_mode and not self.placing):
+                self.dragging = "pan"
+            elif event.button == 1 and self.placing:
+                self.place_marker(self.placing, cell)
+                self.placing = None
+            elif event.button == 1 and cell == self.doc.start:
+                self.dragging = "start"
+            elif event.button == 1 and cell == self.doc.goal:
+                self.dragging = "goal"
+            elif event.button in (1, 3) and self.edit_mode:
+                self.dragging = "paint" if event.button == 1 else "erase"
+                self.last_cell = cell
+                self.paint(cell, cell, self.dragging == "paint")
+        elif event.type == pygame.MOUSEMOTION and self.dragging:
+            if self.dragging == "pan":
+                self.view.pan(*event.rel)
+            elif self.dragging in ("start", "goal"):
+                cell = self.view.to_cell(event.pos)
+                if cell != getattr(self.doc, self.dragging):
+                    self.place_marker(self.dragging, cell, quiet=True)
+            else:
+                cell = self.view.to_cell(event.pos)
+                self.paint(self.last_cell or cell, cell, self.dragging == "paint")
+                self.last_cell = cell
+        elif event.type == pygame.MOUSEBUTTONUP:
+            was = self.dragging
+            self.dragging = None
+            self.last_cell = None
+            if was in ("paint", "erase", "start", "goal") and self.result is not None:
+                self.find_path()
+
+    def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
+        g = self.doc.grid
+        if not g.in_bounds(*cell):
+            if not quiet:
+                self.set_status(f"{which} must be on the map", error=True)
+            return
+        if not g.is_free(*cell):
+            if not quiet:
+                self.set_status(f"{which} cannot be on a wall", error=True)
+            return
+        setattr(self.doc, which, cell)
+        self.dirty_map = True
+        self.set_status(f"{which} at {cell[0]},{cell[1]}")
+        if self.result is not None and not quiet:
+            self.find_path()
+        else:
+            self.robot.load([self.doc.start] if self.doc.start else [])
+
+    def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
+        """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""
+        g = self.doc.grid
+        changed = False
+        for x, y in _line(a, b):
+            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal):
+                if g.is_free(x, y) == wall:
+                    g.set_blocked(x, y, wall)
+                    changed = True
+        if changed:
+            self.dirty_map = True
+            self.result = None
+            self.waypoints = []
+            self.inflated = []
+            self._update_readout()
+            self._rebuild()
+
+    def toggle_edit(self) -> None:
+        self.edit_mode = not self.edit_mode
+        self.panel.edit.set_text("Edit: on" if self.edit_mode else "Edit: off")
+        self.set_status("edit: left-drag paints walls, right-drag erases, drag the markers"
+                        if self.edit_mode else "view: drag to pan, wheel to zoom")
+
+    def begin_placing(self, which: str) -> None:
+        self.placing = which
+        self.set_status(f"click the map to place the {which}")
+
+    def clear_walls(self) -> None:
+        self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
+        self.dirty_map = True
+        self.clear_plan()
+        self.set_status("walls cleared")
+
+    def new_map(self) -> None:
+        try:
+            w, h = int(self.panel.new_w.get_text()), int(self.panel.new_h.get_text())
+            if not (2 <= w <= 2048 and 2 <= h <= 2048):
+                raise ValueError
+        except ValueError:
+            self.set_status("new map size must be two whole numbers from 2 to 2048", error=True)
+            return
+        self.doc.grid = Grid(w, h)
+        self.doc.start, self.doc.goal = (0, 0), (w - 1, h - 1)
+        self.dirty_map = True
+        self.clear_plan()
+        self.view.fit(self.doc.grid)
+        self.set_status(f"new {w}x{h} map")
+
+    # -- simulation -------------------------------------------------------------------------
+    def start_simulation(self) -> None:
+        if not self.waypoints and self.find_path() is None:
+            return
+        if not self.waypoints:
+            return
+        if self.robot.arrived or not self.robot.trail:
+            self.robot.load(self.waypoints)
+        self.robot.running = True
+        self.set_status("simulating")
+
+    def pause_simulation(self) -> None:
+        self.robot.running = not self.robot.running and not self.robot.arrived
+        self.set_status("simulating" if self.robot.running else "paused")
+
+    def reset_simulation(self) -> None:
+        self.robot.load(self.waypoints or ([self.doc.start] if self.doc.start else []))
+        self.set_status("simulation reset")
+
+    # -- the robot link ---------------------------------------------------------------------
+    def toggle_connect(self) -> None:
+        if self.link.connected:
+            self.link.disconnect()
+            return
+        host = self.panel.host.get_text().strip()
+        try:
+            port = int(self.panel.port.get_text())
+            if not 0 < port < 65536:
+                raise ValueError
+        except ValueError:
+            self.set_status("port must be a whole number 1..65535", error=True)
+            return
+        self.link_state = f"connecting to {host}:{port}…"
+        self.panel.link_state.set_text(self.link_state)
+        self.link.connect(host, port)
+
+    def robot_call(self, name: str, fn) -> None:
+        if not self.link.connected:
+            self.set_status("not connected to a robot", error=True)
+            return
+        self.link.call(name, fn)
+
+    def path_metres(self) -> list[tuple[float, float]]:
+        return to_metres(self.waypoints, self.doc.cell_size)
+
+    def send_path(self) -> None:
+        if not self.waypoints and self.find_path() is None:
+            return
+        if not self.waypoints:
+            return
+        points = self.path_metres()
+        self.reported_trail = []
+        self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
+
+    def send_drive(self, cmd: str) -> None:
+        self.last_drive_sent = time.monotonic()
+        if not self.link.connected:
+            if cmd != "noMovment":
+                self.set_status("not connected to a robot", error=True)
+            return
+
+        def drive(c):
+            if c.status().get("mode") != "manual":
+                c.set_mode("manual")
+            c.drive(cmd)
+        self.link.call(cmd, drive)
+
+    def on_link_event(self, ev) -> None:
+        p = self.panel
+        if ev.kind == "connected":
+            self.link_state = f"connected {ev.data['host']}:{ev.data['port']}"
+            p.connect.set_text("Disconnect")
+            self.set_status(f"connected to {ev.data['host']}:{ev.data['port']}")
+        elif ev.kind == "disconnected":
+            self.link_state = "not connected"
+            p.connect.set_text("Connect")
+            self.telemetry = {}
+            self.held_drive = None
+            self.set_status(f"robot link closed: {ev.data.get('reason', '')}",
+                            error="user" not in ev.data.get("reason", ""))
+        elif ev.kind == "error":
+            self.set_status(f"robot: {ev.data['message']}", error=True)
+            if not self.link.connected:
+                self.link_state = "not connected"
+                p.connect.set_text("Connect")
+        elif ev.kind == "done" and ev.data["name"] == "send path":
+            self.set_status(f"path sent: {ev.data['result']} waypoints; press Start")
+        elif ev.kind == "telemetry":
+            self.telemetry = ev.data
+            x, y = ev.data["x"] / self.doc.cell_size, ev.data["y"] / self.doc.cell_size
+            if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
+                                                     y - self.reported_trail[-1][1]) > 0.05:
+                self.reported_trail.append((x, y))
+            self.link_state = (f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
+                               f"{ev.data['status'].get('mode', '?')} "
+                               f"{ev.data['status'].get('state', '?')}")
+        p.link_state.set_text(self.link_state)
+        t = self.telemetry
+        if t:
+            p.telemetry[0].set_text(f"wheels L {t['left']:+.2f}  R {t['right']:+.2f} rad/s")
+            err = self.cross_track_error()
+            p.telemetry[1].set_text(f"pose {t['x']:.2f} {t['y']:.2f} m {t['theta']:+.2f} rad"
+                                    + (f", xte {err * self.doc.cell_size * 100:.1f} cm"
+                                       if err is not None else ""))
+        else:
+            p.telemetry[0].set_text("")
+            p.telemetry[1].set_text("")
+
+    def cross_track_error(self) -> float | None:
+        """Largest distance (cells) of the reported trail from the planned polyline."""
+        if len(self.waypoints) < 2 or not self.reported_trail:
+            return None
+        pts = [(x + 0.5, y + 0.5) for x, y in self.waypoints]
+        return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
+
+    # -- drawing ------------------------------------------------------------------------------
+    def draw(self) -> None:
+        self.view.draw(self.screen)
+        clip = self.screen.get_clip()
+        self.screen.set_clip(self.view.area)
+        s = self.view.scale
+        if len(self.waypoints) > 1 and self.panel.show_path.get_state():
+            pts = [self.view.to_screen(x + 0.5, y + 0.5) for x, y in self.waypoints]
+            pygame.draw.lines(self.screen, C.WAYPOINT, False, pts, max(1, int(s / 6)))
+            for p in pts:
+                pygame.draw.circle(self.screen, C.WAYPOINT, p, max(2, s / 5))
+        for which, color in (("start", C.START), ("goal", C.GOAL)):
+            cell = getattr(self.doc, which)
+            if cell:
+                x, y = self.view.to_screen(*cell)
+                pygame.draw.rect(self.screen, color, (x, y, math.ceil(s), math.ceil(s)))
+        if len(self.robot.trail) > 1:
+            pts = [self.view.to_screen(x, y) for x, y in self.robot.trail]
+            pygame.draw.lines(self.screen, C.TRAIL, False, pts, max(1, int(s / 8)))
+        if self.robot.waypoints:
+            centre = self.view.to_screen(self.robot.x, self.robot.y)
+            radius = max(3.0, (self.doc.robot.radius / self.doc.cell_size or 0.4) * s)
+            pygame.draw.circle(self.screen, C.ROBOT, centre, radius)
+            pygame.draw.circle(self.screen, C.ROBOT_EDGE, centre, radius, 1)
+        if self.telemetry:
+            if len(self.reported_trail) > 1:
+                pts = [self.view.to_screen(x, y) for x, y in self.reported_trail]
+                pygame.draw.lines(self.screen, C.REPORTED_TRAIL, False, pts, max(1, int(s / 8)))
+            t = self.telemetry
+            cx, cy = self.view.to_screen(t["x"] / self.doc.cell_size, t["y"] / self.doc.cell_size)
+            r = max(4.0, 0.4 * s)
+            pygame.draw.circle(self.screen, C.REPORTED, (cx, cy), r, 2)
+            pygame.draw.line(self.screen, C.REPORTED, (cx, cy),
+                             (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
+        self.screen.set_clip(clip)
+        self.draw_status()
+        self.manager.draw_ui(self.screen)
+
+    def draw_status(self) -> None:
+        rect = pygame.Rect(0, SIZE[1] - STATUS_H, SIZE[0] - PANEL_W, STATUS_H)
+        self.screen.fill((28, 28, 32), rect)
+        color = (255, 120, 110) if self.status_error else (216, 216, 216)
+        mode = "edit" if self.edit_mode else "view"
+        text = f"[{mode}] {self.status}"
+        img = self.font.render(text[:150], True, color)
+        self.screen.blit(img, (8, rect.y + 5))
+
+    def screenshot(self, path: str) -> None:
+        pygame.image.save(self.screen, path)
+
+
+def _line(a: tuple[int, int], b: tuple[int, int]):
+    """Cells of a Bresenham line from a to b."""
+    (x0, y0), (x1, y1) = a, b
+    dx, dy = abs(x1 - x0), -abs(y1 - y0)
+    sx, sy = (1 if x1 > x0 else -1), (1 if y1 > y0 else -1)
+    err = dx + dy
+    while True:
+        yield x0, y0
+        if (x0, y0) == (x1, y1):
+            return
+        e2 = 2 * err
+        if e2 >= dy:
+            err += dy
+            x0 += sx
+        if e2 <= dx:
+            err += dx
+            y0 += sy
+
+
+def _dist_to_polyline(p, pts) -> float:
+    best = math.inf
+    for (ax, ay), (bx, by) in zip(pts, pts[1:]):
+        vx, vy = bx - ax, by - ay
+        L = vx * vx + vy * vy
+        t = 0.0 if L == 0 else max(0.0, min(1.0, ((p[0] - ax) * vx + (p[1] - ay) * vy) / L))
+        best = min(best, math.hypot(p[0] - ax - t * vx, p[1] - ay - t * vy))
+    return best
+
+
+def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
+            simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
+            frame_stats: bool = False, save: bool = True,
+            robot_address: tuple[str, int] | None = None) -> int:
+    """Entry point of ``pathbot sim``."""
+    if headless:
+        os.environ["SDL_VIDEODRIVER"] = "dummy"
+        os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
+    app = App(map_path, save_on_close=save, robot_address=robot_address)
+    try:
+        if do_plan or simulate:
+            app.find_path()
+        if simulate:
+            app.start_simulation()
+        if headless and frames is None:
+            frames = 1
+        app.run(frames)
+        if screenshot:
+            Path(screenshot).parent.mkdir(parents=True, exist_ok=True)
+            app.screenshot(screenshot)
+        if frame_stats:
+            med, p95 = app.frame_stats()
+            print(f"frames {len(app.frame_times)}  median {med:.2f} ms  p95 {p95:.2f} ms")
+        if app.result is not None and app.result.found:
+            print(f"plan: {app.result.summary(app.doc.cell_size)}")
+        if simulate:
+            print(f"robot: {'arrived' if app.robot.arrived else 'driving'} at "
+                  f"{app.robot.x:.2f},{app.robot.y:.2f} cells")
+        print(f"status: {app.status}")
+    finally:
+        app.close()
+    return 0

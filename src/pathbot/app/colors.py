@@ -1,0 +1,22 @@
+"""Colours, as in the seed: start blue, goal red, path yellow, walls grey, robot light green."""
+
+FREE = (246, 246, 242)
+WALL = (112, 112, 112)
+INFLATED = (200, 182, 182)
+EXPLORED = (214, 228, 248)
+PATH = (242, 202, 0)
+START = (40, 90, 230)
+GOAL = (220, 40, 40)
+ROBOT = (144, 238, 144)
+ROBOT_EDGE = (40, 120, 40)
+TRAIL = (60, 160, 60)
+WAYPOINT = (230, 120, 0)
+REPORTED = (255, 140, 0)
+REPORTED_TRAIL = (200, 90, 0)
+GRID_LINE = (222, 222, 218)
+BACKGROUND = (40, 42, 48)
+STATUS_OK = "#d8d8d8"
+
+# palette indices of the cached map image
+PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH]
+I_FREE, I_WALL, I_INFLATED, I_EXPLORED, I_PATH = range(5)

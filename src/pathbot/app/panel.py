@@ -1,0 +1,125 @@
+"""The control panel on the right: planner options, simulation, editing, and the robot link."""
+
+from __future__ import annotations
+
+import pygame
+import pygame_gui
+from pygame_gui.elements import UIButton, UICheckBox, UIDropDownMenu, UILabel, UITextEntryLine
+
+from ..planning import PlanOptions
+
+ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps"}
+HEURISTICS = {"Euclidean": "euclidean", "Manhattan": "manhattan", "Octile": "octile",
+              "Chebyshev": "chebyshev"}
+
+
+class Panel:
+    """Builds every widget in one column and keeps references to them by name."""
+
+    def __init__(self, manager: pygame_gui.UIManager, rect: pygame.Rect, opts: PlanOptions) -> None:
+        self.m = manager
+        self.rect = rect
+        self.x = rect.x + 10
+        self.w = rect.w - 20
+        self.y = rect.y + 8
+        self.section("Planner")
+        self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "Algorithm")
+        self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "Heuristic")
+        self.gain = self.entry(f"{opts.weight:g}", "Gain K")
+        self.diagonal, self.correction = self.checks(("Diagonal moves", opts.diagonal),
+                                                     ("Corner correction", opts.corner_correction))
+        self.inflate, self.shortcut = self.checks(("Robot inflation", opts.inflation > 0),
+                                                  ("Shortcut", False))
+        self.show_path, self.show_explored = self.checks(("Show path", True),
+                                                         ("Show explored", True))
+        self.find, self.clear_path = self.buttons("Find path", "Clear path")
+        self.readout = [self.label("") for _ in range(3)]
+        self.section("Simulation")
+        self.sim_start, self.sim_pause, self.sim_reset = self.buttons("Start", "Pause", "Reset")
+        self.section("Edit")
+        self.edit, self.set_start, self.set_goal = self.buttons("Edit: off", "Set start", "Set goal")
+        self.clear_walls, self.save = self.buttons("Clear walls", "Save")
+        self.new_w, self.new_h, self.new_map = self.new_map_row()
+        self.section("Robot")
+        self.host, self.port = self.address_row()
+        self.connect, self.send_path, self.robot_start, self.robot_stop = self.buttons(
+            "Connect", "Send", "Start", "Stop")
+        self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
+            "W", "S", "A", "D", "Halt")
+        self.link_state = self.label("not connected")
+        self.telemetry = [self.label("") for _ in range(2)]
+
+    # -- layout helpers -------------------------------------------------------------------
+    def section(self, title: str) -> None:
+        self.y += 4
+        UILabel(pygame.Rect(self.x, self.y, self.w, 22), f"— {title} —", self.m)
+        self.y += 24
+
+    def label(self, text: str) -> UILabel:
+        lab = UILabel(pygame.Rect(self.x, self.y, self.w, 20), text, self.m)
+        self.y += 20
+        return lab
+
+    def dropdown(self, options: list[str], start: str, caption: str) -> UIDropDownMenu:
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m)
+        d = UIDropDownMenu(options, start, pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m)
+        self.y += 32
+        return d
+
+    def entry(self, text: str, caption: str) -> UITextEntryLine:
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m)
+        e = UITextEntryLine(pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m)
+        e.set_text(text)
+        self.y += 32
+        return e
+
+    def checks(self, *items: tuple[str, bool]) -> list[UICheckBox]:
+        out = []
+        col = self.w // len(items)
+        for i, (text, on) in enumerate(items):
+            out.append(UICheckBox(pygame.Rect(self.x + i * col, self.y + 3, 18, 18), text, self.m,
+                                  initial_state=on))
+        self.y += 26
+        return out
+
+    def buttons(self, *texts: str) -> list[UIButton]:
+        col = self.w // len(texts)
+        out = [UIButton(pygame.Rect(self.x + i * col, self.y, col - 4, 28), t, self.m)
+               for i, t in enumerate(texts)]
+        self.y += 32
+        return out
+
+    def new_map_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
+        q = (self.w - 8) // 4
+        UILabel(pygame.Rect(self.x, self.y, q, 28), "New W×H", self.m)
+        w = UITextEntryLine(pygame.Rect(self.x + q, self.y, q - 4, 28), self.m)
+        h = UITextEntryLine(pygame.Rect(self.x + 2 * q, self.y, q - 4, 28), self.m)
+        w.set_text("35")
+        h.set_text("35")
+        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), "New", self.m)
+        self.y += 32
+        return w, h, b
+
+    def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine]:
+        host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 84, 28), self.m)
+        port = UITextEntryLine(pygame.Rect(self.x + self.w - 80, self.y, 80, 28), self.m)
+        host.set_text("127.0.0.1")
+        port.set_text("3333")
+        self.y += 32
+        return host, port
+
+    # -- reading the options ------------------------------------------------------------
+    def algorithm_name(self) -> str:
+        return ALGORITHMS[_selected(self.algorithm)]
+
+    def heuristic_name(self) -> str:
+        return HEURISTICS[_selected(self.heuristic)]
+
+
+def _name(table: dict[str, str], value: str) -> str:
+    return next((k for k, v in table.items() if v == value), next(iter(table)))
+
+
+def _selected(d: UIDropDownMenu) -> str:
+    opt = d.selected_option
+    return opt[0] if isinstance(opt, tuple) else opt

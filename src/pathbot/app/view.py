@@ -1,0 +1,98 @@
+"""The map view: a cached 1-pixel-per-cell image scaled to the screen, zoom and pan."""
+
+from __future__ import annotations
+
+import math
+
+import pygame
+
+from ..planning import Grid
+from . import colors as C
+
+
+class MapView:
+    """Maps cells to screen pixels inside ``area``; rebuilds its image only when told."""
+
+    def __init__(self, area: pygame.Rect) -> None:
+        self.area = area
+        self.scale = 10.0       # pixels per cell
+        self.ox = float(area.x)  # screen position of the map's top-left corner
+        self.oy = float(area.y)
+        self.image: pygame.Surface | None = None
+        self.scaled: pygame.Surface | None = None
+        self.scaled_at: tuple[int, int] = (0, 0)
+        self.dirty = True
+
+    def fit(self, grid: Grid) -> None:
+        """Scale the whole map into the area and centre it."""
+        self.scale = max(0.5, min(self.area.w / grid.width, self.area.h / grid.height))
+        self.ox = self.area.x + (self.area.w - grid.width * self.scale) / 2
+        self.oy = self.area.y + (self.area.h - grid.height * self.scale) / 2
+        self.dirty = True
+
+    def to_cell(self, pos: tuple[int, int]) -> tuple[int, int]:
+        return math.floor((pos[0] - self.ox) / self.scale), math.floor((pos[1] - self.oy) / self.scale)
+
+    def to_screen(self, x: float, y: float) -> tuple[float, float]:
+        """Screen point of a map point in cell units (cell centres are at +0.5)."""
+        return self.ox + x * self.scale, self.oy + y * self.scale
+
+    def zoom(self, factor: float, about: tuple[int, int]) -> None:
+        new = min(80.0, max(0.5, self.scale * factor))
+        f = new / self.scale
+        self.ox = about[0] - (about[0] - self.ox) * f
+        self.oy = about[1] - (about[1] - self.oy) * f
+        self.scale = new
+        self.dirty = True
+
+    def pan(self, dx: float, dy: float) -> None:
+        self.ox += dx
+        self.oy += dy
+        self.dirty = True
+
+    def rebuild(self, grid: Grid, inflated: list, explored: list, path: list) -> None:
+        """Render the map layers into the 1-pixel-per-cell palette image."""
+        w, h = grid.width, grid.height
+        index = bytearray(w * h)
+        table = bytes.maketrans(b"\x00\x01", bytes([C.I_WALL, C.I_FREE]))
+        cells, stride = grid.cells, grid.stride
+        for y in range(h):
+            start = (y + 1) * stride + 1
+            index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
+        for layer, value in ((inflated, C.I_INFLATED), (explored, C.I_EXPLORED), (path, C.I_PATH)):
+            for x, y in layer:
+                index[y * w + x] = value
+        img = pygame.image.frombuffer(bytes(index), (w, h), "P")
+        img.set_palette(C.PALETTE)
+        self.image = img
+        self.dirty = True
+
+    def draw(self, screen: pygame.Surface, grid_lines: bool = True) -> None:
+        """Blit the visible part of the map image, scaled (re-scaled only after a change)."""
+        screen.fill(C.BACKGROUND, self.area)
+        if self.image is None:
+            return
+        w, h = self.image.get_size()
+        x0 = max(0, math.floor((self.area.x - self.ox) / self.scale))
+        y0 = max(0, math.floor((self.area.y - self.oy) / self.scale))
+        x1 = min(w, math.ceil((self.area.right - self.ox) / self.scale))
+        y1 = min(h, math.ceil((self.area.bottom - self.oy) / self.scale))
+        if x1 <= x0 or y1 <= y0:
+            return
+        if self.dirty or self.scaled is None:
+            crop = self.image.subsurface((x0, y0, x1 - x0, y1 - y0))
+            size = (round((x1 - x0) * self.scale), round((y1 - y0) * self.scale))
+            self.scaled = pygame.transform.scale(crop, size).convert()
+            if grid_lines and self.scale >= 8:
+                for i in range(x1 - x0 + 1):
+                    px = round(i * self.scale)
+                    pygame.draw.line(self.scaled, C.GRID_LINE, (px, 0), (px, size[1]))
+                for j in range(y1 - y0 + 1):
+                    py = round(j * self.scale)
+                    pygame.draw.line(self.scaled, C.GRID_LINE, (0, py), (size[0], py))
+            self.scaled_at = (round(self.ox + x0 * self.scale), round(self.oy + y0 * self.scale))
+            self.dirty = False
+        clip = screen.get_clip()
+        screen.set_clip(self.area)
+        screen.blit(self.scaled, self.scaled_at)
+        screen.set_clip(clip)

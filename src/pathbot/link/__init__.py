@@ -1,0 +1,7 @@
+"""The robot link: a client for docs/PROTOCOL.md and a worker that runs it off the GUI loop."""
+
+from .client import LinkError, LinkLost, LinkRefused, LinkTimeout, RobotClient, RobotError
+from .worker import LinkEvent, LinkWorker
+
+__all__ = ["LinkError", "LinkEvent", "LinkLost", "LinkRefused", "LinkTimeout", "LinkWorker",
+           "RobotClient", "RobotError"]

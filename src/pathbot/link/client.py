@@ -1,0 +1,185 @@
+"""A blocking TCP client for the robot: one request, one reply line, clear exceptions."""
+
+from __future__ import annotations
+
+import socket
+import time
+
+from . import protocol as P
+
+
+class LinkError(Exception):
+    """Any failure of the link."""
+
+
+class LinkRefused(LinkError):
+    """Nothing listens at that address, or it cannot be reached."""
+
+
+class LinkTimeout(LinkError):
+    """The robot did not answer in time."""
+
+
+class LinkLost(LinkError):
+    """The connection closed or broke."""
+
+
+class RobotError(LinkError):
+    """The robot replied ``error <reason>``."""
+
+    def __init__(self, command: str, reason: str) -> None:
+        super().__init__(f"{command!r}: {reason}")
+        self.command, self.reason = command, reason
+
+
+MAX_REPLY = 64 * 1024
+
+
+class RobotClient:
+    """Talks to robot-sim or the robot; not thread-safe (the worker owns one)."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 3333, timeout: float = 3.0) -> None:
+        self.host, self.port, self.timeout = host, port, timeout
+        self.sock: socket.socket | None = None
+        self.buf = b""
+
+    # -- connection ---------------------------------------------------------------------
+    def connect(self) -> RobotClient:
+        try:
+            self.sock = socket.create_connection((self.host, self.port), timeout=self.timeout)
+        except TimeoutError:
+            raise LinkTimeout(f"connecting to {self.host}:{self.port} timed out") from None
+        except ConnectionRefusedError:
+            raise LinkRefused(f"{self.host}:{self.port} refused the connection") from None
+        except OSError as e:
+            raise LinkRefused(f"cannot reach {self.host}:{self.port}: {e.strerror or e}") from None
+        self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+        self.buf = b""
+        return self
+
+    @property
+    def connected(self) -> bool:
+        return self.sock is not None
+
+    def close(self) -> None:
+        if self.sock is not None:
+            try:
+                self.sock.close()
+            finally:
+                self.sock = None
+
+    def __enter__(self) -> RobotClient:
+        return self if self.connected else self.connect()
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    # -- requests -----------------------------------------------------------------------
+    def request(self, line: str) -> str:
+        """Send one line, return its reply; ``error`` replies raise RobotError."""
+        if self.sock is None:
+            raise LinkLost("not connected")
+        if "\n" in line or "\r" in line:
+            raise ValueError("a request is one line")
+        try:
+            self.sock.sendall(line.encode("utf-8") + b"\n")
+            reply = self._read_line()
+        except TimeoutError:
+            self.close()
+            raise LinkTimeout(f"no reply to {line!r} within {self.timeout} s") from None
+        except OSError as e:
+            self.close()
+            raise LinkLost(f"connection lost: {e.strerror or e}") from None
+        if reply.startswith("error"):
+            raise RobotError(line, reply[6:].strip() or reply)
+        return reply
+
+    def _read_line(self) -> str:
+        deadline = time.monotonic() + self.timeout
+        while b"\n" not in self.buf:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                raise TimeoutError
+            self.sock.settimeout(remaining)
+            chunk = self.sock.recv(4096)
+            if not chunk:
+                self.close()
+                raise LinkLost("the robot closed the connection")
+            self.buf += chunk
+            if len(self.buf) > MAX_REPLY:
+                self.close()
+                raise LinkLost("reply line too long: not a pathbot robot?")
+        line, self.buf = self.buf.split(b"\n", 1)
+        return line.decode("utf-8", "replace").rstrip("\r")
+
+    def _ok(self, line: str) -> None:
+        reply = self.request(line)
+        if reply != "ok":
+            raise LinkError(f"{line!r}: expected ok, got {reply!r}")
+
+    # -- helpers for every command -------------------------------------------------------
+    def ping(self) -> float:
+        """Round-trip time in seconds."""
+        t0 = time.perf_counter()
+        reply = self.request("ping")
+        if reply != "pong":
+            raise LinkError(f"ping: expected pong, got {reply!r}")
+        return time.perf_counter() - t0
+
+    def wheel_speeds(self) -> tuple[float, float]:
+        return P.parse_floats(self.request("getRadialEngineSpeed"), 2)
+
+    def set_mode(self, mode: str) -> None:
+        self._ok(f"setMode {mode}")
+
+    def set_wheel_speed(self, rad_s: float) -> None:
+        self._ok(f"setWheelRadialSpeed {P.number(rad_s)}")
+
+    def drive(self, command: str) -> None:
+        """One of forward, backwards, turnLeft, turnRight, noMovment."""
+        if command not in P.MANUAL_COMMANDS:
+            raise ValueError(f"unknown drive command {command!r}")
+        self._ok(command)
+
+    def set_speed(self, left: float, right: float) -> None:
+        self._ok(f"setSpeed {P.number(left)} {P.number(right)}")
+
+    def stop(self) -> None:
+        self._ok("stop")
+
+    def set_pose(self, x: float, y: float, theta: float) -> None:
+        self._ok(f"setPose {P.number(x)} {P.number(y)} {P.number(theta)}")
+
+    def pose(self) -> tuple[float, float, float]:
+        return P.parse_floats(self.request("getPose"), 3)
+
+    def true_pose(self) -> tuple[float, float, float]:
+        """robot-sim only: the simulated true pose."""
+        return P.parse_floats(self.request("simTruePose"), 3)
+
+    def status(self) -> dict[str, str]:
+        return P.parse_status(self.request("getStatus"))
+
+    def set_deadman(self, ms: int) -> None:
+        self._ok(f"setDeadman {int(ms)}")
+
+    def path_clear(self) -> None:
+        self._ok("path clear")
+
+    def path_add(self, x: float, y: float) -> None:
+        self._ok(f"path add {P.number(x)} {P.number(y)}")
+
+    def path_start(self) -> None:
+        self._ok("path start")
+
+    def send_path(self, points: list[tuple[float, float]], start: bool = True) -> None:
+        """Pose at the first point facing the first segment, upload the rest, auto mode, start."""
+        if not points:
+            raise ValueError("empty path")
+        self.set_mode("auto")
+        x0, y0 = points[0]
+        self.set_pose(x0, y0, P.start_heading(points))
+        for line in P.path_commands(points[1:] if len(points) > 1 else points):
+            self._ok(line)
+        if start:
+            self.path_start()

@@ -1,0 +1,51 @@
+"""``pathbot send``: plan a map, send the path to the robot, and optionally wait for arrival."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+from ..maps.loader import load_any
+from ..planning import inflate, plan, shortcut, to_metres, turn_points
+from .client import LinkError, RobotClient
+
+
+def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
+             shortcut_on: bool = False) -> int:
+    """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error."""
+    doc = load_any(map_path)
+    if doc.start is None or doc.goal is None:
+        print(f"error: {map_path} has no start and goal", file=sys.stderr)
+        return 2
+    r = plan(doc.grid, doc.start, doc.goal, doc.options)
+    if not r.found:
+        print(f"no path: {r.reason.value}", file=sys.stderr)
+        return 1
+    work = inflate(doc.grid, doc.options.inflation) if doc.options.inflation > 0 else doc.grid
+    cells = shortcut(work, r.path, doc.options.corner_correction) if shortcut_on else turn_points(r.path)
+    points = to_metres(cells, doc.cell_size)
+    host, port = address
+    try:
+        with RobotClient(host, port, timeout=5.0) as c:
+            c.send_path(points)
+            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {host}:{port}")
+            if not wait:
+                return 0
+            end = time.monotonic() + timeout
+            state = ""
+            while time.monotonic() < end:
+                state = c.status().get("state", "")
+                if state in ("arrived", "stopped", "idle"):
+                    break
+                time.sleep(0.1)
+            x, y, th = c.pose()
+    except LinkError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    gx, gy = points[-1]
+    dist = math.hypot(x - gx, y - gy)
+    tol = doc.robot.tolerance * doc.cell_size
+    print(f"state {state or 'unknown'}; final pose {x:.3f} {y:.3f} {th:+.3f}; "
+          f"{dist:.3f} m from the goal (tolerance {tol:.3f} m)")
+    return 0 if state == "arrived" and dist <= tol else 1

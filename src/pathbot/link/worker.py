@@ -1,0 +1,118 @@
+"""Runs a RobotClient on its own thread so the GUI's frame loop never waits on the network.
+
+The GUI calls the methods below (they return at once) and drains ``events()`` every frame.
+"""
+
+from __future__ import annotations
+
+import queue
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from .client import LinkError, RobotClient
+
+
+@dataclass
+class LinkEvent:
+    """What the worker reports: kind is connected, disconnected, telemetry, done or error."""
+
+    kind: str
+    data: dict[str, Any] = field(default_factory=dict)
+
+
+class LinkWorker:
+    """One thread, one connection, a job queue, and telemetry polling while connected."""
+
+    def __init__(self, poll_interval: float = 0.25, timeout: float = 2.0) -> None:
+        self.poll_interval = poll_interval
+        self.timeout = timeout
+        self._jobs: queue.Queue = queue.Queue()
+        self._events: queue.Queue = queue.Queue()
+        self._client: RobotClient | None = None
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name="pathbot-link", daemon=True)
+        self._thread.start()
+        self.connected = False
+
+    # -- called from the GUI thread ---------------------------------------------------------
+    def connect(self, host: str, port: int) -> None:
+        self._jobs.put(("connect", (host, port)))
+
+    def disconnect(self) -> None:
+        self._jobs.put(("disconnect", None))
+
+    def call(self, name: str, fn: Callable[[RobotClient], Any]) -> None:
+        """Run fn(client) on the worker; reports done (with its result) or error."""
+        self._jobs.put(("call", (name, fn)))
+
+    def events(self) -> list[LinkEvent]:
+        out = []
+        while True:
+            try:
+                out.append(self._events.get_nowait())
+            except queue.Empty:
+                return out
+
+    def close(self) -> None:
+        self._stop.set()
+        self._jobs.put(("quit", None))
+        self._thread.join(3)
+
+    # -- the worker thread --------------------------------------------------------------
+    def _emit(self, kind: str, **data: Any) -> None:
+        self._events.put(LinkEvent(kind, data))
+
+    def _drop(self, reason: str) -> None:
+        if self._client is not None:
+            self._client.close()
+        self._client = None
+        if self.connected:
+            self.connected = False
+            self._emit("disconnected", reason=reason)
+
+    def _run(self) -> None:
+        next_poll = time.monotonic()
+        while not self._stop.is_set():
+            wait = max(0.0, next_poll - time.monotonic()) if self._client else None
+            try:
+                job, arg = self._jobs.get(timeout=wait)
+            except queue.Empty:
+                job, arg = "poll", None
+            if job == "quit":
+                break
+            try:
+                self._handle(job, arg)
+            except LinkError as e:
+                self._emit("error", message=str(e), job=arg[0] if job == "call" else job)
+                if self._client is not None and not self._client.connected:
+                    self._drop(str(e))
+            except Exception as e:  # a bug in a job must not kill the link thread
+                self._emit("error", message=f"{type(e).__name__}: {e}", job=str(job))
+            if job == "poll" or (self._client and time.monotonic() >= next_poll):
+                next_poll = time.monotonic() + self.poll_interval
+        self._drop("closed")
+
+    def _handle(self, job: str, arg: Any) -> None:
+        if job == "connect":
+            self._drop("reconnecting")
+            host, port = arg
+            self._client = RobotClient(host, port, self.timeout).connect()
+            self.connected = True
+            self._emit("connected", host=host, port=port, rtt=self._client.ping())
+        elif job == "disconnect":
+            self._drop("disconnected by the user")
+        elif job == "call":
+            name, fn = arg
+            if self._client is None:
+                raise LinkError(f"{name}: not connected")
+            self._emit("done", name=name, result=fn(self._client))
+        elif job == "poll" and self._client is not None:
+            c = self._client
+            rtt = c.ping()
+            left, right = c.wheel_speeds()
+            x, y, th = c.pose()
+            st = c.status()
+            self._emit("telemetry", rtt=rtt, left=left, right=right, x=x, y=y, theta=th, status=st)

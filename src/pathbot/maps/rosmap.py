@@ -1,0 +1,158 @@
+"""ROS map_server maps: a YAML file (image, resolution, origin, thresholds, negate, mode) and a PGM.
+
+The YAML reader handles the flat ``key: value`` files that map_server writes; it needs no
+YAML library. ``origin`` is the pose of the image's lower-left pixel, so the image's top
+row is the grid's row 0 (the grid frame has y down) and the last row in ROS metres.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from ..planning import Grid
+from .errors import MapError
+from .movingai import atomic_write
+
+KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
+
+
+def _value(text: str):
+    text = text.strip()
+    if text.startswith("[") and text.endswith("]"):
+        return [_value(v) for v in text[1:-1].split(",") if v.strip()]
+    if len(text) >= 2 and text[0] == text[-1] and text[0] in "'\"":
+        return text[1:-1]
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return float(text)
+    except ValueError:
+        return text
+
+
+def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
+    """``key: value`` lines to {key: (value, line)}; comments and blank lines are skipped."""
+    out: dict[str, tuple[object, int]] = {}
+    for n, raw in enumerate(text.splitlines(), 1):
+        line = raw.split("#", 1)[0].rstrip()
+        if not line.strip():
+            continue
+        if ":" not in line:
+            raise MapError(path, f"expected 'key: value', got {raw.strip()!r}", n)
+        key, val = line.split(":", 1)
+        out[key.strip()] = (_value(val), n)
+    return out
+
+
+def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
+    """(width, height, maxval, pixels row by row) of a P5 (binary) or P2 (ASCII) PGM file."""
+    try:
+        data = path.read_bytes()
+    except OSError as e:
+        raise MapError(path, e.strerror or "cannot read the image") from None
+    tokens: list[bytes] = []
+    pos = 0
+    while len(tokens) < 4:
+        while pos < len(data) and data[pos:pos + 1].isspace():
+            pos += 1
+        if pos < len(data) and data[pos:pos + 1] == b"#":
+            while pos < len(data) and data[pos:pos + 1] not in (b"\n", b"\r"):
+                pos += 1
+            continue
+        start = pos
+        while pos < len(data) and not data[pos:pos + 1].isspace():
+            pos += 1
+        if start == pos:
+            raise MapError(path, "truncated PGM header", 1)
+        tokens.append(data[start:pos])
+    magic = tokens[0]
+    if magic not in (b"P5", b"P2"):
+        raise MapError(path, f"not a PGM image (magic {magic[:4]!r}, expected P5 or P2)", 1)
+    try:
+        w, h, maxval = (int(t) for t in tokens[1:4])
+    except ValueError:
+        raise MapError(path, "bad PGM header numbers", 1) from None
+    if w < 1 or h < 1 or not 0 < maxval < 65536:
+        raise MapError(path, f"bad PGM size {w}x{h} or maxval {maxval}", 1)
+    if magic == b"P5":
+        body = data[pos + 1:]
+        size = 2 if maxval > 255 else 1
+        if len(body) < w * h * size:
+            raise MapError(path, f"PGM has {len(body)} bytes of pixels, expected {w * h * size}")
+        if size == 1:
+            pixels = list(body[:w * h])
+        else:
+            pixels = [body[2 * i] << 8 | body[2 * i + 1] for i in range(w * h)]
+    else:
+        values = data[pos:].split()
+        if len(values) < w * h:
+            raise MapError(path, f"PGM has {len(values)} pixels, expected {w * h}")
+        try:
+            pixels = [int(v) for v in values[:w * h]]
+        except ValueError:
+            raise MapError(path, "PGM pixel that is not a number") from None
+    return w, h, maxval, pixels
+
+
+def load_ros_map(path: str | Path) -> tuple[Grid, float]:
+    """Read a map_server YAML and its image; returns (grid, resolution in metres per cell)."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise MapError(path, "file not found") from None
+    except (OSError, UnicodeDecodeError) as e:
+        raise MapError(path, f"cannot read: {e}") from None
+    fields = parse_yaml(text, path)
+
+    def get(key: str, kind, default=None):
+        if key not in fields:
+            if default is None:
+                raise MapError(path, f"missing key {key!r}", None)
+            return default
+        v, line = fields[key]
+        ok = isinstance(v, kind) and not isinstance(v, bool)
+        if kind is float and isinstance(v, int):
+            v, ok = float(v), True
+        if not ok or (isinstance(v, float) and not math.isfinite(v)):
+            raise MapError(path, f"{key}: expected {kind.__name__}, got {v!r}", line)
+        return v
+
+    image = get("image", str)
+    res = get("resolution", float)
+    if res <= 0:
+        raise MapError(path, f"resolution must be positive, got {res}", fields["resolution"][1])
+    occ = get("occupied_thresh", float, 0.65)
+    if not 0.0 <= occ <= 1.0:
+        raise MapError(path, f"occupied_thresh must be 0..1, got {occ}", fields["occupied_thresh"][1])
+    free = get("free_thresh", float, 0.196)
+    negate = get("negate", int, 0)
+    mode = get("mode", str, "trinary")
+    if mode not in ("trinary", "scale", "raw"):
+        raise MapError(path, f"mode must be trinary, scale or raw, got {mode!r}", fields["mode"][1])
+    w, h, maxval, pixels = read_pgm(path.parent / image)
+    grid = Grid(w, h)
+    for i, v in enumerate(pixels):
+        if mode == "raw":
+            occupied = not (v <= 100 and v < free * 100)  # values over 100 are unknown
+        else:
+            p = v / maxval if negate else (maxval - v) / maxval
+            occupied = p >= free  # occupied (p > occ) and unknown (between) are both blocked
+        if occupied:
+            grid.set_blocked(i % w, i // w)
+    return grid, float(res)
+
+
+def save_ros_map(grid: Grid, resolution: float, path: str | Path) -> None:
+    """Write ``NAME.yaml`` and ``NAME.pgm`` (P5; 0 occupied, 254 free), both atomically."""
+    path = Path(path)
+    pgm = path.with_suffix(".pgm")
+    header = f"P5\n# pathbot\n{grid.width} {grid.height}\n255\n".encode("ascii")
+    body = bytes(254 if grid.is_free(x, y) else 0 for y in range(grid.height) for x in range(grid.width))
+    atomic_write(pgm, header + body)
+    yaml = (f"image: {pgm.name}\nresolution: {resolution}\norigin: [0.0, 0.0, 0.0]\n"
+            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n")
+    atomic_write(path, yaml.encode("ascii"))
