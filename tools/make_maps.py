@@ -40,7 +40,7 @@ def m02() -> MapDoc:
     rect(g, 28, 20, 29, 21)
     rect(g, 30, 24, 31, 25)
     return MapDoc(grid=g, start=(3, 12), goal=(31, 17), cell_size=0.1, tile_size=20,
-                  robot=RobotParams(speed=2.0, radius=0.04, tolerance=0.2, max_speed=0.3))
+                  robot=RobotParams(speed=2.0, radius=0.07, tolerance=0.2, max_speed=0.3))
 
 
 def warehouse() -> MapDoc:

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+STEP = 0.005  # s, the fixed integration step
+
 
 @dataclass
 class DiscRobot:
@@ -24,6 +26,7 @@ class DiscRobot:
     running: bool = False
     trail: list[tuple[float, float]] = field(default_factory=list)
     distance: float = 0.0
+    _carry: float = 0.0
 
     def load(self, cells: list[tuple[int, int]]) -> None:
         """Place the robot on the first cell and aim at the rest."""
@@ -33,28 +36,35 @@ class DiscRobot:
         self.trail = [(self.x, self.y)]
         self.running = False
         self.distance = 0.0
+        self._carry = 0.0
 
     @property
     def arrived(self) -> bool:
         return bool(self.waypoints) and self.index >= len(self.waypoints)
 
     def step(self, dt: float) -> None:
-        """Advance dt seconds (split into steps of at most 20 ms for stability)."""
-        while self.running and dt > 0 and not self.arrived:
-            h = min(dt, 0.02)
-            dt -= h
+        """Advance dt seconds of real frame time, in fixed 5 ms steps (so any frame rate
+        gives the same motion; the remainder carries over to the next frame)."""
+        if not self.running:
+            return
+        self._carry += dt
+        while self.running and self._carry >= STEP and not self.arrived:
+            self._carry -= STEP
+            self._substep(STEP)
+
+    def _substep(self, h: float) -> None:
+        while True:
             tx, ty = self.waypoints[self.index]
             ex, ey = tx - self.x, ty - self.y
             err = math.hypot(ex, ey)
-            last = self.index == len(self.waypoints) - 1
             if err <= self.tolerance:
                 self.index += 1
                 if self.arrived:
                     self.running = False
+                    return
                 continue
-            # P control on the position error; intermediate waypoints are not slowed for
-            speed = self.gain * err if last else max(self.gain * err, self.max_speed)
-            speed = min(speed, self.max_speed)
+            # P control on the error to the current waypoint, as in the seed, capped
+            speed = min(self.gain * err, self.max_speed)
             move = min(speed * h, err)
             self.x += ex / err * move
             self.y += ey / err * move
@@ -62,3 +72,4 @@ class DiscRobot:
             if not self.trail or math.hypot(self.x - self.trail[-1][0],
                                             self.y - self.trail[-1][1]) > 0.1:
                 self.trail.append((self.x, self.y))
+            return
