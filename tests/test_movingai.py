@@ -34,11 +34,12 @@ def test_small_maps_every_scenario(movingai_dir, name, algorithm):
     _check(movingai_dir, name, algorithm, sample=False)
 
 
-@pytest.mark.parametrize("algorithm", ["jps", "astar"])
-@pytest.mark.parametrize("name", LARGE)
+# A* on the three largest ones takes minutes for the sample; JPS covers them.
+CASES = [(n, "jps") for n in LARGE] + [(n, "astar") for n in LARGE[:7]]
+
+
+@pytest.mark.parametrize("name, algorithm", CASES)
 def test_large_maps_sample(movingai_dir, name, algorithm):
-    if algorithm == "astar" and name in ("orz900d", "maze512-1-9", "Boston_0_1024"):
-        pytest.skip("covered by JPS here; A* on these takes minutes")
     _check(movingai_dir, name, algorithm, sample=True)
 
 

@@ -1,0 +1,137 @@
+"""The simulator window and the real robot-sim: connect, send, drive, telemetry, lost link."""
+
+from __future__ import annotations
+
+import math
+import time
+
+import pygame
+import pytest
+from gui import Driver
+
+from pathbot.link import RobotClient
+
+
+def wait_frames(d: Driver, pred, seconds: float) -> bool:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        d.frames(1)
+        if pred():
+            return True
+        time.sleep(0.005)
+    return False
+
+
+@pytest.fixture
+def app():
+    from pathbot.app.app import App
+    a = App("maps/m02.json", save_on_close=False)
+    yield a
+    a.close()
+
+
+def connect(d: Driver, app, sim) -> None:
+    d.type_into(app.panel.port, str(sim.port))
+    d.click(app.panel.connect)
+    assert wait_frames(d, lambda: app.telemetry, 5), app.status
+    assert "connected" in app.panel.link_state.text and "rtt" in app.panel.link_state.text
+
+
+@pytest.fixture
+def sim4():
+    from conftest import RobotSim
+    sim = RobotSim(time_scale=4.0)  # slow enough for 4 Hz telemetry to draw a trail
+    yield sim
+    sim.stop()
+
+
+def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
+    fast_sim = sim4
+    d = Driver(app)
+    d.frames(2)
+    connect(d, app, fast_sim)
+    d.click(app.panel.find)
+    d.click(app.panel.send_path)
+    assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
+    d.click(app.panel.robot_start)
+    gx, gy = (31.5 * 0.1, 17.5 * 0.1)
+    assert wait_frames(d, lambda: app.telemetry.get("status", {}).get("state") == "arrived", 30)
+    wait_frames(d, lambda: False, 0.3)
+    t = app.telemetry
+    assert math.hypot(t["x"] - gx, t["y"] - gy) < 0.05
+    assert len(app.reported_trail) > 15
+    err = app.cross_track_error()
+    assert err is not None and err * 0.1 < 0.05  # within 5 cm of the planned path
+    assert "xte" in app.panel.telemetry[1].text
+
+
+def test_w_key_drives_and_release_stops(app, robot_sim):
+    d = Driver(app)
+    d.frames(2)
+    connect(d, app, robot_sim)
+    d.click_at(d.cell_pos(20, 20))  # focus leaves the text entries
+    watcher = RobotClient(robot_sim.host, robot_sim.port).connect()
+    x0 = watcher.pose()[0]
+    d.key(pygame.K_w, up=False)
+    # held for 1.2 s: well past the 500 ms deadman, so the repeats keep it going
+    assert wait_frames(d, lambda: False, 1.2) is False
+    left, right = watcher.wheel_speeds()
+    assert left > 3 and right > 3
+    assert watcher.status()["state"] == "driving"
+    d.key_up(pygame.K_w)
+    wait_frames(d, lambda: False, 0.3)
+    assert watcher.status()["state"] in ("idle", "stopped")
+    assert wait_frames(d, lambda: max(map(abs, watcher.wheel_speeds())) < 0.1, 3)
+    assert watcher.pose()[0] > x0 + 0.05
+    watcher.close()
+
+
+def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
+    d = Driver(app)
+    d.frames(2)
+    connect(d, app, fast_sim)
+    d.click(app.panel.send_path)
+    assert wait_frames(d, lambda: "path sent" in app.status, 5)
+    d.click(app.panel.robot_start)
+    wait_frames(d, lambda: False, 0.5)
+    fast_sim.stop()
+    assert wait_frames(d, lambda: not app.link.connected, 5)
+    assert app.running and app.status_error
+    assert "lost" in app.status or "closed" in app.status or "robot" in app.status
+    assert app.panel.connect.text == "Connect"
+    d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash
+    assert wait_frames(d, lambda: "refused" in app.status, 5), app.status
+
+
+def test_refused_connect_shows_in_the_status_line(app):
+    d = Driver(app)
+    d.frames(2)
+    d.type_into(app.panel.port, "1")
+    d.click(app.panel.connect)
+    assert wait_frames(d, lambda: "refused" in app.status, 5), app.status
+    assert app.status_error and app.running
+
+
+def test_drive_tool_headless(robot_sim):
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+    import drive
+    w = drive.DriveWindow(robot_sim.host, robot_sim.port)
+    try:
+        end = time.monotonic() + 5
+        while time.monotonic() < end and "rtt" not in w.state.text:
+            w.frame()
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_w, mod=0, unicode="w",
+                                             scancode=0))
+        with RobotClient(robot_sim.host, robot_sim.port) as c:
+            end = time.monotonic() + 3
+            while time.monotonic() < end and c.wheel_speeds()[0] < 2:
+                w.frame()
+            assert c.wheel_speeds()[0] > 2
+            end = time.monotonic() + 2
+            while time.monotonic() < end and "+" not in w.wheels.text:
+                w.frame()
+            assert "wheels" in w.wheels.text and "L +" in w.wheels.text
+    finally:
+        w.close()

@@ -1,0 +1,140 @@
+#!/usr/bin/env python3
+"""The seed's small manual-control window: W/A/S/D or buttons, a speed slider, live wheel speeds.
+
+Usage: drive.py [HOST[:PORT]]. Holding a key repeats its command every 150 ms (the robot's
+deadman stops it 500 ms after the last one); releasing it sends noMovment.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
+REPEAT_S = 0.15
+
+
+class DriveWindow:
+    """A 420x300 window; ``frame()`` runs one loop iteration (tests call it)."""
+
+    def __init__(self, host: str, port: int) -> None:
+        import pygame
+        import pygame_gui
+        from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel
+
+        from pathbot.link import LinkWorker
+        pygame.display.init()
+        pygame.font.init()
+        pygame.display.set_caption(f"pathbot drive — {host}:{port}")
+        self.pg, self.gui = pygame, pygame_gui
+        self.screen = pygame.display.set_mode((420, 300))
+        self.manager = pygame_gui.UIManager((420, 300))
+        self.clock = pygame.time.Clock()
+        R = pygame.Rect
+        m = self.manager
+        self.buttons = {
+            "forward": UIButton(R(160, 20, 100, 40), "W forward", m),
+            "turnLeft": UIButton(R(50, 70, 100, 40), "A left", m),
+            "noMovment": UIButton(R(160, 70, 100, 40), "stop", m),
+            "turnRight": UIButton(R(270, 70, 100, 40), "D right", m),
+            "backwards": UIButton(R(160, 120, 100, 40), "S back", m),
+        }
+        self.slider = UIHorizontalSlider(R(50, 180, 320, 26), 6.0, (0.0, 15.0), m)
+        self.speed_label = UILabel(R(50, 206, 320, 20), "speed 6.0 rad/s", m)
+        self.state = UILabel(R(10, 236, 400, 20), "connecting…", m)
+        self.wheels = UILabel(R(10, 260, 400, 20), "", m)
+        self.link = LinkWorker(poll_interval=0.25)
+        self.link.connect(host, port)
+        self.held: str | None = None
+        self.last_sent = 0.0
+        self.running = True
+        self.last_speed = 6.0
+
+    def send(self, cmd: str) -> None:
+        self.last_sent = time.monotonic()
+
+        def go(c):
+            if c.status().get("mode") != "manual":
+                c.set_mode("manual")
+            c.drive(cmd)
+        self.link.call(cmd, go)
+
+    def frame(self, dt: float = 1 / 60) -> None:
+        pg, gui = self.pg, self.gui
+        self.clock.tick(60)
+        for e in pg.event.get():
+            if e.type == pg.QUIT:
+                self.running = False
+            self.manager.process_events(e)
+            if e.type == gui.UI_BUTTON_PRESSED:
+                cmd = next(k for k, b in self.buttons.items() if b is e.ui_element)
+                self.send(cmd)
+            elif e.type == gui.UI_HORIZONTAL_SLIDER_MOVED:
+                v = round(float(self.slider.get_current_value()), 1)
+                self.speed_label.set_text(f"speed {v:.1f} rad/s")
+                self.link.call("speed", lambda c, v=v: c.set_wheel_speed(v))
+            elif e.type in (pg.KEYDOWN, pg.KEYUP) and pg.key.name(e.key) in KEYS:
+                cmd = KEYS[pg.key.name(e.key)]
+                if e.type == pg.KEYDOWN:
+                    self.held = cmd
+                    self.send(cmd)
+                elif self.held == cmd:
+                    self.held = None
+                    self.send("noMovment")
+        if self.held and time.monotonic() - self.last_sent > REPEAT_S:
+            self.send(self.held)
+        for ev in self.link.events():
+            if ev.kind == "connected":
+                self.state.set_text(f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms")
+            elif ev.kind == "disconnected":
+                self.state.set_text(f"not connected: {ev.data.get('reason', '')}")
+            elif ev.kind == "error":
+                self.state.set_text(f"error: {ev.data['message']}"[:60])
+            elif ev.kind == "telemetry":
+                self.state.set_text(f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
+                                    f"{ev.data['status'].get('state', '')}")
+                self.wheels.set_text(f"wheels  L {ev.data['left']:+.2f}   R {ev.data['right']:+.2f} rad/s")
+        self.manager.update(dt)
+        self.screen.fill((36, 38, 44))
+        self.manager.draw_ui(self.screen)
+        pg.display.flip()
+
+    def close(self) -> None:
+        self.link.close()
+        self.pg.quit()
+
+
+def main(argv: list[str] | None = None) -> int:
+    from console import parse_address
+    ap = argparse.ArgumentParser(description="Manual control window for the pathbot robot.")
+    ap.add_argument("address", nargs="?", default="127.0.0.1:3333", help="HOST[:PORT]")
+    ap.add_argument("--frames", type=int, help="quit after this many frames (scripts, tests)")
+    ap.add_argument("--headless", action="store_true", help="no window (SDL dummy driver)")
+    args = ap.parse_args(argv)
+    try:
+        host, port = parse_address(args.address)
+    except ValueError as e:
+        print(f"drive: {e}", file=sys.stderr)
+        return 1
+    if args.headless:
+        os.environ["SDL_VIDEODRIVER"] = "dummy"
+    os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
+    w = DriveWindow(host, port)
+    n = 0
+    try:
+        while w.running and (args.frames is None or n < args.frames):
+            w.frame()
+            n += 1
+    finally:
+        w.close()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
