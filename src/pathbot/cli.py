@@ -165,7 +165,8 @@ def cmd_sim(args: argparse.Namespace) -> int:
     try:
         return run_app(args.map, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
-                       frame_stats=args.frame_stats, save=not args.no_save, robot_address=address)
+                       frame_stats=args.frame_stats, save=not args.no_save, robot_address=address,
+                       connect=args.connect)
     finally:
         if sim is not None:
             sim.terminate()
@@ -250,7 +251,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--frame-stats", action="store_true", help="print frame-time median and p95")
     s.add_argument("--no-save", action="store_true", help="do not save the map on close")
     s.add_argument("--robot", type=_address, help="robot address for the Connect button, HOST:PORT")
-    s.add_argument("--robot-sim", help="start this robot-sim binary first and connect to it")
+    s.add_argument("--robot-sim", help="start this robot-sim binary first (its address fills the "
+                                      "robot panel)")
+    s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",

@@ -70,6 +70,7 @@ class App:
         self.link_state = "not connected"
         self.telemetry: dict = {}
         self.reported_trail: list[tuple[float, float]] = []
+        self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
         self.held_drive: str | None = None
         self.last_drive_sent = 0.0
         self.doc = self._load(map_path)
@@ -458,7 +459,6 @@ class App:
         if not self.waypoints:
             return
         points = self.path_metres()
-        self.reported_trail = []
         self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
 
     def send_drive(self, cmd: str) -> None:
@@ -493,6 +493,8 @@ class App:
                 self.link_state = "not connected"
                 p.connect.set_text("Connect")
         elif ev.kind == "done" and ev.data["name"] == "send path":
+            self.sent_path = list(self.waypoints)
+            self.reported_trail = []
             self.set_status(f"path sent: {ev.data['result']} waypoints; press Start")
         elif ev.kind == "telemetry":
             self.telemetry = ev.data
@@ -516,14 +518,15 @@ class App:
             p.telemetry[1].set_text("")
 
     def cross_track_error(self) -> float | None:
-        """Largest distance (cells) of the reported trail from the planned polyline."""
-        if len(self.waypoints) < 2 or not self.reported_trail:
+        """Largest distance (cells) of the reported trail from the path the robot was sent."""
+        if len(self.sent_path) < 2 or not self.reported_trail:
             return None
-        pts = [(x + 0.5, y + 0.5) for x, y in self.waypoints]
+        pts = [(x + 0.5, y + 0.5) for x, y in self.sent_path]
         return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
 
     # -- drawing ------------------------------------------------------------------------------
     def draw(self) -> None:
+        self.screen.fill(C.BACKGROUND, self.panel.rect)  # labels draw on a transparent background
         self.view.draw(self.screen)
         clip = self.screen.get_clip()
         self.screen.set_clip(self.view.area)
@@ -605,13 +608,15 @@ def _dist_to_polyline(p, pts) -> float:
 def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
             frame_stats: bool = False, save: bool = True,
-            robot_address: tuple[str, int] | None = None) -> int:
+            robot_address: tuple[str, int] | None = None, connect: bool = False) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     app = App(map_path, save_on_close=save, robot_address=robot_address)
     try:
+        if connect:
+            app.toggle_connect()
         if do_plan or simulate:
             app.find_path()
         if simulate:

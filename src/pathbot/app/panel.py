@@ -41,9 +41,9 @@ class Panel:
         self.clear_walls, self.save = self.buttons("Clear walls", "Save")
         self.new_w, self.new_h, self.new_map = self.new_map_row()
         self.section("Robot")
-        self.host, self.port = self.address_row()
-        self.connect, self.send_path, self.robot_start, self.robot_stop = self.buttons(
-            "Connect", "Send", "Start", "Stop")
+        self.host, self.port, self.connect = self.address_row()
+        self.send_path, self.robot_start, self.robot_stop = self.buttons(
+            "Send path", "Start", "Stop")
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
             "W", "S", "A", "D", "Halt")
         self.link_state = self.label("not connected")
@@ -100,13 +100,14 @@ class Panel:
         self.y += 32
         return w, h, b
 
-    def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine]:
-        host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 84, 28), self.m)
-        port = UITextEntryLine(pygame.Rect(self.x + self.w - 80, self.y, 80, 28), self.m)
+    def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
+        host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 194, 28), self.m)
+        port = UITextEntryLine(pygame.Rect(self.x + self.w - 190, self.y, 70, 28), self.m)
+        button = UIButton(pygame.Rect(self.x + self.w - 116, self.y, 116, 28), "Connect", self.m)
         host.set_text("127.0.0.1")
         port.set_text("3333")
         self.y += 32
-        return host, port
+        return host, port, button
 
     # -- reading the options ------------------------------------------------------------
     def algorithm_name(self) -> str:
