@@ -156,7 +156,13 @@ def _address(text: str) -> tuple[str, int]:
 
 
 def cmd_sim(args: argparse.Namespace) -> int:
+    import signal
+
     from .app.app import run_app
+
+    def on_term(signum, frame):
+        raise SystemExit(128 + signum)  # unwind, so the map is saved and robot-sim stopped
+    signal.signal(signal.SIGTERM, on_term)
     sim = None
     address = args.robot
     if args.robot_sim:

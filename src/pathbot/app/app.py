@@ -221,7 +221,8 @@ class App:
 
     def close(self) -> None:
         """Save (unless disabled), stop the robot link and leave pygame."""
-        if self.save_on_close and self.doc.path is not None:
+        edited = self.dirty_map or self.options() != self.doc.options
+        if self.save_on_close and self.doc.path is not None and edited:
             self.save()
         if self.link.connected:
             self.link.call("stop", lambda c: c.stop())
