@@ -58,12 +58,7 @@ class DriveWindow:
 
     def send(self, cmd: str) -> None:
         self.last_sent = time.monotonic()
-
-        def go(c):
-            if c.status().get("mode") != "manual":
-                c.set_mode("manual")
-            c.drive(cmd)
-        self.link.call(cmd, go)
+        self.link.call(cmd, lambda c: c.drive_manual(cmd))
 
     def frame(self, dt: float = 1 / 60) -> None:
         pg, gui = self.pg, self.gui

@@ -468,12 +468,7 @@ class App:
             if cmd != "noMovment":
                 self.set_status("not connected to a robot", error=True)
             return
-
-        def drive(c):
-            if c.status().get("mode") != "manual":
-                c.set_mode("manual")
-            c.drive(cmd)
-        self.link.call(cmd, drive)
+        self.link.call(cmd, lambda c: c.drive_manual(cmd))
 
     def on_link_event(self, ev) -> None:
         p = self.panel

@@ -141,6 +141,12 @@ class RobotClient:
             raise ValueError(f"unknown drive command {command!r}")
         self._ok(command)
 
+    def drive_manual(self, command: str) -> None:
+        """Switch to manual mode if needed, then drive (what the W/A/S/D keys send)."""
+        if self.status().get("mode") != "manual":
+            self.set_mode("manual")
+        self.drive(command)
+
     def set_speed(self, left: float, right: float) -> None:
         self._ok(f"setSpeed {P.number(left)} {P.number(right)}")
 

@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from ..planning import Grid, PlanOptions
-from .errors import MapError
+from .errors import MapError, read_text
 from .movingai import atomic_write
 
 WALL, FREE = "#", "."
@@ -119,23 +119,10 @@ def parse_grid_text(text: str, path: str | Path) -> Grid:
     return grid
 
 
-def _read_text(path: Path) -> str:
-    try:
-        return path.read_bytes().decode("utf-8")
-    except FileNotFoundError:
-        raise MapError(path, "file not found") from None
-    except IsADirectoryError:
-        raise MapError(path, "is a directory, not a map file") from None
-    except UnicodeDecodeError as e:
-        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
-    except OSError as e:
-        raise MapError(path, e.strerror or str(e)) from None
-
-
 def load_json_map(path: str | Path) -> MapDoc:
     """Read a project map (JSON + grid text); every problem is a MapError."""
     path = Path(path)
-    text = _read_text(path)
+    text = read_text(path)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as e:
@@ -150,7 +137,7 @@ def load_json_map(path: str | Path) -> MapDoc:
     r = _Fields(path, text, "robot", data.get("robot", {}))
     grid_name = m.string("grid")
     grid_path = path.parent / grid_name
-    grid = parse_grid_text(_read_text(grid_path), grid_path)
+    grid = parse_grid_text(read_text(grid_path), grid_path)
     doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
                  tile_size=int(m.number("tile_size", 20, positive=True)),
                  start=m.cell("start"), goal=m.cell("goal"), path=path, grid_name=grid_name)

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..planning.grid import Grid
-from .errors import MapError
+from .errors import MapError, read_text
 
 FREE = set(".GS")
 BLOCKED = set("@OTW")
@@ -30,14 +30,7 @@ class Scenario:
 
 
 def _read_lines(path: Path) -> list[str]:
-    try:
-        return path.read_text(encoding="ascii", errors="strict").splitlines()
-    except FileNotFoundError:
-        raise MapError(path, "file not found") from None
-    except UnicodeDecodeError as e:
-        raise MapError(path, f"not an ASCII text file (byte {e.start})") from None
-    except OSError as e:
-        raise MapError(path, e.strerror or str(e)) from None
+    return read_text(path, "ascii").splitlines()
 
 
 def parse_map(text_lines: list[str], path: str | Path = "<map>") -> Grid:

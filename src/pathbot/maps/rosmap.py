@@ -11,7 +11,7 @@ import math
 from pathlib import Path
 
 from ..planning import Grid
-from .errors import MapError
+from .errors import MapError, read_text
 from .movingai import atomic_write
 
 KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
@@ -100,13 +100,7 @@ def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
 def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     """Read a map_server YAML and its image; returns (grid, resolution in metres per cell)."""
     path = Path(path)
-    try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise MapError(path, "file not found") from None
-    except (OSError, UnicodeDecodeError) as e:
-        raise MapError(path, f"cannot read: {e}") from None
-    fields = parse_yaml(text, path)
+    fields = parse_yaml(read_text(path), path)
 
     def get(key: str, kind, default=None):
         if key not in fields:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string>
 
 namespace robot {
@@ -26,9 +27,15 @@ constexpr Arity kArity[] = {
     {"setDeadman", 1}, {"help", 0}, {"close", 0},
 };
 
-std::string bad_number(std::string_view w) {
-    std::string shown(w.substr(0, 32));
-    return "bad number: " + shown;
+// Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
+std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::size_t first,
+                                   std::size_t n, double* out) {
+    for (std::size_t i = 0; i < n; ++i) {
+        auto v = parse_number(w[first + i]);
+        if (!v) return Reply::error("bad number: " + std::string(w[first + i].substr(0, 32)));
+        out[i] = *v;
+    }
+    return std::nullopt;
 }
 
 }  // namespace
@@ -98,21 +105,16 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         else return Reply::error("out of range: setMode takes manual or auto");
         return Reply::ok();
     }
+    double v[3];
     if (cmd == "setDeadman") {
-        auto v = parse_number(w[1]);
-        if (!v) return Reply::error(bad_number(w[1]));
-        if (*v < 0 || *v > 60000 || *v != std::floor(*v))
+        if (auto err = parse_numbers(w, 1, 1, v)) return *err;
+        if (v[0] < 0 || v[0] > 60000 || v[0] != std::floor(v[0]))
             return Reply::error("out of range: setDeadman takes whole milliseconds 0..60000");
-        deadman_ms_ = static_cast<uint32_t>(*v);
+        deadman_ms_ = static_cast<uint32_t>(v[0]);
         return Reply::ok();
     }
     if (cmd == "setPose") {
-        double v[3];
-        for (int i = 0; i < 3; ++i) {
-            auto n = parse_number(w[i + 1]);
-            if (!n) return Reply::error(bad_number(w[i + 1]));
-            v[i] = *n;
-        }
+        if (auto err = parse_numbers(w, 1, 3, v)) return *err;
         if (std::fabs(v[0]) > 1e5 || std::fabs(v[1]) > 1e5 || std::fabs(v[2]) > 1e3)
             return Reply::error("out of range: setPose takes |x|,|y| <= 100000 m and |theta| <= 1000 rad");
         odom_.set_pose({v[0], v[1], v[2]});
@@ -120,10 +122,9 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         return Reply::ok();
     }
     if (cmd == "setWheelRadialSpeed") {
-        auto v = parse_number(w[1]);
-        if (!v) return Reply::error(bad_number(w[1]));
-        if (*v < 0) return Reply::error("out of range: setWheelRadialSpeed takes a speed >= 0");
-        manual_speed_ = std::min(*v, cfg_.max_wheel_speed);
+        if (auto err = parse_numbers(w, 1, 1, v)) return *err;
+        if (v[0] < 0) return Reply::error("out of range: setWheelRadialSpeed takes a speed >= 0");
+        manual_speed_ = std::min(v[0], cfg_.max_wheel_speed);
         return Reply::ok();
     }
     if (cmd == "path") return path_command(w);
@@ -134,12 +135,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     if (cmd == "turnRight") return manual_drive(client, manual_speed_, -manual_speed_);
     if (cmd == "noMovment") return manual_drive(client, 0.0, 0.0);
     if (cmd == "setSpeed") {
-        double v[2];
-        for (int i = 0; i < 2; ++i) {
-            auto n = parse_number(w[i + 1]);
-            if (!n) return Reply::error(bad_number(w[i + 1]));
-            v[i] = *n;
-        }
+        if (auto err = parse_numbers(w, 1, 2, v)) return *err;
         return manual_drive(client, v[0], v[1]);
     }
     if (extension_) {
@@ -175,20 +171,16 @@ Reply Robot::path_command(const std::vector<std::string_view>& w) {
     }
     if (sub == "add") {
         if (w.size() != 4) return Reply::error("wrong number of arguments: path add takes 2");
-        auto x = parse_number(w[2]);
-        if (!x) return Reply::error(bad_number(w[2]));
-        auto y = parse_number(w[3]);
-        if (!y) return Reply::error(bad_number(w[3]));
-        if (std::fabs(*x) > 1e5 || std::fabs(*y) > 1e5)
+        double xy[2];
+        if (auto err = parse_numbers(w, 2, 2, xy)) return *err;
+        if (std::fabs(xy[0]) > 1e5 || std::fabs(xy[1]) > 1e5)
             return Reply::error("out of range: path add takes |x|,|y| <= 100000 m");
         if (follower_.size() >= cfg_.max_waypoints)
             return Reply::error("out of range: path holds at most " + std::to_string(cfg_.max_waypoints) +
                                 " waypoints");
-        std::vector<Waypoint> p = follower_.path();
         if (state_ == State::Driving && mode_ == Mode::Auto)
             return Reply::error("wrong mode: path add while driving; send path clear first");
-        p.push_back({*x, *y});
-        follower_.set_path(std::move(p));
+        follower_.add({xy[0], xy[1]});
         if (state_ == State::Arrived) state_ = State::Idle;
         return Reply::ok();
     }
@@ -196,7 +188,7 @@ Reply Robot::path_command(const std::vector<std::string_view>& w) {
         if (w.size() != 2) return Reply::error("wrong number of arguments: path start takes 0");
         if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
         if (follower_.size() == 0) return Reply::error("empty path: add waypoints first");
-        follower_.set_path(follower_.path());  // restart from the first waypoint
+        follower_.restart();
         state_ = State::Driving;
         return Reply::ok();
     }
