@@ -58,7 +58,7 @@ bench: setup
 	$(PY) -m pip install -q -e '.[dev,bench]'
 	$(PY) benchmarks/planner_vs_peers.py
 	$(PY) benchmarks/robot_sim_load.py --robot-sim $(ROBOT_SIM)
-	SDL_VIDEODRIVER=dummy $(PY) benchmarks/gui_frames.py
+	$(PY) benchmarks/gui_frames.py
 
 fuzz: sysdeps
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)

@@ -144,8 +144,8 @@ def test_no_path_and_bad_input_show_in_the_status_line(app):
     assert not app.result.found and "no path" in app.status and app.status_error
     d.type_into(app.panel.gain, "abc")
     d.click(app.panel.find)
-    assert "gain K" in app.status or "no path" in app.status
-    assert app.running
+    assert "gain K must be a number" in app.status and app.status_error
+    assert app.result.options.weight == 1.0 and app.running
 
 
 def test_a_broken_map_never_crashes_nor_gets_overwritten(tmp_path):

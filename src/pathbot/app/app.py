@@ -66,6 +66,7 @@ class App:
         self.dragging: str | None = None    # "start", "goal", "paint", "erase" or "pan"
         self.last_cell: tuple[int, int] | None = None
         self.dirty_map = False
+        self.option_warning = ""
         self.link = LinkWorker()
         self.link_state = "not connected"
         self.telemetry: dict = {}
@@ -123,9 +124,9 @@ class App:
             k = float(p.gain.get_text())
         except ValueError:
             k = -1.0
+        self.option_warning = ""
         if not (math.isfinite(k) and k >= 0):
-            self.set_status(f"gain K must be a number >= 0, not {p.gain.get_text()!r}; using 1",
-                            error=True)
+            self.option_warning = f"gain K must be a number >= 0, not {p.gain.get_text()!r}: using 1"
             k = 1.0
         radius = self.doc.robot.radius / self.doc.cell_size if p.inflate.get_state() else 0.0
         return PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
@@ -149,6 +150,8 @@ class App:
         else:
             self.waypoints = []
             self.set_status(f"no path: {self.result.reason.value}", error=True)
+        if self.option_warning:
+            self.set_status(self.option_warning, error=True)
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
         self._rebuild()
