@@ -75,6 +75,7 @@ PcntEncoder::PcntEncoder(int gpio_a, int gpio_b, const LedcMotor& motor)
     std::memset(&uc, 0, sizeof uc);
     uc.low_limit = -kLimit;
     uc.high_limit = kLimit;
+    uc.flags.accum_count = 1;  // the driver folds each overflow at the limits into the count
     ESP_ERROR_CHECK(pcnt_new_unit(&uc, &unit_));
     pcnt_glitch_filter_config_t filter = {.max_glitch_ns = 1000};
     ESP_ERROR_CHECK(pcnt_unit_set_glitch_filter(unit_, &filter));
@@ -105,28 +106,21 @@ PcntEncoder::PcntEncoder(int gpio_a, int gpio_b, const LedcMotor& motor)
         ESP_ERROR_CHECK(pcnt_channel_set_level_action(chan_b, PCNT_CHANNEL_LEVEL_ACTION_KEEP,
                                                       PCNT_CHANNEL_LEVEL_ACTION_INVERSE));
     }
+    // overflow compensation needs watch points at both limits
     ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit_, kLimit));
     ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit_, -kLimit));
-    pcnt_event_callbacks_t cbs = {.on_reach = &PcntEncoder::on_limit};
-    ESP_ERROR_CHECK(pcnt_unit_register_event_callbacks(unit_, &cbs, this));
     ESP_ERROR_CHECK(pcnt_unit_enable(unit_));
     ESP_ERROR_CHECK(pcnt_unit_clear_count(unit_));
     ESP_ERROR_CHECK(pcnt_unit_start(unit_));
 }
 
-bool PcntEncoder::on_limit(pcnt_unit_handle_t, const pcnt_watch_event_data_t* ev, void* ctx) {
-    // the unit resets to 0 when it reaches a limit; keep what it had counted
-    static_cast<PcntEncoder*>(ctx)->overflow_ += ev->watch_point_value;
-    return false;
-}
-
 int64_t PcntEncoder::count() {
     int raw = 0;
-    ESP_ERROR_CHECK(pcnt_unit_get_count(unit_, &raw));
-    const int64_t total = overflow_ + raw;
+    ESP_ERROR_CHECK(pcnt_unit_get_count(unit_, &raw));  // accumulated across overflows
+    const int64_t total = raw;
     if (!single_) return total;
     const int64_t delta = total - last_raw_;
-    last_raw_ = static_cast<int>(total);
+    last_raw_ = raw;
     single_total_ += motor_.sign() >= 0 ? delta : -delta;
     return single_total_;
 }

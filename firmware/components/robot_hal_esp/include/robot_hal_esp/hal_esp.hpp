@@ -31,11 +31,9 @@ public:
     int64_t count() override;
 
 private:
-    static bool on_limit(pcnt_unit_handle_t unit, const pcnt_watch_event_data_t* ev, void* ctx);
     pcnt_unit_handle_t unit_ = nullptr;
     const LedcMotor& motor_;
     bool single_;
-    volatile int64_t overflow_ = 0;
     int last_raw_ = 0;
     int64_t single_total_ = 0;
 };
