@@ -23,12 +23,13 @@ from ..planning import (
     inflated_cells,
     plan,
     shortcut,
-    to_metres,
     turn_points,
 )
 from ..sim import DiscRobot
 from . import colors as C
+from .editing import EditMixin
 from .panel import Panel
+from .robot_link import RobotLinkMixin
 from .view import MapView
 
 SIZE = (1280, 800)
@@ -39,7 +40,7 @@ DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnL
 DRIVE_REPEAT_S = 0.15  # resend while a key is held, well inside the robot's 500 ms deadman
 
 
-class App:
+class App(EditMixin, RobotLinkMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = True, fps: int = 60,
@@ -304,114 +305,6 @@ class App:
             elif event.key == pygame.K_ESCAPE:
                 self.placing = None
 
-    # -- mouse: editing, markers, zoom and pan ----------------------------------------------
-    def on_mouse(self, event: pygame.event.Event) -> None:
-        if event.type == pygame.MOUSEWHEEL:
-            pos = pygame.mouse.get_pos()
-            if self.view.area.collidepoint(pos):
-                self.view.zoom(1.15 ** event.y, pos)
-            return
-        if event.type == pygame.MOUSEBUTTONDOWN:
-            if not self.view.area.collidepoint(event.pos):
-                return
-            cell = self.view.to_cell(event.pos)
-            if event.button == 2 or (event.button == 1 and not self.edit_mode and not self.placing):
-                self.dragging = "pan"
-            elif event.button == 1 and self.placing:
-                self.place_marker(self.placing, cell)
-                self.placing = None
-            elif event.button == 1 and cell == self.doc.start:
-                self.dragging = "start"
-            elif event.button == 1 and cell == self.doc.goal:
-                self.dragging = "goal"
-            elif event.button in (1, 3) and self.edit_mode:
-                self.dragging = "paint" if event.button == 1 else "erase"
-                self.last_cell = cell
-                self.paint(cell, cell, self.dragging == "paint")
-        elif event.type == pygame.MOUSEMOTION and self.dragging:
-            if self.dragging == "pan":
-                self.view.pan(*event.rel)
-            elif self.dragging in ("start", "goal"):
-                cell = self.view.to_cell(event.pos)
-                if cell != getattr(self.doc, self.dragging):
-                    self.place_marker(self.dragging, cell, quiet=True)
-            else:
-                cell = self.view.to_cell(event.pos)
-                self.paint(self.last_cell or cell, cell, self.dragging == "paint")
-                self.last_cell = cell
-        elif event.type == pygame.MOUSEBUTTONUP:
-            was = self.dragging
-            self.dragging = None
-            self.last_cell = None
-            if was in ("paint", "erase", "start", "goal") and self.result is not None:
-                self.find_path()
-
-    def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
-        g = self.doc.grid
-        if not g.in_bounds(*cell):
-            if not quiet:
-                self.set_status(f"{which} must be on the map", error=True)
-            return
-        if not g.is_free(*cell):
-            if not quiet:
-                self.set_status(f"{which} cannot be on a wall", error=True)
-            return
-        setattr(self.doc, which, cell)
-        self.dirty_map = True
-        self.set_status(f"{which} at {cell[0]},{cell[1]}")
-        if self.result is not None and not quiet:
-            self.find_path()
-        else:
-            self.robot.load([self.doc.start] if self.doc.start else [])
-
-    def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
-        """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""
-        g = self.doc.grid
-        changed = False
-        for x, y in _line(a, b):
-            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal):
-                if g.is_free(x, y) == wall:
-                    g.set_blocked(x, y, wall)
-                    changed = True
-        if changed:
-            self.dirty_map = True
-            self.result = None
-            self.waypoints = []
-            self.inflated = []
-            self._update_readout()
-            self._rebuild()
-
-    def toggle_edit(self) -> None:
-        self.edit_mode = not self.edit_mode
-        self.panel.edit.set_text("Edit: on" if self.edit_mode else "Edit: off")
-        self.set_status("edit: left-drag paints walls, right-drag erases, drag the markers"
-                        if self.edit_mode else "view: drag to pan, wheel to zoom")
-
-    def begin_placing(self, which: str) -> None:
-        self.placing = which
-        self.set_status(f"click the map to place the {which}")
-
-    def clear_walls(self) -> None:
-        self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
-        self.dirty_map = True
-        self.clear_plan()
-        self.set_status("walls cleared")
-
-    def new_map(self) -> None:
-        try:
-            w, h = int(self.panel.new_w.get_text()), int(self.panel.new_h.get_text())
-            if not (2 <= w <= 2048 and 2 <= h <= 2048):
-                raise ValueError
-        except ValueError:
-            self.set_status("new map size must be two whole numbers from 2 to 2048", error=True)
-            return
-        self.doc.grid = Grid(w, h)
-        self.doc.start, self.doc.goal = (0, 0), (w - 1, h - 1)
-        self.dirty_map = True
-        self.clear_plan()
-        self.view.fit(self.doc.grid)
-        self.set_status(f"new {w}x{h} map")
-
     # -- simulation -------------------------------------------------------------------------
     def start_simulation(self) -> None:
         if not self.waypoints and self.find_path() is None:
@@ -430,98 +323,6 @@ class App:
     def reset_simulation(self) -> None:
         self.robot.load(self.waypoints or ([self.doc.start] if self.doc.start else []))
         self.set_status("simulation reset")
-
-    # -- the robot link ---------------------------------------------------------------------
-    def toggle_connect(self) -> None:
-        if self.link.connected:
-            self.link.disconnect()
-            return
-        host = self.panel.host.get_text().strip()
-        try:
-            port = int(self.panel.port.get_text())
-            if not 0 < port < 65536:
-                raise ValueError
-        except ValueError:
-            self.set_status("port must be a whole number 1..65535", error=True)
-            return
-        self.link_state = f"connecting to {host}:{port}…"
-        self.panel.link_state.set_text(self.link_state)
-        self.link.connect(host, port)
-
-    def robot_call(self, name: str, fn) -> None:
-        if not self.link.connected:
-            self.set_status("not connected to a robot", error=True)
-            return
-        self.link.call(name, fn)
-
-    def path_metres(self) -> list[tuple[float, float]]:
-        return to_metres(self.waypoints, self.doc.cell_size)
-
-    def send_path(self) -> None:
-        if not self.waypoints and self.find_path() is None:
-            return
-        if not self.waypoints:
-            return
-        points = self.path_metres()
-        self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
-
-    def send_drive(self, cmd: str) -> None:
-        self.last_drive_sent = time.monotonic()
-        if not self.link.connected:
-            if cmd != "noMovment":
-                self.set_status("not connected to a robot", error=True)
-            return
-        self.link.call(cmd, lambda c: c.drive_manual(cmd))
-
-    def on_link_event(self, ev) -> None:
-        p = self.panel
-        if ev.kind == "connected":
-            self.link_state = f"connected {ev.data['host']}:{ev.data['port']}"
-            p.connect.set_text("Disconnect")
-            self.set_status(f"connected to {ev.data['host']}:{ev.data['port']}")
-        elif ev.kind == "disconnected":
-            self.link_state = "not connected"
-            p.connect.set_text("Connect")
-            self.telemetry = {}
-            self.held_drive = None
-            self.set_status(f"robot link closed: {ev.data.get('reason', '')}",
-                            error="user" not in ev.data.get("reason", ""))
-        elif ev.kind == "error":
-            self.set_status(f"robot: {ev.data['message']}", error=True)
-            if not self.link.connected:
-                self.link_state = "not connected"
-                p.connect.set_text("Connect")
-        elif ev.kind == "done" and ev.data["name"] == "send path":
-            self.sent_path = list(self.waypoints)
-            self.reported_trail = []
-            self.set_status(f"path sent: {ev.data['result']} waypoints; press Start")
-        elif ev.kind == "telemetry":
-            self.telemetry = ev.data
-            x, y = ev.data["x"] / self.doc.cell_size, ev.data["y"] / self.doc.cell_size
-            if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
-                                                     y - self.reported_trail[-1][1]) > 0.05:
-                self.reported_trail.append((x, y))
-            self.link_state = (f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
-                               f"{ev.data['status'].get('mode', '?')} "
-                               f"{ev.data['status'].get('state', '?')}")
-        p.link_state.set_text(self.link_state)
-        t = self.telemetry
-        if t:
-            p.telemetry[0].set_text(f"wheels L {t['left']:+.2f}  R {t['right']:+.2f} rad/s")
-            err = self.cross_track_error()
-            p.telemetry[1].set_text(f"pose {t['x']:.2f} {t['y']:.2f} m {t['theta']:+.2f} rad"
-                                    + (f", xte {err * self.doc.cell_size * 100:.1f} cm"
-                                       if err is not None else ""))
-        else:
-            p.telemetry[0].set_text("")
-            p.telemetry[1].set_text("")
-
-    def cross_track_error(self) -> float | None:
-        """Largest distance (cells) of the reported trail from the path the robot was sent."""
-        if len(self.sent_path) < 2 or not self.reported_trail:
-            return None
-        pts = [(x + 0.5, y + 0.5) for x, y in self.sent_path]
-        return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
 
     # -- drawing ------------------------------------------------------------------------------
     def draw(self) -> None:
@@ -573,35 +374,6 @@ class App:
 
     def screenshot(self, path: str) -> None:
         pygame.image.save(self.screen, path)
-
-
-def _line(a: tuple[int, int], b: tuple[int, int]):
-    """Cells of a Bresenham line from a to b."""
-    (x0, y0), (x1, y1) = a, b
-    dx, dy = abs(x1 - x0), -abs(y1 - y0)
-    sx, sy = (1 if x1 > x0 else -1), (1 if y1 > y0 else -1)
-    err = dx + dy
-    while True:
-        yield x0, y0
-        if (x0, y0) == (x1, y1):
-            return
-        e2 = 2 * err
-        if e2 >= dy:
-            err += dy
-            x0 += sx
-        if e2 <= dx:
-            err += dx
-            y0 += sy
-
-
-def _dist_to_polyline(p, pts) -> float:
-    best = math.inf
-    for (ax, ay), (bx, by) in zip(pts, pts[1:]):
-        vx, vy = bx - ax, by - ay
-        L = vx * vx + vy * vy
-        t = 0.0 if L == 0 else max(0.0, min(1.0, ((p[0] - ax) * vx + (p[1] - ay) * vy) / L))
-        best = min(best, math.hypot(p[0] - ax - t * vx, p[1] - ay - t * vy))
-    return best
 
 
 def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,

@@ -1,0 +1,138 @@
+"""Map editing in the simulator: paint and erase walls, place and drag markers, zoom and pan."""
+
+from __future__ import annotations
+
+import pygame
+
+from ..planning import Grid
+
+
+class EditMixin:
+    """Mouse handling and map edits of :class:`pathbot.app.app.App`."""
+
+    # -- mouse: editing, markers, zoom and pan ----------------------------------------------
+    def on_mouse(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.MOUSEWHEEL:
+            pos = pygame.mouse.get_pos()
+            if self.view.area.collidepoint(pos):
+                self.view.zoom(1.15 ** event.y, pos)
+            return
+        if event.type == pygame.MOUSEBUTTONDOWN:
+            if not self.view.area.collidepoint(event.pos):
+                return
+            cell = self.view.to_cell(event.pos)
+            if event.button == 2 or (event.button == 1 and not self.edit_mode and not self.placing):
+                self.dragging = "pan"
+            elif event.button == 1 and self.placing:
+                self.place_marker(self.placing, cell)
+                self.placing = None
+            elif event.button == 1 and cell == self.doc.start:
+                self.dragging = "start"
+            elif event.button == 1 and cell == self.doc.goal:
+                self.dragging = "goal"
+            elif event.button in (1, 3) and self.edit_mode:
+                self.dragging = "paint" if event.button == 1 else "erase"
+                self.last_cell = cell
+                self.paint(cell, cell, self.dragging == "paint")
+        elif event.type == pygame.MOUSEMOTION and self.dragging:
+            if self.dragging == "pan":
+                self.view.pan(*event.rel)
+            elif self.dragging in ("start", "goal"):
+                cell = self.view.to_cell(event.pos)
+                if cell != getattr(self.doc, self.dragging):
+                    self.place_marker(self.dragging, cell, quiet=True)
+            else:
+                cell = self.view.to_cell(event.pos)
+                self.paint(self.last_cell or cell, cell, self.dragging == "paint")
+                self.last_cell = cell
+        elif event.type == pygame.MOUSEBUTTONUP:
+            was = self.dragging
+            self.dragging = None
+            self.last_cell = None
+            if was in ("paint", "erase", "start", "goal") and self.result is not None:
+                self.find_path()
+
+    def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
+        g = self.doc.grid
+        if not g.in_bounds(*cell):
+            if not quiet:
+                self.set_status(f"{which} must be on the map", error=True)
+            return
+        if not g.is_free(*cell):
+            if not quiet:
+                self.set_status(f"{which} cannot be on a wall", error=True)
+            return
+        setattr(self.doc, which, cell)
+        self.dirty_map = True
+        self.set_status(f"{which} at {cell[0]},{cell[1]}")
+        if self.result is not None and not quiet:
+            self.find_path()
+        else:
+            self.robot.load([self.doc.start] if self.doc.start else [])
+
+    def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
+        """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""
+        g = self.doc.grid
+        changed = False
+        for x, y in _line(a, b):
+            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal):
+                if g.is_free(x, y) == wall:
+                    g.set_blocked(x, y, wall)
+                    changed = True
+        if changed:
+            self.dirty_map = True
+            self.result = None
+            self.waypoints = []
+            self.inflated = []
+            self._update_readout()
+            self._rebuild()
+
+    def toggle_edit(self) -> None:
+        self.edit_mode = not self.edit_mode
+        self.panel.edit.set_text("Edit: on" if self.edit_mode else "Edit: off")
+        self.set_status("edit: left-drag paints walls, right-drag erases, drag the markers"
+                        if self.edit_mode else "view: drag to pan, wheel to zoom")
+
+    def begin_placing(self, which: str) -> None:
+        self.placing = which
+        self.set_status(f"click the map to place the {which}")
+
+    def clear_walls(self) -> None:
+        self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
+        self.dirty_map = True
+        self.clear_plan()
+        self.set_status("walls cleared")
+
+    def new_map(self) -> None:
+        try:
+            w, h = int(self.panel.new_w.get_text()), int(self.panel.new_h.get_text())
+            if not (2 <= w <= 2048 and 2 <= h <= 2048):
+                raise ValueError
+        except ValueError:
+            self.set_status("new map size must be two whole numbers from 2 to 2048", error=True)
+            return
+        self.doc.grid = Grid(w, h)
+        self.doc.start, self.doc.goal = (0, 0), (w - 1, h - 1)
+        self.dirty_map = True
+        self.clear_plan()
+        self.view.fit(self.doc.grid)
+        self.set_status(f"new {w}x{h} map")
+
+
+def _line(a: tuple[int, int], b: tuple[int, int]):
+    """Cells of a Bresenham line from a to b."""
+    (x0, y0), (x1, y1) = a, b
+    dx, dy = abs(x1 - x0), -abs(y1 - y0)
+    sx, sy = (1 if x1 > x0 else -1), (1 if y1 > y0 else -1)
+    err = dx + dy
+    while True:
+        yield x0, y0
+        if (x0, y0) == (x1, y1):
+            return
+        e2 = 2 * err
+        if e2 >= dy:
+            err += dy
+            x0 += sx
+        if e2 <= dx:
+            err += dx
+            y0 += sy

@@ -1,0 +1,115 @@
+"""The robot panel of the simulator: connect, send the path, drive by hand, show telemetry."""
+
+from __future__ import annotations
+
+import math
+import time
+
+from ..planning import to_metres
+
+
+class RobotLinkMixin:
+    """Robot-link actions and link events of :class:`pathbot.app.app.App`; the network work
+    itself runs on ``self.link`` (a LinkWorker thread)."""
+
+    # -- the robot link ---------------------------------------------------------------------
+    def toggle_connect(self) -> None:
+        if self.link.connected:
+            self.link.disconnect()
+            return
+        host = self.panel.host.get_text().strip()
+        try:
+            port = int(self.panel.port.get_text())
+            if not 0 < port < 65536:
+                raise ValueError
+        except ValueError:
+            self.set_status("port must be a whole number 1..65535", error=True)
+            return
+        self.link_state = f"connecting to {host}:{port}…"
+        self.panel.link_state.set_text(self.link_state)
+        self.link.connect(host, port)
+
+    def robot_call(self, name: str, fn) -> None:
+        if not self.link.connected:
+            self.set_status("not connected to a robot", error=True)
+            return
+        self.link.call(name, fn)
+
+    def path_metres(self) -> list[tuple[float, float]]:
+        return to_metres(self.waypoints, self.doc.cell_size)
+
+    def send_path(self) -> None:
+        if not self.waypoints and self.find_path() is None:
+            return
+        if not self.waypoints:
+            return
+        points = self.path_metres()
+        self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
+
+    def send_drive(self, cmd: str) -> None:
+        self.last_drive_sent = time.monotonic()
+        if not self.link.connected:
+            if cmd != "noMovment":
+                self.set_status("not connected to a robot", error=True)
+            return
+        self.link.call(cmd, lambda c: c.drive_manual(cmd))
+
+    def on_link_event(self, ev) -> None:
+        p = self.panel
+        if ev.kind == "connected":
+            self.link_state = f"connected {ev.data['host']}:{ev.data['port']}"
+            p.connect.set_text("Disconnect")
+            self.set_status(f"connected to {ev.data['host']}:{ev.data['port']}")
+        elif ev.kind == "disconnected":
+            self.link_state = "not connected"
+            p.connect.set_text("Connect")
+            self.telemetry = {}
+            self.held_drive = None
+            self.set_status(f"robot link closed: {ev.data.get('reason', '')}",
+                            error="user" not in ev.data.get("reason", ""))
+        elif ev.kind == "error":
+            self.set_status(f"robot: {ev.data['message']}", error=True)
+            if not self.link.connected:
+                self.link_state = "not connected"
+                p.connect.set_text("Connect")
+        elif ev.kind == "done" and ev.data["name"] == "send path":
+            self.sent_path = list(self.waypoints)
+            self.reported_trail = []
+            self.set_status(f"path sent: {ev.data['result']} waypoints; press Start")
+        elif ev.kind == "telemetry":
+            self.telemetry = ev.data
+            x, y = ev.data["x"] / self.doc.cell_size, ev.data["y"] / self.doc.cell_size
+            if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
+                                                     y - self.reported_trail[-1][1]) > 0.05:
+                self.reported_trail.append((x, y))
+            self.link_state = (f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
+                               f"{ev.data['status'].get('mode', '?')} "
+                               f"{ev.data['status'].get('state', '?')}")
+        p.link_state.set_text(self.link_state)
+        t = self.telemetry
+        if t:
+            p.telemetry[0].set_text(f"wheels L {t['left']:+.2f}  R {t['right']:+.2f} rad/s")
+            err = self.cross_track_error()
+            p.telemetry[1].set_text(f"pose {t['x']:.2f} {t['y']:.2f} m {t['theta']:+.2f} rad"
+                                    + (f", xte {err * self.doc.cell_size * 100:.1f} cm"
+                                       if err is not None else ""))
+        else:
+            p.telemetry[0].set_text("")
+            p.telemetry[1].set_text("")
+
+    def cross_track_error(self) -> float | None:
+        """Largest distance (cells) of the reported trail from the path the robot was sent."""
+        if len(self.sent_path) < 2 or not self.reported_trail:
+            return None
+        pts = [(x + 0.5, y + 0.5) for x, y in self.sent_path]
+        return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
+
+
+def _dist_to_polyline(p, pts) -> float:
+    best = math.inf
+    for (ax, ay), (bx, by) in zip(pts, pts[1:]):
+        vx, vy = bx - ax, by - ay
+        L = vx * vx + vy * vy
+        t = 0.0 if L == 0 else max(0.0, min(1.0, ((p[0] - ax) * vx + (p[1] - ay) * vy) / L))
+        best = min(best, math.hypot(p[0] - ax - t * vx, p[1] - ay - t * vy))
+    return best
