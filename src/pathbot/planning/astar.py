@@ -1,14 +1,19 @@
 """A* (and Dijkstra, A* with the zero heuristic) on a padded flat grid.
 
-The inner loop is specialised once per (heuristic, moves, corner rule) from
-the template below, with the heuristic and the eight neighbour checks written
-out inline: no per-node objects, no per-neighbour function calls.
+The inner loop is specialised once per (heuristic, moves, corner rule, consistency) from
+the templates below, with the heuristic and the eight neighbour checks written out
+inline: no per-node objects, no per-neighbour function calls.
 
-The open list is a heap of distinct f values, each with a bucket (a list)
-of the cells that have it; a bucket pops last-in first-out, which prefers
-the deeper node among equal f. Octile costs repeat a lot, so the heap stays
-small and holds plain floats. Stale entries are skipped with a closed flag;
-a node whose cost improves after it was closed is reopened.
+The open list is a heap of distinct f values, each with a bucket (a list) of the cells
+that have it; a bucket pops last-in first-out, which prefers the deeper node among equal
+f. Octile costs repeat a lot, so the heap stays small and holds plain floats. Stale
+entries are skipped with a closed flag.
+
+With a consistent heuristic, f never decreases along the search, so the loop keeps
+popping the current bucket without looking at the heap, and a closed node never
+improves. Otherwise (weighted, or an admissible but inconsistent octile) every pop takes
+the smallest f and a node whose cost improves after it was closed is reopened, so any
+admissible heuristic still yields an optimal cost.
 """
 
 from __future__ import annotations
@@ -19,7 +24,7 @@ from heapq import heappop, heappush
 from .grid import Grid
 from .heuristics import NAMES, SQRT2
 
-_TEMPLATE = '''
+_HEAD = '''
 def search(cells, start, goal, stride, a, b, k):
     inf = float("inf")
     size = len(cells)
@@ -31,12 +36,35 @@ def search(cells, start, goal, stride, a, b, k):
     g[start] = 0.0
     nb = start
 {H}
-    fheap = [hv]
-    buckets = {hv: [start]}
+    f = hv
+    bucket = [start]
+    fheap = [f]
+    buckets = {f: bucket}
     bget = buckets.get
     expanded = []
     record = expanded.append
     E, W, S, N = 1, -1, stride, -stride
+'''
+
+# consistent: f is monotone (up to rounding), so the current bucket is off the heap and
+# is emptied before the heap is looked at again
+_LOOP_CONSISTENT = '''
+    fheap.clear()
+    while True:
+        if not bucket:
+            del buckets[f]
+            while fheap:
+                f = pop(fheap)
+                bucket = bget(f)
+                if bucket:
+                    break
+            if not bucket:
+                break
+        cur = bucket.pop()
+'''
+
+# general: always the smallest f
+_LOOP_GENERAL = '''
     while fheap:
         f = fheap[0]
         bucket = buckets[f]
@@ -44,6 +72,9 @@ def search(cells, start, goal, stride, a, b, k):
         if not bucket:
             del buckets[f]
             pop(fheap)
+'''
+
+_BODY = '''
         if closed[cur]:
             continue
         closed[cur] = 1
@@ -51,6 +82,9 @@ def search(cells, start, goal, stride, a, b, k):
         record(cur)
         if cur == goal:
             return parent, gc, expanded
+        e, w, s, n = cells[cur + E], cells[cur + W], cells[cur + S], cells[cur + N]
+        g1 = gc + 1.0
+        g2 = gc + SQRT2
 {NEIGHBOURS}
     return None, None, expanded
 '''
@@ -58,19 +92,19 @@ def search(cells, start, goal, stride, a, b, k):
 _STEP = '''
         nb = cur + {off}
         if {cond}:
-            ng = gc + {cost}
+            ng = {cost}
             if ng < g[nb]:
                 g[nb] = ng
                 parent[nb] = cur
-                closed[nb] = 0
+{REOPEN}
 {H}
-                f = ng + hv
-                bucket = bget(f)
-                if bucket is None:
-                    buckets[f] = [nb]
-                    push(fheap, f)
+                nf = ng + hv
+                nbucket = bget(nf)
+                if nbucket is None:
+                    buckets[nf] = [nb]
+                    push(fheap, nf)
                 else:
-                    bucket.append(nb)'''
+                    nbucket.append(nb)'''
 
 # Each heuristic computes hv for cell nb; a = k * d1, b = k * (d2 - 2 * d1).
 _HEURISTIC = {
@@ -89,44 +123,62 @@ def _indent(code: str, spaces: int) -> str:
     return "\n".join(" " * spaces + line.strip() for line in code.split(";"))
 
 
+def is_consistent(heuristic: str, weight: float, diagonal: bool, d1: float, d2: float) -> bool:
+    """True if weight * heuristic is consistent (monotone) for these moves."""
+    if heuristic == "zero" or weight == 0.0:
+        return True
+    if weight > 1.0:
+        return False
+    if heuristic in ("euclidean", "chebyshev"):
+        return True
+    if heuristic == "manhattan":
+        return not diagonal
+    return d1 == 1.0 and d2 == SQRT2  # octile with its true costs
+
+
 @cache
-def _compile(heuristic: str, diagonal: bool, corner_correction: bool):
+def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent: bool):
     """Build the specialised search function for one combination of options."""
     h = _HEURISTIC[heuristic]
-    lines = ["        e, w, s, n = cells[cur + E], cells[cur + W], cells[cur + S], cells[cur + N]"]
-    straight = [("E", "e"), ("W", "w"), ("S", "s"), ("N", "n")]
-    for off, flag in straight:
-        lines.append(_STEP.format(off=off, cond=flag, cost="1.0", H=_indent(h, 16)))
+    reopen = "" if consistent else "                closed[nb] = 0"
+    steps = [_STEP.format(off=off, cond=flag, cost="g1", REOPEN=reopen, H=_indent(h, 16))
+             for off, flag in (("E", "e"), ("W", "w"), ("S", "s"), ("N", "n"))]
     if diagonal:
         for ox, fx in (("E", "e"), ("W", "w")):
             for oy, fy in (("S", "s"), ("N", "n")):
                 cond = f"{fx} and {fy} and cells[nb]" if corner_correction else "cells[nb]"
-                lines.append(_STEP.format(off=f"{ox} + {oy}", cond=cond, cost=repr(SQRT2),
-                                          H=_indent(h, 16)))
-    src = _TEMPLATE.replace("{H}", _indent(h, 4)).replace("{NEIGHBOURS}", "\n".join(lines))
-    scope = {"heappush": heappush, "heappop": heappop}
-    exec(compile(src, f"<astar {heuristic} diag={diagonal} corr={corner_correction}>", "exec"), scope)
+                steps.append(_STEP.format(off=f"{ox} + {oy}", cond=cond, cost="g2",
+                                          REOPEN=reopen, H=_indent(h, 16)))
+    src = (_HEAD.replace("{H}", _indent(h, 4))
+           + (_LOOP_CONSISTENT if consistent else _LOOP_GENERAL)
+           + _BODY.replace("{NEIGHBOURS}", "\n".join(steps)))
+    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
+    name = f"<astar {heuristic} diag={diagonal} corr={corner_correction} cons={consistent}>"
+    exec(compile(src, name, "exec"), scope)
     return scope["search"]
 
 
-def prepare(heuristic: str, weight: float, diagonal: bool, corner_correction: bool) -> None:
+def _variant(heuristic: str, weight: float, diagonal: bool, corner_correction: bool,
+             d1: float, d2: float):
+    if heuristic not in NAMES:
+        raise ValueError(f"unknown heuristic {heuristic!r}")
+    if weight == 0.0:
+        heuristic = "zero"
+    return _compile(heuristic, diagonal, corner_correction,
+                    is_consistent(heuristic, weight, diagonal, d1, d2))
+
+
+def prepare(heuristic: str, weight: float, diagonal: bool, corner_correction: bool,
+            d1: float = 1.0, d2: float = SQRT2) -> None:
     """Build (once) the search function these options will use."""
-    _compile("zero" if weight == 0.0 else heuristic, diagonal, corner_correction)
+    _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
 
 
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
                  diagonal: bool, corner_correction: bool, d1: float = 1.0,
                  d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
-    """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order).
-
-    Nodes whose cost improves after expansion are reopened, so any admissible
-    heuristic (consistent or not) yields an optimal cost.
-    """
-    if heuristic not in NAMES:
-        raise ValueError(f"unknown heuristic {heuristic!r}")
-    if weight == 0.0:
-        heuristic = "zero"
-    search = _compile(heuristic, diagonal, corner_correction)
+    """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order)."""
+    search = _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
     k = float(weight)
     parent, cost, expanded = search(grid.cells, start, goal, grid.stride,
                                     k * d1, k * (d2 - 2.0 * d1), k)

@@ -22,7 +22,7 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
     admissible = is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     algorithm, note = _effective_algorithm(opts)
     if algorithm != "jps":
-        prepare(heuristic, opts.weight, opts.diagonal, opts.corner_correction)  # not timed
+        prepare(heuristic, opts.weight, opts.diagonal, opts.corner_correction, opts.d1, opts.d2)
     t0 = time.perf_counter()
 
     def fail(reason: NoPath) -> PlanResult:
