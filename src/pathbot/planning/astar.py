@@ -92,13 +92,12 @@ _BODY = '''
 _STEP = '''
         nb = cur + {off}
         if {cond}:
-            ng = {cost}
-            if ng < g[nb]:
-                g[nb] = ng
+            if {cost} < g[nb]:
+                g[nb] = {cost}
                 parent[nb] = cur
 {REOPEN}
 {H}
-                nf = ng + hv
+                nf = {cost} + hv
                 nbucket = bget(nf)
                 if nbucket is None:
                     buckets[nf] = [nb]
