@@ -80,20 +80,26 @@ class LinkWorker:
             try:
                 job, arg = self._jobs.get(timeout=wait)
             except queue.Empty:
-                job, arg = "poll", None
+                job, arg = None, None
             if job == "quit":
                 break
-            try:
-                self._handle(job, arg)
-            except LinkError as e:
-                self._emit("error", message=str(e), job=arg[0] if job == "call" else job)
-                if self._client is not None and not self._client.connected:
-                    self._drop(str(e))
-            except Exception as e:  # a bug in a job must not kill the link thread
-                self._emit("error", message=f"{type(e).__name__}: {e}", job=str(job))
-            if job == "poll" or (self._client and time.monotonic() >= next_poll):
+            if job is not None:
+                self._safely(job, arg)
+            if self._client is not None and time.monotonic() >= next_poll:
+                self._safely("poll", None)  # telemetry, also between a stream of jobs
                 next_poll = time.monotonic() + self.poll_interval
         self._drop("closed")
+
+    def _safely(self, job: str, arg: Any) -> None:
+        """Run one job; failures become error events (and a lost link a disconnect)."""
+        try:
+            self._handle(job, arg)
+        except LinkError as e:
+            self._emit("error", message=str(e), job=arg[0] if job == "call" else job)
+            if self._client is not None and not self._client.connected:
+                self._drop(str(e))
+        except Exception as e:  # a bug in a job must not kill the link thread
+            self._emit("error", message=f"{type(e).__name__}: {e}", job=str(job))
 
     def _handle(self, job: str, arg: Any) -> None:
         if job == "connect":
