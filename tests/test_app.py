@@ -181,3 +181,15 @@ def test_compare_figure(tmp_path):
     assert len(lines) == 8 and out.exists()
     costs = [line.split("cost")[1].split()[0] for line in lines]
     assert len(set(costs)) >= 4  # the settings give visibly different paths
+
+
+def test_no_display_is_a_clear_error_not_a_traceback(m02):
+    import os
+    import subprocess
+    import sys
+    env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
+    env["SDL_VIDEODRIVER"] = "x11"
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "sim", str(m02), "--frames", "1"],
+                       env=env, capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2
+    assert "cannot open a window" in p.stderr and "Traceback" not in p.stderr

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 import os
 import statistics
+import sys
 import time
 from pathlib import Path
 
@@ -384,7 +385,12 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
-    app = App(map_path, save_on_close=save, robot_address=robot_address)
+    try:
+        app = App(map_path, save_on_close=save, robot_address=robot_address)
+    except pygame.error as e:
+        print(f"error: cannot open a window ({e}); without a display use --headless "
+              "or run under xvfb-run", file=sys.stderr)
+        return 2
     try:
         if connect:
             app.toggle_connect()
