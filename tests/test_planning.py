@@ -101,13 +101,13 @@ def test_heuristic_formulas(dx, dy, d1, d2):
 
 @pytest.mark.parametrize("name", ["euclidean", "manhattan", "octile", "chebyshev", "zero"])
 @pytest.mark.parametrize("k", [0.5, 1.0, 2.5])
-def test_index_heuristic_applies_gain(name, k):
-    grid = Grid(20, 20)
-    goal = grid.index(3, 4)
-    h = H.make_index_heuristic(name, k, goal, grid.stride)
-    base = H.distance_function(name)
-    for x, y in [(0, 0), (19, 19), (3, 4), (10, 2)]:
-        assert h(grid.index(x, y)) == pytest.approx(k * base(x - 3, y - 4))
+def test_jps_heuristic_applies_gain(name, k):
+    from pathbot.planning import jps
+    d1, d2 = 1.0, H.SQRT2
+    base = H.distance_function(name, d1, d2)
+    for ax, ay in [(0, 0), (16, 15), (3, 4), (7, 2)]:
+        got = jps._h(jps.H_CODES[name], ax, ay, k, k * d1, k * (d2 - 2 * d1))
+        assert got == pytest.approx(k * base(ax, ay))
 
 
 def test_admissibility_rules():

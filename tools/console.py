@@ -17,15 +17,6 @@ PROMPT = "->> "
 LOCAL_HELP = "local commands: help (also asks the robot), quit, exit"
 
 
-def parse_address(text: str) -> tuple[str, int]:
-    host, sep, port = text.rpartition(":")
-    if not sep:
-        return text or "127.0.0.1", 3333
-    if not port.isdigit() or not 0 < int(port) < 65536:
-        raise ValueError(f"bad port in {text!r}")
-    return host or "127.0.0.1", int(port)
-
-
 class Session:
     """One connection; each command prints exactly the robot's reply line."""
 
@@ -64,6 +55,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--timeout", type=float, default=3.0, help="seconds to wait for a reply")
     args = ap.parse_args(argv)
     from pathbot.link import LinkError
+    from pathbot.link.protocol import parse_address
     try:
         host, port = parse_address(args.address)
         session = Session(host, port, args.timeout)

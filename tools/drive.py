@@ -14,7 +14,6 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
-sys.path.insert(0, str(Path(__file__).resolve().parent))
 
 KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
 REPEAT_S = 0.15
@@ -106,7 +105,7 @@ class DriveWindow:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from console import parse_address
+    from pathbot.link.protocol import parse_address
     ap = argparse.ArgumentParser(description="Manual control window for the pathbot robot.")
     ap.add_argument("address", nargs="?", default="127.0.0.1:3333", help="HOST[:PORT]")
     ap.add_argument("--frames", type=int, help="quit after this many frames (scripts, tests)")

@@ -10,7 +10,7 @@ import sys
 from pathlib import Path
 
 from .maps import MapError
-from .planning import ALGORITHMS, HEURISTICS, Grid, PlanOptions, plan, shortcut, turn_points
+from .planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
 from .render_ascii import render
 
 
@@ -61,12 +61,6 @@ def options_from_args(args: argparse.Namespace, base: PlanOptions | None = None,
     return PlanOptions(**fields)
 
 
-def load_grid(path: str) -> Grid:
-    """Any supported map file as a Grid."""
-    from .maps.loader import load_any
-    return load_any(path).grid
-
-
 def cmd_plan(args: argparse.Namespace) -> int:
     from .maps.loader import load_any
     loaded = load_any(args.map)
@@ -95,20 +89,11 @@ def cmd_plan(args: argparse.Namespace) -> int:
     print(f"expanded   {result.expanded}")
     print(f"time       {result.elapsed_s * 1000:.3f} ms")
     print(f"admissible {'yes (cost is optimal)' if result.admissible else 'no'}")
-    if args.shortcut:
-        wps = shortcut(loaded.grid if opts.inflation <= 0 else _inflated(loaded.grid, opts),
-                       result.path, opts.corner_correction)
-    else:
-        wps = turn_points(result.path)
+    wps = plan_waypoints(result, args.shortcut)
     print(f"waypoints  {len(wps)}: {' '.join(f'{x},{y}' for x, y in wps)}")
     if args.ascii:
         print(render(loaded.grid, result, start, goal, wps))
     return 0
-
-
-def _inflated(grid: Grid, opts: PlanOptions) -> Grid:
-    from .planning import inflate
-    return inflate(grid, opts.inflation)
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -148,11 +133,11 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _address(text: str) -> tuple[str, int]:
-    host, _, port = text.rpartition(":")
+    from .link.protocol import parse_address
     try:
-        return (host or "127.0.0.1"), int(port)
+        return parse_address(text)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"expected HOST:PORT, got {text!r}") from None
+        raise argparse.ArgumentTypeError(f"expected HOST[:PORT], got {text!r}") from None
 
 
 def cmd_sim(args: argparse.Namespace) -> int:

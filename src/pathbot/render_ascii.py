@@ -9,8 +9,8 @@ def render(grid: Grid, result: PlanResult, start: Cell, goal: Cell,
            waypoints: list[Cell] | None = None) -> str:
     """Map as text: ``#`` wall, ``o`` inflated, ``+`` explored, ``*`` path, ``W`` waypoint, ``S``/``G``."""
     rows = [list(r) for r in grid.to_rows(wall="#", free=".")]
-    if result.options.inflation > 0:
-        for x, y in inflated_cells(grid, result.options.inflation):
+    if result.options.inflation > 0 and result.grid is not None:
+        for x, y in inflated_cells(grid, result.grid):
             rows[y][x] = "o"
     for x, y in result.explored:
         rows[y][x] = "+"

@@ -20,11 +20,9 @@ from ..planning import (
     Grid,
     PlanOptions,
     PlanResult,
-    inflate,
     inflated_cells,
     plan,
-    shortcut,
-    turn_points,
+    plan_waypoints,
 )
 from ..sim import DiscRobot
 from . import colors as C
@@ -142,11 +140,10 @@ class App(EditMixin, RobotLinkMixin):
             return None
         opts = self.options()
         self.result = plan(d.grid, d.start, d.goal, opts)
-        self.inflated = inflated_cells(d.grid, opts.inflation) if opts.inflation > 0 else []
+        work = self.result.grid
+        self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
         if self.result.found:
-            work = inflate(d.grid, opts.inflation) if opts.inflation > 0 else d.grid
-            self.waypoints = (shortcut(work, self.result.path, opts.corner_correction)
-                              if self.panel.shortcut.get_state() else turn_points(self.result.path))
+            self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
             self.set_status(f"path found: {len(self.waypoints)} waypoints"
                             + (f" ({self.result.note})" if self.result.note else ""))
         else:

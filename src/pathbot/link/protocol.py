@@ -4,6 +4,19 @@ from __future__ import annotations
 
 import math
 
+DEFAULT_PORT = 3333
+
+
+def parse_address(text: str) -> tuple[str, int]:
+    """``HOST[:PORT]`` to (host, port); the host defaults to 127.0.0.1, the port to 3333."""
+    host, sep, port = text.rpartition(":")
+    if not sep:
+        return text or "127.0.0.1", DEFAULT_PORT
+    if not port.isdigit() or not 0 < int(port) < 65536:
+        raise ValueError(f"bad port in {text!r}")
+    return host or "127.0.0.1", int(port)
+
+
 MANUAL_COMMANDS = ("forward", "backwards", "turnLeft", "turnRight", "noMovment")
 
 

@@ -7,7 +7,7 @@ import sys
 import time
 
 from ..maps.loader import load_any
-from ..planning import inflate, plan, shortcut, to_metres, turn_points
+from ..planning import plan, plan_waypoints, to_metres
 from .client import LinkError, RobotClient
 
 
@@ -22,9 +22,7 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     if not r.found:
         print(f"no path: {r.reason.value}", file=sys.stderr)
         return 1
-    work = inflate(doc.grid, doc.options.inflation) if doc.options.inflation > 0 else doc.grid
-    cells = shortcut(work, r.path, doc.options.corner_correction) if shortcut_on else turn_points(r.path)
-    points = to_metres(cells, doc.cell_size)
+    points = to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)
     host, port = address
     try:
         with RobotClient(host, port, timeout=5.0) as c:

@@ -65,37 +65,3 @@ def is_admissible(name: str, weight: float, diagonal: bool,
         c = SQRT2 if diagonal else 2.0
         return 0.0 <= weight * d1 <= 1.0 + 1e-12 and 0.0 <= weight * d2 <= c + 1e-12
     raise ValueError(f"unknown heuristic {name!r}")
-
-
-def make_index_heuristic(name: str, weight: float, goal_index: int, stride: int,
-                         d1: float = 1.0, d2: float = SQRT2) -> Callable[[int], float]:
-    """A heuristic of a flat padded index towards ``goal_index``, with the gain folded in."""
-    gy, gx = divmod(goal_index, stride)
-    k = float(weight)
-    sqrt = math.sqrt
-    if name == "zero" or k == 0.0:
-        return lambda i: 0.0
-    if name == "euclidean":
-        def h(i: int) -> float:
-            y, x = divmod(i, stride)
-            dx, dy = x - gx, y - gy
-            return k * sqrt(dx * dx + dy * dy)
-    elif name == "manhattan":
-        def h(i: int) -> float:
-            y, x = divmod(i, stride)
-            return k * (abs(x - gx) + abs(y - gy))
-    elif name == "octile":
-        a, b = k * d1, k * (d2 - 2.0 * d1)
-
-        def h(i: int) -> float:
-            y, x = divmod(i, stride)
-            dx, dy = abs(x - gx), abs(y - gy)
-            return a * (dx + dy) + b * (dx if dx < dy else dy)
-    elif name == "chebyshev":
-        def h(i: int) -> float:
-            y, x = divmod(i, stride)
-            dx, dy = abs(x - gx), abs(y - gy)
-            return k * (dx if dx > dy else dy)
-    else:
-        raise ValueError(f"unknown heuristic {name!r}; choose one of {', '.join(NAMES)}")
-    return h

@@ -55,8 +55,11 @@ def inflate(grid: Grid, radius: float) -> Grid:
     return out
 
 
-def inflated_cells(grid: Grid, radius: float) -> list[tuple[int, int]]:
-    """Cells that are free in ``grid`` but blocked by the inflation (the GUI draws them)."""
-    inflated = inflate(grid, radius)
+def inflated_cells(grid: Grid, radius: float | Grid) -> list[tuple[int, int]]:
+    """Cells that are free in ``grid`` but blocked by the inflation (the GUI draws them).
+
+    ``radius`` may also be the already inflated grid (a PlanResult's ``grid``).
+    """
+    inflated = radius if isinstance(radius, Grid) else inflate(grid, radius)
     return [(x, y) for y in range(grid.height) for x in range(grid.width)
             if grid.is_free(x, y) and not inflated.is_free(x, y)]

@@ -50,10 +50,9 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
                                             opts.corner_correction, opts.d1, opts.d2)
     elapsed = time.perf_counter() - t0
     coords = work.coords
-    result = PlanResult([coords(i) for i in path], cost, len(expanded),
-                        [coords(i) for i in expanded], elapsed, admissible, algorithm,
-                        None if cost is not None else NoPath.UNREACHABLE, note, opts)
-    return result
+    return PlanResult([coords(i) for i in path], cost, len(expanded),
+                      [coords(i) for i in expanded], elapsed, admissible, algorithm,
+                      None if cost is not None else NoPath.UNREACHABLE, note, opts, work)
 
 
 def _effective_algorithm(opts: PlanOptions) -> tuple[str, str]:

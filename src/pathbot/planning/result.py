@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from enum import StrEnum
 
+from .grid import Grid
 from .heuristics import NAMES, SQRT2
 
 Cell = tuple[int, int]
@@ -63,6 +64,8 @@ class PlanResult:
     reason: NoPath | None = None
     note: str = ""
     options: PlanOptions = field(default_factory=PlanOptions)
+    grid: Grid | None = None
+    """The grid that was searched: the inflated copy when inflation > 0 (None on early exits)."""
 
     @property
     def found(self) -> bool:

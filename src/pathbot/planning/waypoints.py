@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from .grid import Cell, Grid
+from .result import PlanResult
 
 
 def turn_points(path: list[Cell]) -> list[Cell]:
@@ -79,6 +80,16 @@ def shortcut(grid: Grid, path: list[Cell], corner_correction: bool = True) -> li
         out.append(path[j])
         i = j
     return out
+
+
+def plan_waypoints(result: PlanResult, use_shortcut: bool = False) -> list[Cell]:
+    """The waypoints the robot drives for a result: turn points, or the line-of-sight
+    shortcut on the grid that was searched (so it respects the inflation too)."""
+    if not result.path:
+        return []
+    if use_shortcut and result.grid is not None:
+        return shortcut(result.grid, result.path, result.options.corner_correction)
+    return turn_points(result.path)
 
 
 def to_metres(points: list[Cell], cell_size: float) -> list[tuple[float, float]]:

@@ -226,8 +226,6 @@ void Robot::control_step() {
     double dt = static_cast<double>(now - last_step_us_) * 1e-6;
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
-    last_dt_ = dt;
-    ++steps_;
     odom_.update(left_.sense(dt), right_.sense(dt));
     if (mode_ == Mode::Manual && state_ == State::Driving && deadman_ms_ > 0 &&
         now - last_manual_us_ > static_cast<uint64_t>(deadman_ms_) * 1000) {

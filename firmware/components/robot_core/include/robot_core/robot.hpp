@@ -51,8 +51,6 @@ public:
     const Wheel& right() const { return right_; }
     uint32_t deadman_ms() const { return deadman_ms_; }
     std::string status() const;
-    uint64_t steps() const { return steps_; }
-    double last_dt() const { return last_dt_; }
 
 private:
     Reply dispatch(int client, const std::vector<std::string_view>& w);
@@ -73,8 +71,6 @@ private:
     uint64_t last_manual_us_ = 0;
     int motion_owner_ = -1;          // client whose manual command is moving the robot
     uint64_t last_step_us_;
-    uint64_t steps_ = 0;
-    double last_dt_ = 0.0;
     int clients_ = 0;
     Extension extension_;
     PoseHook pose_hook_;
