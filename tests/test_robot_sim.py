@@ -132,20 +132,22 @@ def test_garbage_and_huge_lines_do_not_disturb_others(robot_sim):
     good = Line(robot_sim.port)
     bad = Line(robot_sim.port)
     errors: list[str] = []
+    count = [0]
+    started = threading.Event()
     stop = threading.Event()
 
     def keep_pinging():
-        n = 0
         while not stop.is_set():
             r = good.ask("ping")
             if r != "pong":
                 errors.append(r)
-            n += 1
-        errors.append(f"count={n}")
+            count[0] += 1
+            started.set()
 
     t = threading.Thread(target=keep_pinging)
     t.start()
     try:
+        assert started.wait(5)  # the good client is talking before the garbage starts
         bad.send(b"x" * 1_000_000 + b"\n")
         assert bad.reply() == "error line too long"
         bad.send(bytes(b for b in range(256) if b != 10) + b"\n")
@@ -155,10 +157,13 @@ def test_garbage_and_huge_lines_do_not_disturb_others(robot_sim):
         bad.send("zażółć\n".encode())
         assert bad.reply().startswith("error unknown command")
         assert bad.ask("ping") == "pong"
+        end = time.monotonic() + 5  # and keeps being served after it
+        while count[0] <= 10 and time.monotonic() < end:
+            time.sleep(0.01)
     finally:
         stop.set()
         t.join(10)
-    assert errors[:-1] == [] and int(errors[-1].split("=")[1]) > 10
+    assert errors == [] and count[0] > 10
 
 
 def test_deadman_in_simulated_time(fast_sim):
