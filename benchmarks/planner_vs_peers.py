@@ -23,6 +23,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from pathbot.maps.movingai import load_map, load_scenarios, matches_optimal  # noqa: E402
 from pathbot.planning import Grid, plan  # noqa: E402
+from pathbot.planning.jps import jump_index  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "benchmarks" / "movingai"
 MAPS = ["Boston_0_256", "Paris_1_256", "den602d", "64room_005", "random512-40-5", "maze512-32-9"]
@@ -147,12 +148,16 @@ def main() -> int:
         except ImportError:
             print(f"peer {name} not installed (pip install -e '.[bench]'); left out")
     totals: dict[str, float] = {}
+    prep: dict[str, float] = {}
     mismatches = 0
     print(f"{'map':16} {'n':>3} " + " ".join(f"{k:>12}" for k in
           ["pathbot A*", "pathbot JPS", *[p for p in ("pathfinding", "networkx", "tcod") if p in peers]]))
     for name in args.maps:
         grid = load_map(DATA / f"{name}.map")
         scens = pick(load_scenarios(DATA / f"{name}.map.scen"), args.per_map)
+        t0 = time.perf_counter()
+        jump_index(grid)  # per-map preparation, like the peers' graphs; reported apart
+        prep[name] = time.perf_counter() - t0
         jobs = {"pathbot A*": partial(run_pathbot, grid, scens, "astar"),
                 "pathbot JPS": partial(run_pathbot, grid, scens, "jps")}
         if "pathfinding" in peers:
@@ -184,6 +189,9 @@ def main() -> int:
         if peer in totals:
             print(f"  A*  vs {peer:11}: {totals[peer] / a:6.2f}x    JPS vs {peer:11}: "
                   f"{totals[peer] / j:6.2f}x")
+    print("\nper-map preparation, not in the times above: pathbot JPS jump index "
+          + ", ".join(f"{k} {v * 1000:.1f} ms" for k, v in prep.items()))
+    print("(the peers build their grid, graph or node objects once per map too, untimed)")
     small = load_map(DATA / f"{SMALL}.map")
     sc = pick(load_scenarios(DATA / f"{SMALL}.map.scen"), 50)
     _, ts = run_pathbot(small, sc, "astar")

@@ -101,13 +101,17 @@ def test_heuristic_formulas(dx, dy, d1, d2):
 
 @pytest.mark.parametrize("name", ["euclidean", "manhattan", "octile", "chebyshev", "zero"])
 @pytest.mark.parametrize("k", [0.5, 1.0, 2.5])
-def test_jps_heuristic_applies_gain(name, k):
-    from pathbot.planning import jps
+def test_inline_heuristic_applies_gain(name, k):
+    """The heuristic code generated into the A* and JPS loops matches its formula times K."""
+    from pathbot.planning.searchcode import HEURISTIC
     d1, d2 = 1.0, H.SQRT2
     base = H.distance_function(name, d1, d2)
-    for ax, ay in [(0, 0), (16, 15), (3, 4), (7, 2)]:
-        got = jps._h(jps.H_CODES[name], ax, ay, k, k * d1, k * (d2 - 2 * d1))
-        assert got == pytest.approx(k * base(ax, ay))
+    stride, gx, gy = 40, 20, 9
+    for x, y in [(20, 9), (4, 24), (23, 13), (27, 7), (0, 0)]:
+        scope = {"nb": y * stride + x, "stride": stride, "gx": gx, "gy": gy, "k": k,
+                 "a": k * d1, "b": k * (d2 - 2 * d1)}
+        exec(HEURISTIC[name].replace(";", "\n").replace("\n ", "\n"), scope)
+        assert scope["hv"] == pytest.approx(k * base(x - gx, y - gy))
 
 
 def test_admissibility_rules():

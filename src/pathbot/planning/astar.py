@@ -23,6 +23,7 @@ from heapq import heappop, heappush
 
 from .grid import Grid
 from .heuristics import NAMES, SQRT2
+from .searchcode import HEURISTIC, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
 _HEAD = '''
 def search(cells, start, goal, stride, a, b, k):
@@ -44,34 +45,6 @@ def search(cells, start, goal, stride, a, b, k):
     expanded = []
     record = expanded.append
     E, W, S, N = 1, -1, stride, -stride
-'''
-
-# consistent: f is monotone (up to rounding), so the current bucket is off the heap and
-# is emptied before the heap is looked at again
-_LOOP_CONSISTENT = '''
-    fheap.clear()
-    while True:
-        if not bucket:
-            del buckets[f]
-            while fheap:
-                f = pop(fheap)
-                bucket = bget(f)
-                if bucket:
-                    break
-            if not bucket:
-                break
-        cur = bucket.pop()
-'''
-
-# general: always the smallest f
-_LOOP_GENERAL = '''
-    while fheap:
-        f = fheap[0]
-        bucket = buckets[f]
-        cur = bucket.pop()
-        if not bucket:
-            del buckets[f]
-            pop(fheap)
 '''
 
 _BODY = '''
@@ -105,51 +78,21 @@ _STEP = '''
                 else:
                     nbucket.append(nb)'''
 
-# Each heuristic computes hv for cell nb; a = k * d1, b = k * (d2 - 2 * d1).
-_HEURISTIC = {
-    "zero": "hv = 0.0",
-    "euclidean": "dx = nb % stride - gx; dy = nb // stride - gy; hv = k * (dx * dx + dy * dy) ** 0.5",
-    "manhattan": "dx = nb % stride - gx; dy = nb // stride - gy; "
-                 "hv = k * ((dx if dx > 0 else -dx) + (dy if dy > 0 else -dy))",
-    "chebyshev": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
-                 "dy = dy if dy > 0 else -dy; hv = k * (dx if dx > dy else dy)",
-    "octile": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
-              "dy = dy if dy > 0 else -dy; hv = a * (dx + dy) + b * (dx if dx < dy else dy)",
-}
-
-
-def _indent(code: str, spaces: int) -> str:
-    return "\n".join(" " * spaces + line.strip() for line in code.split(";"))
-
-
-def is_consistent(heuristic: str, weight: float, diagonal: bool, d1: float, d2: float) -> bool:
-    """True if weight * heuristic is consistent (monotone) for these moves."""
-    if heuristic == "zero" or weight == 0.0:
-        return True
-    if weight > 1.0:
-        return False
-    if heuristic in ("euclidean", "chebyshev"):
-        return True
-    if heuristic == "manhattan":
-        return not diagonal
-    return d1 == 1.0 and d2 == SQRT2  # octile with its true costs
-
-
 @cache
 def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent: bool):
     """Build the specialised search function for one combination of options."""
-    h = _HEURISTIC[heuristic]
+    h = HEURISTIC[heuristic]
     reopen = "" if consistent else "                closed[nb] = 0"
-    steps = [_STEP.format(off=off, cond=flag, cost="g1", REOPEN=reopen, H=_indent(h, 16))
+    steps = [_STEP.format(off=off, cond=flag, cost="g1", REOPEN=reopen, H=indent(h, 16))
              for off, flag in (("E", "e"), ("W", "w"), ("S", "s"), ("N", "n"))]
     if diagonal:
         for ox, fx in (("E", "e"), ("W", "w")):
             for oy, fy in (("S", "s"), ("N", "n")):
                 cond = f"{fx} and {fy} and cells[nb]" if corner_correction else "cells[nb]"
                 steps.append(_STEP.format(off=f"{ox} + {oy}", cond=cond, cost="g2",
-                                          REOPEN=reopen, H=_indent(h, 16)))
-    src = (_HEAD.replace("{H}", _indent(h, 4))
-           + (_LOOP_CONSISTENT if consistent else _LOOP_GENERAL)
+                                          REOPEN=reopen, H=indent(h, 16)))
+    src = (_HEAD.replace("{H}", indent(h, 4))
+           + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{NEIGHBOURS}", "\n".join(steps)))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
     name = f"<astar {heuristic} diag={diagonal} corr={corner_correction} cons={consistent}>"

@@ -1,59 +1,29 @@
 """Jump Point Search (Harabor and Grastien 2011), no-corner-cutting form, 8-connected.
 
 A diagonal step needs both orthogonal cells it passes to be free, as in the
-MovingAI convention. Successors are pruned by the parent's direction and found
-by straight and diagonal jumps, so JPS returns the same cost as A*.
+MovingAI convention. Successors follow the canonical ordering of that rule
+(diagonal moves before straight ones): after a straight move a node keeps its
+sideways successors only where the cell behind them is blocked, so every cell
+is reached by one canonical optimal path and JPS returns the same cost as A*.
 
-Straight jumps never loop over cells in Python: a row of the padded grid is
-contiguous, so the next wall is ``bytes.find(0)`` and the next forced
-neighbour is the next free-after-blocked pair (``find(b"\\0\\1")``) in the row
-beside it. Columns are rows of a transposed copy made once per search.
+Straight jumps never loop over cells in Python. Before the search, whole-grid
+integer arithmetic marks, for each of the four straight headings, the cells
+where a jump must stop: walls and cells with a forced neighbour. A jump is then
+one ``bytes.find`` on that row; columns are rows of a transposed copy.
+As in A*, the loop is generated once per heuristic with every step inline.
 """
 
 from __future__ import annotations
 
-import math
+from functools import cache
 from heapq import heappop, heappush
 
 from .grid import Grid
-from .heuristics import SQRT2
+from .heuristics import NAMES, SQRT2
+from .searchcode import HEURISTIC, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
-BLOCKED, OPENING, CLOSING = b"\x00", b"\x00\x01", b"\x01\x00"
-
-
-def _scan_fwd(buf: bytearray, n: int, side: int, goal: int) -> int:
-    """First jump point from ``n`` towards +1 along a row of ``buf``, or -1.
-
-    ``side`` is the offset of the rows beside it. A cell is a jump point if it
-    is the goal or has a forced neighbour: the cell beside it is free while
-    the one beside its predecessor is blocked.
-    """
-    wall = buf.find(BLOCKED, n + 1)
-    jp = wall
-    q = buf.find(OPENING, n + side, jp + side)
-    if q != -1:
-        jp = q + 1 - side
-    q = buf.find(OPENING, n - side, jp - side)
-    if q != -1:
-        jp = q + 1 + side
-    if n < goal < jp:
-        return goal
-    return -1 if jp == wall else jp
-
-
-def _scan_back(buf: bytearray, n: int, side: int, goal: int) -> int:
-    """First jump point from ``n`` towards -1 along a row of ``buf``, or -1."""
-    wall = buf.rfind(BLOCKED, 0, n)
-    jp = wall
-    q = buf.rfind(CLOSING, jp + 1 + side, n + side + 1)
-    if q != -1:
-        jp = q - side
-    q = buf.rfind(CLOSING, jp + 1 - side, n - side + 1)
-    if q != -1:
-        jp = q + side
-    if jp < goal < n:
-        return goal
-    return -1 if jp == wall else jp
+# Headings: 0 E, 1 W, 2 S, 3 N (straight), 4 SE, 5 NE, 6 SW, 7 NW; 8 = none (the start).
+DIRECTIONS = ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1))
 
 
 def transpose(grid: Grid) -> bytearray:
@@ -66,178 +36,264 @@ def transpose(grid: Grid) -> bytearray:
     return out
 
 
-def _prune_table() -> dict[tuple[int, int], list[tuple[tuple[int, int], ...]]]:
-    """Pruned directions per heading, indexed by a mask of the neighbours that decide them.
+@cache
+def _ones(n: int) -> tuple[int, int]:
+    """The integer whose n little-endian bytes are all 1, and the mask of n bytes."""
+    return int.from_bytes(b"\x01" * n, "little"), (1 << 8 * n) - 1
 
-    Diagonal (dx, dy): bit 0 = cell towards dy free, bit 1 = cell towards dx free.
-    Straight: bit 0 = next cell free, bits 1 and 2 = the two side cells free.
+
+def stop_rows(buf: bytearray, stride: int) -> tuple[bytes, bytes]:
+    """Where a jump along the rows of ``buf`` stops, towards +1 and towards -1.
+
+    A byte is 1 at a wall, or at a free cell with a forced neighbour: a free
+    cell beside it (one row up or down) whose neighbour behind is blocked.
+    Computed with shifts on the whole grid read as one little-endian integer.
     """
-    table = {}
-    for dx in (-1, 0, 1):
-        for dy in (-1, 0, 1):
-            if not (dx or dy):
-                continue
-            rows = []
-            for mask in range(8):
-                nxt, s1, s2 = mask & 1, mask >> 1 & 1, mask >> 2 & 1
-                out = []
-                if dx and dy:
-                    ok_y, ok_x = nxt, s1
-                    out += [(0, dy)] if ok_y else []
-                    out += [(dx, 0)] if ok_x else []
-                    out += [(dx, dy)] if ok_x and ok_y else []
-                elif dx:  # sides: s1 = up (-y), s2 = down (+y)
-                    out += [(dx, 0), *([(dx, -1)] if s1 else []), *([(dx, 1)] if s2 else [])] if nxt else []
-                    out += ([(0, -1)] if s1 else []) + ([(0, 1)] if s2 else [])
-                else:  # sides: s1 = left (-x), s2 = right (+x)
-                    out += [(0, dy), *([(-1, dy)] if s1 else []), *([(1, dy)] if s2 else [])] if nxt else []
-                    out += ([(-1, 0)] if s1 else []) + ([(1, 0)] if s2 else [])
-                rows.append(tuple(out))
-            table[(dx, dy)] = rows
+    n = len(buf)
+    ones, full = _ones(n)
+    c = int.from_bytes(buf, "little")
+    wall = c ^ ones
+    r = 8 * stride
+    up, down = (c << r) & full, c >> r
+    fwd = (up & ((c << r + 8) & full ^ ones) | down & (c >> r - 8 ^ ones)) & c | wall
+    back = (up & ((c << r - 8) & full ^ ones) | down & (c >> r + 8 ^ ones)) & c | wall
+    return fwd.to_bytes(n, "little"), back.to_bytes(n, "little")
+
+
+_INDEX: dict[int, tuple[int, bytes, tuple[bytes, ...]]] = {}
+_INDEX_SIZE = 4
+
+
+def jump_index(grid: Grid) -> tuple[bytes, ...]:
+    """The transposed cells and the four stop rows of ``grid``, built once per content.
+
+    Like the peers' graphs, this is per-map preparation: it is rebuilt whenever the
+    cells change (a few milliseconds on 512x512) and reused while they do not.
+    """
+    hit = _INDEX.get(id(grid))
+    if hit is not None and hit[0] == grid.stride and hit[1] == grid.cells:
+        return hit[2]
+    tcells = bytes(transpose(grid))
+    index = (tcells, *stop_rows(grid.cells, grid.stride), *stop_rows(tcells, grid.height + 2))
+    if len(_INDEX) >= _INDEX_SIZE:
+        del _INDEX[next(iter(_INDEX))]
+    _INDEX[id(grid)] = (grid.stride, bytes(grid.cells), index)
+    return index
+
+
+def _successors() -> list[tuple[int, ...]]:
+    """Canonical successor headings, indexed by heading * 32 + a mask of nearby cells.
+
+    Straight: bit 0 the next cell free, bits 1 and 2 the two side cells free
+    (up and down, or left and right), bits 3 and 4 the cells behind those free.
+    Diagonal: bit 0 the cell towards dy free, bit 1 the cell towards dx free.
+    """
+    table: list[tuple[int, ...]] = []
+    for dx, dy in DIRECTIONS:
+        for mask in range(32):
+            nxt, s1, s2 = mask & 1, mask >> 1 & 1, mask >> 2 & 1
+            f1, f2 = s1 and not mask >> 3 & 1, s2 and not mask >> 4 & 1  # forced sides
+            out: list[tuple[int, int]] = []
+            if dx and dy:
+                out += [(0, dy)] if nxt else []
+                out += [(dx, 0)] if s1 else []
+                out += [(dx, dy)] if nxt and s1 else []
+            else:
+                side1, side2 = ((0, -1), (0, 1)) if dx else ((-1, 0), (1, 0))
+                out += [(dx, dy)] if nxt else []
+                for forced, (sx, sy) in ((f1, side1), (f2, side2)):
+                    if forced:
+                        out += [(sx, sy)]
+                        out += [(dx + sx, dy + sy)] if nxt else []
+            table.append(tuple(DIRECTIONS.index(d) for d in out))
+    table += [tuple(range(8))] * 32  # heading 8: the start expands every direction
     return table
 
 
-PRUNE = _prune_table()
-ALL_DIRECTIONS = ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1))
-H_CODES = {"zero": 0, "euclidean": 1, "manhattan": 2, "octile": 3, "chebyshev": 4}
+SUCCESSORS = _successors()
 
-
-def jps_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
-               d1: float = 1.0, d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
-    """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order).
-
-    The open list is the bucketed one of A* (distinct f values in a heap, a LIFO bucket
-    each), with a closed flag per cell and reopening when a closed node improves.
-    """
-    cells = grid.cells
-    stride = grid.stride
-    size = len(cells)
-    tcells = transpose(grid)
-    tstride = grid.height + 2
-    gy, gx = divmod(goal, stride)
-    tgoal = gx * tstride + gy
-    hcode = 0 if weight == 0 else H_CODES[heuristic]
-    k = float(weight)
-    ka, kb = k * d1, k * (d2 - 2.0 * d1)
+_HEAD = '''
+def search(cells, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, a, b, k):
     inf = float("inf")
+    size = len(cells)
     g = [inf] * size
     parent = [-1] * size
-    heading: list = [None] * size
+    heading = bytearray(b"\\x08") * size
     closed = bytearray(size)
+    gy, gx = divmod(goal, stride)
+    tgoal = gx * tstride + gy
+    push, pop = heappush, heappop
+    efind, wfind, sfind, nfind = fwd.find, back.rfind, tfwd.find, tback.rfind
     g[start] = 0.0
-    sy, sx = divmod(start, stride)
-    h0 = _h(hcode, abs(sx - gx), abs(sy - gy), k, ka, kb)
-    fheap = [h0]
-    buckets = {h0: [start]}
+    nb = start
+{H}
+    f = hv
+    bucket = [start]
+    fheap = [f]
+    buckets = {f: bucket}
     bget = buckets.get
-    expanded: list[int] = []
+    expanded = []
     record = expanded.append
-    fwd, back = _scan_fwd, _scan_back
-    sqrt = math.sqrt
+    S, N = stride, -stride
+    SE, NE, SW, NW = stride + 1, 1 - stride, stride - 1, -stride - 1
+    TSE, TNE, TSW, TNW = tstride + 1, tstride - 1, 1 - tstride, -tstride - 1
+'''
 
-    def diagonal(n: int, t: int, dx: int, dy: int) -> tuple[int, int]:
-        """Diagonal jump from cell ``n`` (transposed index ``t``): (jump point or -1, steps)."""
-        step = dx + dy * stride
-        side_y = dy * stride
-        tstep = dx * tstride + dy
-        hscan = fwd if dx > 0 else back
-        vscan = fwd if dy > 0 else back
-        steps = 0
-        while True:
-            if not (cells[n + dx] and cells[n + side_y] and cells[n + step]):
-                return -1, 0
-            n += step
-            t += tstep
-            steps += 1
-            if n == goal:
-                return n, steps
-            # A scan whose first cell is a wall finds nothing; skip the call then.
-            if cells[n + dx] and hscan(cells, n, stride, goal) != -1:
-                return n, steps
-            if cells[n + side_y] and vscan(tcells, t, tstride, tgoal) != -1:
-                return n, steps
-
-    while fheap:
-        f = fheap[0]
-        bucket = buckets[f]
-        cur = bucket.pop()
-        if not bucket:
-            del buckets[f]
-            heappop(fheap)
+_BODY = '''
         if closed[cur]:
             continue
         closed[cur] = 1
         gc = g[cur]
         record(cur)
         if cur == goal:
-            return _expand_path(parent, start, goal, stride), gc, expanded
+            return parent, gc, expanded
         hd = heading[cur]
-        if hd is None:
-            dirs = ALL_DIRECTIONS
-        else:
-            dx, dy = hd
-            if dx and dy:
-                dirs = PRUNE[hd][cells[cur + dy * stride] | cells[cur + dx] << 1]
-            elif dx:
-                dirs = PRUNE[hd][cells[cur + dx] | cells[cur - stride] << 1 | cells[cur + stride] << 2]
-            else:
-                dirs = PRUNE[hd][cells[cur + dy * stride] | cells[cur - 1] << 1 | cells[cur + 1] << 2]
         cy, cx = divmod(cur, stride)
         tcur = cx * tstride + cy
+        if hd == 0:
+            dirs = succ[cells[cur + 1] | cells[cur + N] << 1 | cells[cur + S] << 2
+                        | cells[cur + NW] << 3 | cells[cur + SW] << 4]
+        elif hd == 1:
+            dirs = succ[32 | cells[cur - 1] | cells[cur + N] << 1 | cells[cur + S] << 2
+                        | cells[cur + NE] << 3 | cells[cur + SE] << 4]
+        elif hd == 2:
+            dirs = succ[64 | cells[cur + S] | cells[cur - 1] << 1 | cells[cur + 1] << 2
+                        | cells[cur + NW] << 3 | cells[cur + NE] << 4]
+        elif hd == 3:
+            dirs = succ[96 | cells[cur + N] | cells[cur - 1] << 1 | cells[cur + 1] << 2
+                        | cells[cur + SW] << 3 | cells[cur + SE] << 4]
+        elif hd == 4:
+            dirs = succ[128 | cells[cur + S] | cells[cur + 1] << 1]
+        elif hd == 5:
+            dirs = succ[160 | cells[cur + N] | cells[cur + 1] << 1]
+        elif hd == 6:
+            dirs = succ[192 | cells[cur + S] | cells[cur - 1] << 1]
+        elif hd == 7:
+            dirs = succ[224 | cells[cur + N] | cells[cur - 1] << 1]
+        else:
+            dirs = succ[256]
         for d in dirs:
-            dx, dy = d
-            if dx and dy:
-                jp, steps = diagonal(cur, tcur, dx, dy)
-                if jp == -1:
-                    continue
-                ng = gc + steps * SQRT2
-                jx, jy = cx + dx * steps, cy + dy * steps
-            elif dx:
-                jp = (fwd if dx > 0 else back)(cells, cur, stride, goal)
-                if jp == -1:
-                    continue
-                ng = gc + abs(jp - cur)
-                jx, jy = cx + jp - cur, cy
-            else:
-                t = (fwd if dy > 0 else back)(tcells, tcur, tstride, tgoal)
-                if t == -1:
-                    continue
-                ng = gc + abs(t - tcur)
-                jx, jy = cx, cy + t - tcur
-                jp = jy * stride + jx
-            if ng < g[jp]:
-                g[jp] = ng
-                parent[jp] = cur
-                heading[jp] = d
-                closed[jp] = 0
-                ax = jx - gx if jx > gx else gx - jx
-                ay = jy - gy if jy > gy else gy - jy
-                if hcode == 3:
-                    f = ng + ka * (ax + ay) + kb * (ax if ax < ay else ay)
-                elif hcode == 1:
-                    f = ng + k * sqrt(ax * ax + ay * ay)
+{JUMPS}
+            if ng < g[nb]:
+                g[nb] = ng
+                parent[nb] = cur
+                heading[nb] = d
+                closed[nb] = 0
+{H}
+                nf = ng + hv
+                nbucket = bget(nf)
+                if nbucket is None:
+                    buckets[nf] = [nb]
+                    push(fheap, nf)
                 else:
-                    f = ng + _h(hcode, ax, ay, k, ka, kb)
-                bucket = bget(f)
-                if bucket is None:
-                    buckets[f] = [jp]
-                    heappush(fheap, f)
-                else:
-                    bucket.append(jp)
-    return [], None, expanded
+                    nbucket.append(nb)
+    return None, None, expanded
+'''
+
+# Straight jumps: one find in the stop row; the goal stops a jump that passes it.
+_STRAIGHT = {
+    0: '''nb = efind(1, cur + 1)
+if cur < goal < nb:
+    nb = goal
+elif not cells[nb]:
+    continue
+ng = gc + (nb - cur)''',
+    1: '''nb = wfind(1, 0, cur)
+if nb < goal < cur:
+    nb = goal
+elif not cells[nb]:
+    continue
+ng = gc + (cur - nb)''',
+    2: '''t = sfind(1, tcur + 1)
+if tcur < tgoal < t:
+    t = tgoal
+elif not tcells[t]:
+    continue
+ng = gc + (t - tcur)
+nb = cur + (t - tcur) * stride''',
+    3: '''t = nfind(1, 0, tcur)
+if t < tgoal < tcur:
+    t = tgoal
+elif not tcells[t]:
+    continue
+ng = gc + (tcur - t)
+nb = cur - (tcur - t) * stride''',
+}
+
+# A diagonal jump steps while both cells it passes are free, and stops at the goal or
+# where a straight jump along either of its components would find a jump point.
+_DIAGONAL = '''nb = cur
+t = tcur
+steps = 0
+while cells[nb + {X}] and cells[nb + {Y}] and cells[nb + {XY}]:
+    nb += {XY}
+    t += {TXY}
+    steps += 1
+    if nb == goal:
+        break
+    if cells[nb + {X}]:
+        {HSCAN}
+    if cells[nb + {Y}]:
+        {VSCAN}
+else:
+    continue
+ng = gc + steps * SQRT2'''
+
+_HSCAN = {1: "q = efind(1, nb + 1)\nif cells[q] or nb < goal < q:\n    break",
+          -1: "q = wfind(1, 0, nb)\nif cells[q] or q < goal < nb:\n    break"}
+_VSCAN = {1: "q = sfind(1, t + 1)\nif tcells[q] or t < tgoal < q:\n    break",
+          -1: "q = nfind(1, 0, t)\nif tcells[q] or q < tgoal < t:\n    break"}
 
 
-def _h(code: int, ax: int, ay: int, k: float, ka: float, kb: float) -> float:
-    """The scaled heuristic for absolute offsets (ax, ay), by code (see H_CODES)."""
-    if code == 0:
-        return 0.0
-    if code == 1:
-        return k * math.sqrt(ax * ax + ay * ay)
-    if code == 2:
-        return k * (ax + ay)
-    if code == 3:
-        return ka * (ax + ay) + kb * min(ax, ay)
-    return k * max(ax, ay)
+def _block(code: str, spaces: int) -> str:
+    pad = " " * spaces
+    return "\n".join(pad + line for line in code.splitlines())
+
+
+def _jump(d: int) -> str:
+    """The code that sets ``nb`` and ``ng`` for a jump in direction ``d`` (or continues)."""
+    if d < 4:
+        return _STRAIGHT[d]
+    dx, dy = DIRECTIONS[d]
+    name = ("S" if dy > 0 else "N") + ("E" if dx > 0 else "W")
+    return _DIAGONAL.format(
+        X=str(dx), Y="S" if dy > 0 else "N", XY=name, TXY="T" + name,
+        HSCAN=_block(_HSCAN[dx], 8).strip(), VSCAN=_block(_VSCAN[dy], 8).strip())
+
+
+@cache
+def _compile(heuristic: str, consistent: bool):
+    """Build the search function for one heuristic."""
+    h = HEURISTIC[heuristic]
+    jumps = []
+    for d in (0, 1, 2, 3, 4, 5, 6, 7):
+        jumps.append(f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16))
+    src = (_HEAD.replace("{H}", indent(h, 4))
+           + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
+           + _BODY.replace("{JUMPS}", "\n".join(jumps)).replace("{H}", indent(h, 16)))
+    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": SUCCESSORS}
+    exec(compile(src, f"<jps {heuristic} cons={consistent}>", "exec"), scope)
+    return scope["search"], src
+
+
+def _variant(heuristic: str, weight: float, d1: float, d2: float):
+    if heuristic not in NAMES:
+        raise ValueError(f"unknown heuristic {heuristic!r}")
+    if weight == 0.0:
+        heuristic = "zero"
+    return _compile(heuristic, is_consistent(heuristic, weight, True, d1, d2))[0]
+
+
+def jps_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
+               d1: float = 1.0, d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
+    """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order)."""
+    search = _variant(heuristic, weight, d1, d2)
+    k = float(weight)
+    parent, cost, expanded = search(grid.cells, *jump_index(grid), start, goal, grid.stride,
+                                    grid.height + 2, k * d1, k * (d2 - 2.0 * d1), k)
+    if parent is None:
+        return [], None, expanded
+    return _expand_path(parent, start, goal, grid.stride), cost, expanded
 
 
 def _sign(v: int) -> int:
