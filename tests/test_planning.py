@@ -103,14 +103,16 @@ def test_heuristic_formulas(dx, dy, d1, d2):
 @pytest.mark.parametrize("k", [0.5, 1.0, 2.5])
 def test_inline_heuristic_applies_gain(name, k):
     """The heuristic code generated into the A* and JPS loops matches its formula times K."""
-    from pathbot.planning.searchcode import HEURISTIC
+    from pathbot.planning.searchcode import HEURISTIC, HEURISTIC_SETUP, indent
     d1, d2 = 1.0, H.SQRT2
     base = H.distance_function(name, d1, d2)
-    stride, gx, gy = 40, 20, 9
-    for x, y in [(20, 9), (4, 24), (23, 13), (27, 7), (0, 0)]:
-        scope = {"nb": y * stride + x, "stride": stride, "gx": gx, "gy": gy, "k": k,
-                 "a": k * d1, "b": k * (d2 - 2 * d1)}
-        exec(HEURISTIC[name].replace(";", "\n").replace("\n ", "\n"), scope)
+    stride, rows, gx, gy = 40, 30, 20, 9
+    scope = {"size": stride * rows, "stride": stride, "gx": gx, "gy": gy, "k": k,
+             "a": k * d1, "b": k * (d2 - 2 * d1)}
+    exec(indent(HEURISTIC_SETUP[name], 0), scope)
+    for x, y in [(20, 9), (4, 29), (23, 13), (39, 7), (0, 0)]:
+        scope["nb"] = y * stride + x
+        exec(indent(HEURISTIC[name], 0), scope)
         assert scope["hv"] == pytest.approx(k * base(x - gx, y - gy))
 
 

@@ -23,7 +23,7 @@ from heapq import heappop, heappush
 
 from .grid import Grid
 from .heuristics import NAMES, SQRT2
-from .searchcode import HEURISTIC, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
+from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
 _HEAD = '''
 def search(cells, start, goal, stride, a, b, k):
@@ -33,6 +33,7 @@ def search(cells, start, goal, stride, a, b, k):
     parent = [-1] * size
     closed = bytearray(size)
     gy, gx = divmod(goal, stride)
+{HS}
     push, pop = heappush, heappop
     g[start] = 0.0
     nb = start
@@ -45,6 +46,7 @@ def search(cells, start, goal, stride, a, b, k):
     expanded = []
     record = expanded.append
     E, W, S, N = 1, -1, stride, -stride
+    SE, NE, SW, NW = stride + 1, 1 - stride, stride - 1, -stride - 1
 '''
 
 _BODY = '''
@@ -89,9 +91,9 @@ def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent
         for ox, fx in (("E", "e"), ("W", "w")):
             for oy, fy in (("S", "s"), ("N", "n")):
                 cond = f"{fx} and {fy} and cells[nb]" if corner_correction else "cells[nb]"
-                steps.append(_STEP.format(off=f"{ox} + {oy}", cond=cond, cost="g2",
+                steps.append(_STEP.format(off=oy + ox, cond=cond, cost="g2",
                                           REOPEN=reopen, H=indent(h, 16)))
-    src = (_HEAD.replace("{H}", indent(h, 4))
+    src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{NEIGHBOURS}", "\n".join(steps)))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}

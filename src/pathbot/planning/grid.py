@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
+from typing import TypeVar
 
 Cell = tuple[int, int]
+T = TypeVar("T")
 
 
 class Grid:
@@ -15,7 +17,7 @@ class Grid:
     ``(y + 1) * stride + (x + 1)`` where ``stride = width + 2``.
     """
 
-    __slots__ = ("width", "height", "stride", "cells")
+    __slots__ = ("width", "height", "stride", "cells", "_derived")
 
     def __init__(self, width: int, height: int, cells: bytearray | None = None) -> None:
         if width < 1 or height < 1:
@@ -32,6 +34,7 @@ class Grid:
         elif len(cells) != size:
             raise ValueError("padded cell buffer has the wrong size")
         self.cells = cells
+        self._derived: tuple[bytes, dict] | None = None
 
     @classmethod
     def from_rows(cls, rows: Sequence[str] | Sequence[Sequence[bool]],
@@ -83,6 +86,15 @@ class Grid:
         """Every blocked cell, row by row."""
         return [(x, y) for y in range(self.height) for x in range(self.width)
                 if self.cells[self.index(x, y)] == 0]
+
+    def derived(self, key: str, build: Callable[[Grid], T]) -> T:
+        """``build(self)``, computed once per cell content and reused while the cells stay the same."""
+        cache = self._derived
+        if cache is None or cache[0] != self.cells:
+            cache = self._derived = (bytes(self.cells), {})
+        if key not in cache[1]:
+            cache[1][key] = build(self)
+        return cache[1][key]
 
     def copy(self) -> Grid:
         return Grid(self.width, self.height, bytearray(self.cells))

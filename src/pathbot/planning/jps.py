@@ -20,7 +20,7 @@ from heapq import heappop, heappush
 
 from .grid import Grid
 from .heuristics import NAMES, SQRT2
-from .searchcode import HEURISTIC, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
+from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
 # Headings: 0 E, 1 W, 2 S, 3 N (straight), 4 SE, 5 NE, 6 SW, 7 NW; 8 = none (the start).
 DIRECTIONS = ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1))
@@ -60,25 +60,18 @@ def stop_rows(buf: bytearray, stride: int) -> tuple[bytes, bytes]:
     return fwd.to_bytes(n, "little"), back.to_bytes(n, "little")
 
 
-_INDEX: dict[int, tuple[int, bytes, tuple[bytes, ...]]] = {}
-_INDEX_SIZE = 4
-
-
 def jump_index(grid: Grid) -> tuple[bytes, ...]:
-    """The transposed cells and the four stop rows of ``grid``, built once per content.
+    """The transposed cells and the four stop rows of ``grid``, kept with the grid.
 
     Like the peers' graphs, this is per-map preparation: it is rebuilt whenever the
     cells change (a few milliseconds on 512x512) and reused while they do not.
     """
-    hit = _INDEX.get(id(grid))
-    if hit is not None and hit[0] == grid.stride and hit[1] == grid.cells:
-        return hit[2]
+    return grid.derived("jps", _build_index)
+
+
+def _build_index(grid: Grid) -> tuple[bytes, ...]:
     tcells = bytes(transpose(grid))
-    index = (tcells, *stop_rows(grid.cells, grid.stride), *stop_rows(tcells, grid.height + 2))
-    if len(_INDEX) >= _INDEX_SIZE:
-        del _INDEX[next(iter(_INDEX))]
-    _INDEX[id(grid)] = (grid.stride, bytes(grid.cells), index)
-    return index
+    return (tcells, *stop_rows(grid.cells, grid.stride), *stop_rows(tcells, grid.height + 2))
 
 
 def _successors() -> list[tuple[int, ...]]:
@@ -121,6 +114,7 @@ def search(cells, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, 
     heading = bytearray(b"\\x08") * size
     closed = bytearray(size)
     gy, gx = divmod(goal, stride)
+{HS}
     tgoal = gx * tstride + gy
     push, pop = heappush, heappop
     efind, wfind, sfind, nfind = fwd.find, back.rfind, tfwd.find, tback.rfind
@@ -268,7 +262,7 @@ def _compile(heuristic: str, consistent: bool):
     jumps = []
     for d in (0, 1, 2, 3, 4, 5, 6, 7):
         jumps.append(f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16))
-    src = (_HEAD.replace("{H}", indent(h, 4))
+    src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{JUMPS}", "\n".join(jumps)).replace("{H}", indent(h, 16)))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": SUCCESSORS}

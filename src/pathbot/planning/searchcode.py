@@ -42,16 +42,25 @@ LOOP_GENERAL = '''
             pop(fheap)
 '''
 
-# Each heuristic computes hv for cell nb; a = k * d1, b = k * (d2 - 2 * d1).
+# Each heuristic computes hv for cell nb from per-search tables that HEURISTIC_SETUP
+# builds: xs[x] = |x - gx| by column, ys[y] = |y - gy| by row, and the scaled values, so
+# the inner loop does no abs() and no int-by-float products; a = k * d1, b = k * (d2 - 2 * d1).
+_AXES = ("xs = [x - gx if x > gx else gx - x for x in range(stride)]; "
+         "ys = [y - gy if y > gy else gy - y for y in range(size // stride)]; ")
+HEURISTIC_SETUP = {
+    "zero": "pass",
+    "euclidean": _AXES + "x2 = [v * v for v in xs]; y2 = [v * v for v in ys]",
+    "manhattan": _AXES + "kx = [k * v for v in xs]; ky = [k * v for v in ys]",
+    "chebyshev": _AXES + "kt = [k * i for i in range(stride + size // stride)]",
+    "octile": _AXES + "sa = [a * i for i in range(stride + size // stride)]; "
+                      "sb = [b * i for i in range(stride + size // stride)]",
+}
 HEURISTIC = {
     "zero": "hv = 0.0",
-    "euclidean": "dx = nb % stride - gx; dy = nb // stride - gy; hv = k * (dx * dx + dy * dy) ** 0.5",
-    "manhattan": "dx = nb % stride - gx; dy = nb // stride - gy; "
-                 "hv = k * ((dx if dx > 0 else -dx) + (dy if dy > 0 else -dy))",
-    "chebyshev": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
-                 "dy = dy if dy > 0 else -dy; hv = k * (dx if dx > dy else dy)",
-    "octile": "dx = nb % stride - gx; dy = nb // stride - gy; dx = dx if dx > 0 else -dx; "
-              "dy = dy if dy > 0 else -dy; hv = a * (dx + dy) + b * (dx if dx < dy else dy)",
+    "euclidean": "hv = k * (x2[nb % stride] + y2[nb // stride]) ** 0.5",
+    "manhattan": "hv = kx[nb % stride] + ky[nb // stride]",
+    "chebyshev": "dx = xs[nb % stride]; dy = ys[nb // stride]; hv = kt[dx if dx > dy else dy]",
+    "octile": "dx = xs[nb % stride]; dy = ys[nb // stride]; hv = sa[dx + dy] + sb[dx if dx < dy else dy]",
 }
 
 
