@@ -1,8 +1,9 @@
 """A* (and Dijkstra, A* with the zero heuristic) on a padded flat grid.
 
 The inner loop is specialised once per (heuristic, moves, corner rule, consistency) from
-the templates below, with the heuristic and the eight neighbour checks written out
-inline: no per-node objects, no per-neighbour function calls.
+the templates below, with the heuristic written out inline: no per-node objects, no
+per-neighbour function calls. The moves from a cell come from its legal-move byte
+(gridindex), so walls and the corner rule cost nothing in the loop.
 
 The open list is a heap of distinct f values, each with a bucket (a list) of the cells
 that have it; a bucket pops last-in first-out, which prefers the deeper node among equal
@@ -22,13 +23,14 @@ from functools import cache
 from heapq import heappop, heappush
 
 from .grid import Grid
+from .gridindex import DIRECTIONS, legal_moves
 from .heuristics import NAMES, SQRT2
 from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
 _HEAD = '''
-def search(cells, start, goal, stride, a, b, k):
+def search(moves, straight, diagonal, start, goal, stride, a, b, k):
     inf = float("inf")
-    size = len(cells)
+    size = len(moves)
     g = [inf] * size
     parent = [-1] * size
     closed = bytearray(size)
@@ -45,8 +47,6 @@ def search(cells, start, goal, stride, a, b, k):
     bget = buckets.get
     expanded = []
     record = expanded.append
-    E, W, S, N = 1, -1, stride, -stride
-    SE, NE, SW, NW = stride + 1, 1 - stride, stride - 1, -stride - 1
 '''
 
 _BODY = '''
@@ -57,16 +57,20 @@ _BODY = '''
         record(cur)
         if cur == goal:
             return parent, gc, expanded
-        e, w, s, n = cells[cur + E], cells[cur + W], cells[cur + S], cells[cur + N]
+        m = moves[cur]
         g1 = gc + 1.0
+        for off in straight[m]:
+{STEP1}
         g2 = gc + SQRT2
-{NEIGHBOURS}
+        for off in diagonal[m]:
+{STEP2}
     return None, None, expanded
 '''
 
+# One move to nb = cur + off costing g1 (straight) or g2 (diagonal); walls and the
+# corner rule are already out of the move tables.
 _STEP = '''
-        nb = cur + {off}
-        if {cond}:
+            nb = cur + off
             if {cost} < g[nb]:
                 g[nb] = {cost}
                 parent[nb] = cur
@@ -80,22 +84,16 @@ _STEP = '''
                 else:
                     nbucket.append(nb)'''
 
+
 @cache
 def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent: bool):
     """Build the specialised search function for one combination of options."""
     h = HEURISTIC[heuristic]
     reopen = "" if consistent else "                closed[nb] = 0"
-    steps = [_STEP.format(off=off, cond=flag, cost="g1", REOPEN=reopen, H=indent(h, 16))
-             for off, flag in (("E", "e"), ("W", "w"), ("S", "s"), ("N", "n"))]
-    if diagonal:
-        for ox, fx in (("E", "e"), ("W", "w")):
-            for oy, fy in (("S", "s"), ("N", "n")):
-                cond = f"{fx} and {fy} and cells[nb]" if corner_correction else "cells[nb]"
-                steps.append(_STEP.format(off=oy + ox, cond=cond, cost="g2",
-                                          REOPEN=reopen, H=indent(h, 16)))
+    step1, step2 = (_STEP.format(cost=c, REOPEN=reopen, H=indent(h, 16)) for c in ("g1", "g2"))
     src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
-           + _BODY.replace("{NEIGHBOURS}", "\n".join(steps)))
+           + _BODY.replace("{STEP1}", step1).replace("{STEP2}", step2))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
     name = f"<astar {heuristic} diag={diagonal} corr={corner_correction} cons={consistent}>"
     exec(compile(src, name, "exec"), scope)
@@ -118,13 +116,23 @@ def prepare(heuristic: str, weight: float, diagonal: bool, corner_correction: bo
     _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
 
 
+@cache
+def _offsets(stride: int) -> tuple[list[tuple[int, ...]], list[tuple[int, ...]]]:
+    """For each legal-move byte, the index offsets of its straight and of its diagonal moves."""
+    offs = [dx + dy * stride for dx, dy in DIRECTIONS]
+    straight = [tuple(offs[i] for i in range(4) if m >> i & 1) for m in range(256)]
+    diagonal = [tuple(offs[i] for i in range(4, 8) if m >> i & 1) for m in range(256)]
+    return straight, diagonal
+
+
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
                  diagonal: bool, corner_correction: bool, d1: float = 1.0,
                  d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
     """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order)."""
     search = _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
     k = float(weight)
-    parent, cost, expanded = search(grid.cells, start, goal, grid.stride,
+    moves = legal_moves(grid, diagonal, corner_correction)
+    parent, cost, expanded = search(moves, *_offsets(grid.stride), start, goal, grid.stride,
                                     k * d1, k * (d2 - 2.0 * d1), k)
     if parent is None:
         return [], None, expanded

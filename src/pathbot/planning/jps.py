@@ -15,98 +15,54 @@ As in A*, the loop is generated once per heuristic with every step inline.
 
 from __future__ import annotations
 
-from functools import cache
+from functools import cache, partial
 from heapq import heappop, heappush
 
 from .grid import Grid
+from .gridindex import DIRECTIONS, jump_index
 from .heuristics import NAMES, SQRT2
 from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
 
-# Headings: 0 E, 1 W, 2 S, 3 N (straight), 4 SE, 5 NE, 6 SW, 7 NW; 8 = none (the start).
-DIRECTIONS = ((1, 0), (-1, 0), (0, 1), (0, -1), (1, 1), (1, -1), (-1, 1), (-1, -1))
+# Headings are move numbers (gridindex.DIRECTIONS); 8 = none, the start.
 
 
-def transpose(grid: Grid) -> bytearray:
-    """The padded cells with rows and columns swapped: (x, y) at (x + 1) * (h + 2) + y + 1."""
-    s, st = grid.stride, grid.height + 2
-    out = bytearray(s * st)
-    cells = grid.cells
-    for c in range(s):
-        out[c * st:(c + 1) * st] = cells[c::s]
-    return out
-
-
-@cache
-def _ones(n: int) -> tuple[int, int]:
-    """The integer whose n little-endian bytes are all 1, and the mask of n bytes."""
-    return int.from_bytes(b"\x01" * n, "little"), (1 << 8 * n) - 1
-
-
-def stop_rows(buf: bytearray, stride: int) -> tuple[bytes, bytes]:
-    """Where a jump along the rows of ``buf`` stops, towards +1 and towards -1.
-
-    A byte is 1 at a wall, or at a free cell with a forced neighbour: a free
-    cell beside it (one row up or down) whose neighbour behind is blocked.
-    Computed with shifts on the whole grid read as one little-endian integer.
-    """
-    n = len(buf)
-    ones, full = _ones(n)
-    c = int.from_bytes(buf, "little")
-    wall = c ^ ones
-    r = 8 * stride
-    up, down = (c << r) & full, c >> r
-    fwd = (up & ((c << r + 8) & full ^ ones) | down & (c >> r - 8 ^ ones)) & c | wall
-    back = (up & ((c << r - 8) & full ^ ones) | down & (c >> r + 8 ^ ones)) & c | wall
-    return fwd.to_bytes(n, "little"), back.to_bytes(n, "little")
-
-
-def jump_index(grid: Grid) -> tuple[bytes, ...]:
-    """The transposed cells and the four stop rows of ``grid``, kept with the grid.
-
-    Like the peers' graphs, this is per-map preparation: it is rebuilt whenever the
-    cells change (a few milliseconds on 512x512) and reused while they do not.
-    """
-    return grid.derived("jps", _build_index)
-
-
-def _build_index(grid: Grid) -> tuple[bytes, ...]:
-    tcells = bytes(transpose(grid))
-    return (tcells, *stop_rows(grid.cells, grid.stride), *stop_rows(tcells, grid.height + 2))
+def _free(code: int, dx: int, dy: int) -> bool:
+    """True if neighbourhood byte ``code`` says the neighbour towards (dx, dy) is free."""
+    return bool(code >> DIRECTIONS.index((dx, dy)) & 1)
 
 
 def _successors() -> list[tuple[int, ...]]:
-    """Canonical successor headings, indexed by heading * 32 + a mask of nearby cells.
+    """Canonical successor headings, indexed by heading * 256 + the neighbourhood byte.
 
-    Straight: bit 0 the next cell free, bits 1 and 2 the two side cells free
-    (up and down, or left and right), bits 3 and 4 the cells behind those free.
-    Diagonal: bit 0 the cell towards dy free, bit 1 the cell towards dx free.
+    After a diagonal move: its two components where free, and the diagonal where both are.
+    After a straight move: straight on where free, and on each side whose cell is free
+    while the cell behind it is blocked (a forced neighbour), that side and the diagonal
+    towards it. Heading 8 is the start, which expands every direction.
     """
     table: list[tuple[int, ...]] = []
     for dx, dy in DIRECTIONS:
-        for mask in range(32):
-            nxt, s1, s2 = mask & 1, mask >> 1 & 1, mask >> 2 & 1
-            f1, f2 = s1 and not mask >> 3 & 1, s2 and not mask >> 4 & 1  # forced sides
+        for code in range(256):
+            free = partial(_free, code)
             out: list[tuple[int, int]] = []
             if dx and dy:
-                out += [(0, dy)] if nxt else []
-                out += [(dx, 0)] if s1 else []
-                out += [(dx, dy)] if nxt and s1 else []
+                out += [(0, dy)] if free(0, dy) else []
+                out += [(dx, 0)] if free(dx, 0) else []
+                out += [(dx, dy)] if free(0, dy) and free(dx, 0) else []
             else:
-                side1, side2 = ((0, -1), (0, 1)) if dx else ((-1, 0), (1, 0))
-                out += [(dx, dy)] if nxt else []
-                for forced, (sx, sy) in ((f1, side1), (f2, side2)):
-                    if forced:
+                out += [(dx, dy)] if free(dx, dy) else []
+                for sx, sy in ((dy, dx), (-dy, -dx)):  # the two sides
+                    if free(sx, sy) and not free(sx - dx, sy - dy):
                         out += [(sx, sy)]
-                        out += [(dx + sx, dy + sy)] if nxt else []
+                        out += [(dx + sx, dy + sy)] if free(dx, dy) else []
             table.append(tuple(DIRECTIONS.index(d) for d in out))
-    table += [tuple(range(8))] * 32  # heading 8: the start expands every direction
+    table += [tuple(range(8))] * 256
     return table
 
 
 SUCCESSORS = _successors()
 
 _HEAD = '''
-def search(cells, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, a, b, k):
+def search(cells, nbhd, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, a, b, k):
     inf = float("inf")
     size = len(cells)
     g = [inf] * size
@@ -144,35 +100,14 @@ _BODY = '''
         hd = heading[cur]
         cy, cx = divmod(cur, stride)
         tcur = cx * tstride + cy
-        if hd == 0:
-            dirs = succ[cells[cur + 1] | cells[cur + N] << 1 | cells[cur + S] << 2
-                        | cells[cur + NW] << 3 | cells[cur + SW] << 4]
-        elif hd == 1:
-            dirs = succ[32 | cells[cur - 1] | cells[cur + N] << 1 | cells[cur + S] << 2
-                        | cells[cur + NE] << 3 | cells[cur + SE] << 4]
-        elif hd == 2:
-            dirs = succ[64 | cells[cur + S] | cells[cur - 1] << 1 | cells[cur + 1] << 2
-                        | cells[cur + NW] << 3 | cells[cur + NE] << 4]
-        elif hd == 3:
-            dirs = succ[96 | cells[cur + N] | cells[cur - 1] << 1 | cells[cur + 1] << 2
-                        | cells[cur + SW] << 3 | cells[cur + SE] << 4]
-        elif hd == 4:
-            dirs = succ[128 | cells[cur + S] | cells[cur + 1] << 1]
-        elif hd == 5:
-            dirs = succ[160 | cells[cur + N] | cells[cur + 1] << 1]
-        elif hd == 6:
-            dirs = succ[192 | cells[cur + S] | cells[cur - 1] << 1]
-        elif hd == 7:
-            dirs = succ[224 | cells[cur + N] | cells[cur - 1] << 1]
-        else:
-            dirs = succ[256]
+        dirs = succ[hd << 8 | nbhd[cur]]
         for d in dirs:
 {JUMPS}
             if ng < g[nb]:
                 g[nb] = ng
                 parent[nb] = cur
                 heading[nb] = d
-                closed[nb] = 0
+{REOPEN}
 {H}
                 nf = ng + hv
                 nbucket = bget(nf)
@@ -264,7 +199,8 @@ def _compile(heuristic: str, consistent: bool):
         jumps.append(f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16))
     src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
-           + _BODY.replace("{JUMPS}", "\n".join(jumps)).replace("{H}", indent(h, 16)))
+           + _BODY.replace("{JUMPS}", "\n".join(jumps)).replace("{H}", indent(h, 16))
+           .replace("{REOPEN}", "" if consistent else "                closed[nb] = 0"))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": SUCCESSORS}
     exec(compile(src, f"<jps {heuristic} cons={consistent}>", "exec"), scope)
     return scope["search"], src
