@@ -23,7 +23,7 @@ sys.path.insert(0, str(ROOT / "src"))
 
 from pathbot.maps.movingai import load_map, load_scenarios, matches_optimal  # noqa: E402
 from pathbot.planning import Grid, plan  # noqa: E402
-from pathbot.planning.jps import jump_index  # noqa: E402
+from pathbot.planning.gridindex import jump_index, legal_moves  # noqa: E402
 
 DATA = ROOT.parent / "shared" / "benchmarks" / "movingai"
 MAPS = ["Boston_0_256", "Paris_1_256", "den602d", "64room_005", "random512-40-5", "maze512-32-9"]
@@ -155,9 +155,12 @@ def main() -> int:
     for name in args.maps:
         grid = load_map(DATA / f"{name}.map")
         scens = pick(load_scenarios(DATA / f"{name}.map.scen"), args.per_map)
+        # per-map preparation (kept with the grid), like the peers' graphs: reported apart
         t0 = time.perf_counter()
-        jump_index(grid)  # per-map preparation, like the peers' graphs; reported apart
-        prep[name] = time.perf_counter() - t0
+        legal_moves(grid, True, True)
+        t1 = time.perf_counter()
+        jump_index(grid)
+        prep[name] = (t1 - t0, time.perf_counter() - t1)
         jobs = {"pathbot A*": partial(run_pathbot, grid, scens, "astar"),
                 "pathbot JPS": partial(run_pathbot, grid, scens, "jps")}
         if "pathfinding" in peers:
@@ -189,9 +192,13 @@ def main() -> int:
         if peer in totals:
             print(f"  A*  vs {peer:11}: {totals[peer] / a:6.2f}x    JPS vs {peer:11}: "
                   f"{totals[peer] / j:6.2f}x")
-    print("\nper-map preparation, not in the times above: pathbot JPS jump index "
-          + ", ".join(f"{k} {v * 1000:.1f} ms" for k, v in prep.items()))
-    print("(the peers build their grid, graph or node objects once per map too, untimed)")
+    print("\nper-map preparation, once per map and not in the times above (the peers build "
+          "their grids, graphs or node objects once per map too, untimed):")
+    for k, (ta, tj) in prep.items():
+        print(f"  {k:16} A* legal moves {ta * 1000:5.1f} ms   JPS index {tj * 1000:5.1f} ms")
+    ta, tj = (sum(v[i] for v in prep.values()) for i in (0, 1))
+    print(f"  with it counted: A* vs pathfinding {totals.get('pathfinding', 0) / (a + ta):.2f}x, "
+          f"JPS vs pathfinding {totals.get('pathfinding', 0) / (j + tj):.2f}x")
     small = load_map(DATA / f"{SMALL}.map")
     sc = pick(load_scenarios(DATA / f"{SMALL}.map.scen"), 50)
     _, ts = run_pathbot(small, sc, "astar")

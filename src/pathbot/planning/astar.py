@@ -1,25 +1,19 @@
 """A* (and Dijkstra, A* with the zero heuristic) on a padded flat grid.
 
-The inner loop is specialised once per (heuristic, moves, corner rule, consistency) from
-the templates below, with the heuristic written out inline: no per-node objects, no
-per-neighbour function calls. The moves from a cell come from its legal-move byte
-(gridindex), so walls and the corner rule cost nothing in the loop.
+The inner loop is generated once per (heuristic, consistency) from the templates below,
+with the heuristic written out inline: no per-node objects, no per-neighbour function
+calls. The moves from a cell come from its legal-move byte (gridindex), so walls and the
+corner rule cost nothing in the loop.
 
-The open list is a heap of distinct f values, each with a bucket (a list) of the cells
-that have it; a bucket pops last-in first-out, which prefers the deeper node among equal
-f. Octile costs repeat a lot, so the heap stays small and holds plain floats. Stale
-entries are skipped with a closed flag.
-
-With a consistent heuristic, f never decreases along the search, so the loop keeps
-popping the current bucket without looking at the heap, and a closed node never
-improves. Otherwise (weighted, or an admissible but inconsistent octile) every pop takes
-the smallest f and a node whose cost improves after it was closed is reopened, so any
-admissible heuristic still yields an optimal cost.
+The open list is searchcode's f-value buckets. With a consistent heuristic a closed
+node never improves; otherwise (weighted, or an admissible but inconsistent octile) a
+node whose cost improves after it was closed is reopened, so any admissible heuristic
+still yields an optimal cost.
 """
 
 from __future__ import annotations
 
-from functools import cache
+from functools import cache, lru_cache
 from heapq import heappop, heappush
 
 from .grid import Grid
@@ -86,8 +80,8 @@ _STEP = '''
 
 
 @cache
-def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent: bool):
-    """Build the specialised search function for one combination of options."""
+def _compile(heuristic: str, consistent: bool):
+    """Build the search function for one heuristic, with or without reopening."""
     h = HEURISTIC[heuristic]
     reopen = "" if consistent else "                closed[nb] = 0"
     step1, step2 = (_STEP.format(cost=c, REOPEN=reopen, H=indent(h, 16)) for c in ("g1", "g2"))
@@ -95,28 +89,26 @@ def _compile(heuristic: str, diagonal: bool, corner_correction: bool, consistent
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{STEP1}", step1).replace("{STEP2}", step2))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
-    name = f"<astar {heuristic} diag={diagonal} corr={corner_correction} cons={consistent}>"
+    name = f"<astar {heuristic} consistent={consistent}>"
     exec(compile(src, name, "exec"), scope)
     return scope["search"]
 
 
-def _variant(heuristic: str, weight: float, diagonal: bool, corner_correction: bool,
-             d1: float, d2: float):
+def _variant(heuristic: str, weight: float, diagonal: bool, d1: float, d2: float):
     if heuristic not in NAMES:
         raise ValueError(f"unknown heuristic {heuristic!r}")
     if weight == 0.0:
         heuristic = "zero"
-    return _compile(heuristic, diagonal, corner_correction,
-                    is_consistent(heuristic, weight, diagonal, d1, d2))
+    return _compile(heuristic, is_consistent(heuristic, weight, diagonal, d1, d2))
 
 
-def prepare(heuristic: str, weight: float, diagonal: bool, corner_correction: bool,
-            d1: float = 1.0, d2: float = SQRT2) -> None:
+def prepare(heuristic: str, weight: float, diagonal: bool, d1: float = 1.0,
+            d2: float = SQRT2) -> None:
     """Build (once) the search function these options will use."""
-    _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
+    _variant(heuristic, weight, diagonal, d1, d2)
 
 
-@cache
+@lru_cache(maxsize=16)
 def _offsets(stride: int) -> tuple[list[tuple[int, ...]], list[tuple[int, ...]]]:
     """For each legal-move byte, the index offsets of its straight and of its diagonal moves."""
     offs = [dx + dy * stride for dx, dy in DIRECTIONS]
@@ -129,7 +121,7 @@ def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: floa
                  diagonal: bool, corner_correction: bool, d1: float = 1.0,
                  d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
     """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order)."""
-    search = _variant(heuristic, weight, diagonal, corner_correction, d1, d2)
+    search = _variant(heuristic, weight, diagonal, d1, d2)
     k = float(weight)
     moves = legal_moves(grid, diagonal, corner_correction)
     parent, cost, expanded = search(moves, *_offsets(grid.stride), start, goal, grid.stride,

@@ -214,6 +214,11 @@ def _variant(heuristic: str, weight: float, d1: float, d2: float):
     return _compile(heuristic, is_consistent(heuristic, weight, True, d1, d2))[0]
 
 
+def prepare(heuristic: str, weight: float, d1: float = 1.0, d2: float = SQRT2) -> None:
+    """Build (once) the search function these options will use."""
+    _variant(heuristic, weight, d1, d2)
+
+
 def jps_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
                d1: float = 1.0, d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
     """Search from flat index ``start`` to ``goal``; returns (path, cost, expanded order)."""

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import time
 
-from .astar import astar_search, prepare
+from . import astar, jps
 from .grid import Cell, Grid
 from .heuristics import is_admissible
 from .inflate import inflate
-from .jps import jps_search
 from .result import NoPath, PlanOptions, PlanResult
 
 
@@ -21,8 +20,10 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
     heuristic = "zero" if opts.algorithm == "dijkstra" else opts.heuristic
     admissible = is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     algorithm, note = _effective_algorithm(opts)
-    if algorithm != "jps":
-        prepare(heuristic, opts.weight, opts.diagonal, opts.corner_correction, opts.d1, opts.d2)
+    if algorithm == "jps":  # generate the search code before the clock starts
+        jps.prepare(heuristic, opts.weight, opts.d1, opts.d2)
+    else:
+        astar.prepare(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     t0 = time.perf_counter()
 
     def fail(reason: NoPath) -> PlanResult:
@@ -44,9 +45,9 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
             return fail(NoPath.GOAL_INFLATED)
     s, gl = work.index(*start), work.index(*goal)
     if algorithm == "jps":
-        path, cost, expanded = jps_search(work, s, gl, heuristic, opts.weight, opts.d1, opts.d2)
+        path, cost, expanded = jps.jps_search(work, s, gl, heuristic, opts.weight, opts.d1, opts.d2)
     else:
-        path, cost, expanded = astar_search(work, s, gl, heuristic, opts.weight, opts.diagonal,
+        path, cost, expanded = astar.astar_search(work, s, gl, heuristic, opts.weight, opts.diagonal,
                                             opts.corner_correction, opts.d1, opts.d2)
     elapsed = time.perf_counter() - t0
     coords = work.coords
