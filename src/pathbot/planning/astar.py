@@ -112,9 +112,10 @@ def prepare(heuristic: str, weight: float, diagonal: bool, d1: float = 1.0,
 def _offsets(stride: int) -> tuple[list[tuple[int, ...]], list[tuple[int, ...]]]:
     """For each legal-move byte, the index offsets of its straight and of its diagonal moves."""
     offs = [dx + dy * stride for dx, dy in DIRECTIONS]
-    straight = [tuple(offs[i] for i in range(4) if m >> i & 1) for m in range(256)]
-    diagonal = [tuple(offs[i] for i in range(4, 8) if m >> i & 1) for m in range(256)]
-    return straight, diagonal
+    by_nibble = [[tuple(offs[i + j] for i in range(4) if m >> i & 1) for m in range(16)]
+                 for j in (0, 4)]
+    return ([by_nibble[0][m & 15] for m in range(256)],
+            [by_nibble[1][m >> 4] for m in range(256)])
 
 
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,

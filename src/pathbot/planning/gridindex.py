@@ -39,14 +39,14 @@ def _move_filter(diagonal: bool, corner_correction: bool) -> bytes:
     """A ``bytes.translate`` table from neighbourhood bytes to legal-move bytes."""
     out = bytearray(256)
     for code in range(256):
-        legal = code & 0x0F
-        for i in range(4, 8) if diagonal else ():
-            dx, dy = DIRECTIONS[i]
-            ok = code >> i & 1
-            if corner_correction:
-                ok &= code >> DIRECTIONS.index((dx, 0)) & code >> DIRECTIONS.index((0, dy)) & 1
-            legal |= ok << i
-        out[code] = legal
+        if not diagonal:
+            out[code] = code & 0x0F
+            continue
+        if not corner_correction:
+            out[code] = code
+            continue
+        e, w, s, n = code & 1, code >> 1 & 1, code >> 2 & 1, code >> 3 & 1
+        out[code] = code & (0x0F | (e & s) << 4 | (e & n) << 5 | (w & s) << 6 | (w & n) << 7)
     return bytes(out)
 
 
