@@ -1,16 +1,18 @@
 """Jump Point Search (Harabor and Grastien 2011), no-corner-cutting form, 8-connected.
 
 A diagonal step needs both orthogonal cells it passes to be free, as in the
-MovingAI convention. Successors follow the canonical ordering of that rule
-(diagonal moves before straight ones): after a straight move a node keeps its
-sideways successors only where the cell behind them is blocked, so every cell
-is reached by one canonical optimal path and JPS returns the same cost as A*.
+MovingAI convention. Successors follow the canonical order of that rule, diagonal
+moves before straight ones: after a diagonal move a node keeps its two components
+and the diagonal; after a straight move it keeps straight on, plus a side move and
+the diagonal towards that side only where the side cell is free and the one behind
+it is blocked (a forced neighbour). Every pruned move has an equally short
+diagonal-first alternative, so JPS returns the same cost as A* (the property tests
+check it against an independent search).
 
-Straight jumps never loop over cells in Python. Before the search, whole-grid
-integer arithmetic marks, for each of the four straight headings, the cells
-where a jump must stop: walls and cells with a forced neighbour. A jump is then
-one ``bytes.find`` on that row; columns are rows of a transposed copy.
-As in A*, the loop is generated once per heuristic with every step inline.
+Straight jumps never loop over cells in Python: the per-grid index (gridindex)
+marks the cells where a jump along a row must stop, and a jump is one
+``bytes.find``; columns are rows of a transposed copy. As in A*, the loop is
+generated once per heuristic with every jump inline.
 """
 
 from __future__ import annotations
