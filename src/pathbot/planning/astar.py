@@ -19,28 +19,11 @@ from heapq import heappop, heappush
 from .grid import Grid
 from .gridindex import DIRECTIONS, legal_moves
 from .heuristics import NAMES, SQRT2
-from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
+from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, is_consistent, relax, setup
 
 _HEAD = '''
 def search(moves, straight, diagonal, start, goal, stride, a, b, k):
-    inf = float("inf")
     size = len(moves)
-    g = [inf] * size
-    parent = [-1] * size
-    closed = bytearray(size)
-    gy, gx = divmod(goal, stride)
-{HS}
-    push, pop = heappush, heappop
-    g[start] = 0.0
-    nb = start
-{H}
-    f = hv
-    bucket = [start]
-    fheap = [f]
-    buckets = {f: bucket}
-    bget = buckets.get
-    expanded = []
-    record = expanded.append
 '''
 
 _BODY = '''
@@ -54,40 +37,22 @@ _BODY = '''
         m = moves[cur]
         g1 = gc + 1.0
         for off in straight[m]:
+            nb = cur + off
 {STEP1}
         g2 = gc + SQRT2
         for off in diagonal[m]:
+            nb = cur + off
 {STEP2}
     return None, None, expanded
 '''
-
-# One move to nb = cur + off costing g1 (straight) or g2 (diagonal); walls and the
-# corner rule are already out of the move tables.
-_STEP = '''
-            nb = cur + off
-            if {cost} < g[nb]:
-                g[nb] = {cost}
-                parent[nb] = cur
-{REOPEN}
-{H}
-                nf = {cost} + hv
-                nbucket = bget(nf)
-                if nbucket is None:
-                    buckets[nf] = [nb]
-                    push(fheap, nf)
-                else:
-                    nbucket.append(nb)'''
 
 
 @cache
 def _compile(heuristic: str, consistent: bool):
     """Build the search function for one heuristic, with or without reopening."""
-    h = HEURISTIC[heuristic]
-    reopen = "" if consistent else "                closed[nb] = 0"
-    step1, step2 = (_STEP.format(cost=c, REOPEN=reopen, H=indent(h, 16)) for c in ("g1", "g2"))
-    src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
-           + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
-           + _BODY.replace("{STEP1}", step1).replace("{STEP2}", step2))
+    src = (_HEAD + setup(heuristic) + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
+           + _BODY.replace("{STEP1}", relax(heuristic, "g1", consistent))
+           .replace("{STEP2}", relax(heuristic, "g2", consistent)))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
     name = f"<astar {heuristic} consistent={consistent}>"
     exec(compile(src, name, "exec"), scope)

@@ -23,7 +23,7 @@ from heapq import heappop, heappush
 from .grid import Grid
 from .gridindex import DIRECTIONS, jump_index
 from .heuristics import NAMES, SQRT2
-from .searchcode import HEURISTIC, HEURISTIC_SETUP, LOOP_CONSISTENT, LOOP_GENERAL, indent, is_consistent
+from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, is_consistent, relax, setup
 
 # Headings are move numbers (gridindex.DIRECTIONS); 8 = none, the start.
 
@@ -65,27 +65,11 @@ SUCCESSORS = _successors()
 
 _HEAD = '''
 def search(cells, nbhd, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, a, b, k):
-    inf = float("inf")
     size = len(cells)
-    g = [inf] * size
-    parent = [-1] * size
+{SETUP}
     heading = bytearray(b"\\x08") * size
-    closed = bytearray(size)
-    gy, gx = divmod(goal, stride)
-{HS}
     tgoal = gx * tstride + gy
-    push, pop = heappush, heappop
     efind, wfind, sfind, nfind = fwd.find, back.rfind, tfwd.find, tback.rfind
-    g[start] = 0.0
-    nb = start
-{H}
-    f = hv
-    bucket = [start]
-    fheap = [f]
-    buckets = {f: bucket}
-    bget = buckets.get
-    expanded = []
-    record = expanded.append
     S, N = stride, -stride
     SE, NE, SW, NW = stride + 1, 1 - stride, stride - 1, -stride - 1
     TSE, TNE, TSW, TNW = tstride + 1, tstride - 1, 1 - tstride, -tstride - 1
@@ -105,19 +89,7 @@ _BODY = '''
         dirs = succ[hd << 8 | nbhd[cur]]
         for d in dirs:
 {JUMPS}
-            if ng < g[nb]:
-                g[nb] = ng
-                parent[nb] = cur
-                heading[nb] = d
-{REOPEN}
-{H}
-                nf = ng + hv
-                nbucket = bget(nf)
-                if nbucket is None:
-                    buckets[nf] = [nb]
-                    push(fheap, nf)
-                else:
-                    nbucket.append(nb)
+{RELAX}
     return None, None, expanded
 '''
 
@@ -195,17 +167,15 @@ def _jump(d: int) -> str:
 @cache
 def _compile(heuristic: str, consistent: bool):
     """Build the search function for one heuristic."""
-    h = HEURISTIC[heuristic]
-    jumps = []
-    for d in (0, 1, 2, 3, 4, 5, 6, 7):
-        jumps.append(f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16))
-    src = (_HEAD.replace("{H}", indent(h, 4)).replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
+    jumps = [f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16)
+             for d in range(8)]
+    src = (_HEAD.replace("{SETUP}", setup(heuristic))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
-           + _BODY.replace("{JUMPS}", "\n".join(jumps)).replace("{H}", indent(h, 16))
-           .replace("{REOPEN}", "" if consistent else "                closed[nb] = 0"))
+           + _BODY.replace("{JUMPS}", "\n".join(jumps))
+           .replace("{RELAX}", relax(heuristic, "ng", consistent, "heading[nb] = d")))
     scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": SUCCESSORS}
     exec(compile(src, f"<jps {heuristic} cons={consistent}>", "exec"), scope)
-    return scope["search"], src
+    return scope["search"]
 
 
 def _variant(heuristic: str, weight: float, d1: float, d2: float):
@@ -213,7 +183,7 @@ def _variant(heuristic: str, weight: float, d1: float, d2: float):
         raise ValueError(f"unknown heuristic {heuristic!r}")
     if weight == 0.0:
         heuristic = "zero"
-    return _compile(heuristic, is_consistent(heuristic, weight, True, d1, d2))[0]
+    return _compile(heuristic, is_consistent(heuristic, weight, True, d1, d2))
 
 
 def prepare(heuristic: str, weight: float, d1: float = 1.0, d2: float = SQRT2) -> None:

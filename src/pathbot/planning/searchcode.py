@@ -64,6 +64,56 @@ HEURISTIC = {
 }
 
 
+# The start of a generated search, once ``size`` is set: the cost, parent and closed
+# arrays, the heuristic's tables, and the open list holding the start.
+_SETUP = '''
+    g = [float("inf")] * size
+    parent = [-1] * size
+    closed = bytearray(size)
+    gy, gx = divmod(goal, stride)
+{HS}
+    push, pop = heappush, heappop
+    g[start] = 0.0
+    nb = start
+{H}
+    f = hv
+    bucket = [start]
+    fheap = [f]
+    buckets = {f: bucket}
+    bget = buckets.get
+    expanded = []
+    record = expanded.append
+'''
+
+# Improve cell nb to cost {G} from cur and file it in the open list (12 spaces deep).
+_RELAX = '''
+            if {G} < g[nb]:
+                g[nb] = {G}
+                parent[nb] = cur
+{EXTRA}
+{H}
+                nf = {G} + hv
+                nbucket = bget(nf)
+                if nbucket is None:
+                    buckets[nf] = [nb]
+                    push(fheap, nf)
+                else:
+                    nbucket.append(nb)'''
+
+
+def setup(heuristic: str) -> str:
+    """The generated code that starts a search with ``heuristic``."""
+    return (_SETUP.replace("{HS}", indent(HEURISTIC_SETUP[heuristic], 4))
+            .replace("{H}", indent(HEURISTIC[heuristic], 4)))
+
+
+def relax(heuristic: str, cost: str, consistent: bool, *extra: str) -> str:
+    """The generated code that lowers g[nb] to ``cost`` and pushes nb; reopens if inconsistent."""
+    lines = [*extra, *([] if consistent else ["closed[nb] = 0"])]
+    return (_RELAX.replace("{G}", cost).replace("{H}", indent(HEURISTIC[heuristic], 16))
+            .replace("{EXTRA}", indent("; ".join(lines), 16) if lines else ""))
+
+
 def indent(code: str, spaces: int) -> str:
     """One statement per ``;``-separated part of ``code``, indented by ``spaces``."""
     return "\n".join(" " * spaces + line.strip() for line in code.split(";"))
