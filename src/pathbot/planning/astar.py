@@ -27,13 +27,6 @@ def search(moves, straight, diagonal, start, goal, stride, a, b, k):
 '''
 
 _BODY = '''
-        if closed[cur]:
-            continue
-        closed[cur] = 1
-        gc = g[cur]
-        record(cur)
-        if cur == goal:
-            return parent, gc, expanded
         m = moves[cur]
         g1 = gc + 1.0
         for off in straight[m]:

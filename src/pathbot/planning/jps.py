@@ -76,13 +76,6 @@ def search(cells, nbhd, tcells, fwd, back, tfwd, tback, start, goal, stride, tst
 '''
 
 _BODY = '''
-        if closed[cur]:
-            continue
-        closed[cur] = 1
-        gc = g[cur]
-        record(cur)
-        if cur == goal:
-            return parent, gc, expanded
         hd = heading[cur]
         cy, cx = divmod(cur, stride)
         tcur = cx * tstride + cy

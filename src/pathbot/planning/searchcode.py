@@ -14,6 +14,17 @@ from __future__ import annotations
 
 from .heuristics import SQRT2
 
+# After a pop, every loop skips a stale entry, closes the cell, records it and stops at
+# the goal.
+_CLOSE = '''        if closed[cur]:
+            continue
+        closed[cur] = 1
+        gc = g[cur]
+        record(cur)
+        if cur == goal:
+            return parent, gc, expanded
+'''
+
 # consistent: f is monotone (up to rounding), so the current bucket is off the heap and
 # is emptied before the heap is looked at again
 LOOP_CONSISTENT = '''
@@ -29,7 +40,7 @@ LOOP_CONSISTENT = '''
             if not bucket:
                 break
         cur = bucket.pop()
-'''
+''' + _CLOSE
 
 # general: always the smallest f
 LOOP_GENERAL = '''
@@ -40,7 +51,7 @@ LOOP_GENERAL = '''
         if not bucket:
             del buckets[f]
             pop(fheap)
-'''
+''' + _CLOSE
 
 # Each heuristic computes hv for cell nb from per-search tables that HEURISTIC_SETUP
 # builds: xs[x] = |x - gx| by column, ys[y] = |y - gy| by row, and the scaled values, so
