@@ -16,7 +16,6 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
 KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
-REPEAT_S = 0.15
 
 
 class DriveWindow:
@@ -27,7 +26,7 @@ class DriveWindow:
         import pygame_gui
         from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel
 
-        from pathbot.link import LinkWorker
+        from pathbot.link import HeldDrive, LinkWorker
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption(f"pathbot drive — {host}:{port}")
@@ -50,13 +49,12 @@ class DriveWindow:
         self.wheels = UILabel(R(10, 260, 400, 20), "", m)
         self.link = LinkWorker(poll_interval=0.25)
         self.link.connect(host, port)
-        self.held: str | None = None
-        self.last_sent = 0.0
+        self.held = HeldDrive()
         self.running = True
         self.last_speed = 6.0
 
     def send(self, cmd: str) -> None:
-        self.last_sent = time.monotonic()
+        self.held.sent(time.monotonic())
         self.link.call(cmd, lambda c: c.drive_manual(cmd))
 
     def frame(self, dt: float = 1 / 60) -> None:
@@ -75,14 +73,12 @@ class DriveWindow:
                 self.link.call("speed", lambda c, v=v: c.set_wheel_speed(v))
             elif e.type in (pg.KEYDOWN, pg.KEYUP) and pg.key.name(e.key) in KEYS:
                 cmd = KEYS[pg.key.name(e.key)]
-                if e.type == pg.KEYDOWN:
-                    self.held = cmd
-                    self.send(cmd)
-                elif self.held == cmd:
-                    self.held = None
-                    self.send("noMovment")
-        if self.held and time.monotonic() - self.last_sent > REPEAT_S:
-            self.send(self.held)
+                send = self.held.press(cmd) if e.type == pg.KEYDOWN else self.held.release(cmd)
+                if send:
+                    self.send(send)
+        again = self.held.due(time.monotonic())
+        if again:
+            self.send(again)
         for ev in self.link.events():
             if ev.kind == "connected":
                 self.state.set_text(f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms")

@@ -12,7 +12,7 @@ from pathlib import Path
 import pygame
 import pygame_gui
 
-from ..link import LinkWorker
+from ..link import HeldDrive, LinkWorker
 from ..maps import MapError
 from ..maps.loader import load_any, save_any
 from ..maps.mapfile import MapDoc
@@ -36,7 +36,6 @@ PANEL_W = 330
 STATUS_H = 26
 DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
               pygame.K_d: "turnRight"}
-DRIVE_REPEAT_S = 0.15  # resend while a key is held, well inside the robot's 500 ms deadman
 
 
 class App(EditMixin, RobotLinkMixin):
@@ -72,8 +71,7 @@ class App(EditMixin, RobotLinkMixin):
         self.telemetry: dict = {}
         self.reported_trail: list[tuple[float, float]] = []
         self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
-        self.held_drive: str | None = None
-        self.last_drive_sent = 0.0
+        self.held = HeldDrive()
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
@@ -218,8 +216,9 @@ class App(EditMixin, RobotLinkMixin):
         self.robot.step(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
-        if self.held_drive and time.monotonic() - self.last_drive_sent > DRIVE_REPEAT_S:
-            self.send_drive(self.held_drive)
+        again = self.held.due(time.monotonic())
+        if again:
+            self.send_drive(again)
 
     def close(self) -> None:
         """Save (unless disabled), stop the robot link and leave pygame."""
@@ -289,12 +288,9 @@ class App(EditMixin, RobotLinkMixin):
             return
         if event.key in DRIVE_KEYS:
             cmd = DRIVE_KEYS[event.key]
-            if event.type == pygame.KEYDOWN:
-                self.held_drive = cmd
-                self.send_drive(cmd)
-            elif self.held_drive == cmd:
-                self.held_drive = None
-                self.send_drive("noMovment")
+            send = self.held.press(cmd) if event.type == pygame.KEYDOWN else self.held.release(cmd)
+            if send:
+                self.send_drive(send)
         elif event.type == pygame.KEYDOWN:
             if event.key == pygame.K_SPACE:
                 self.find_path()

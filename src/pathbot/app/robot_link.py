@@ -47,7 +47,7 @@ class RobotLinkMixin:
         self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
 
     def send_drive(self, cmd: str) -> None:
-        self.last_drive_sent = time.monotonic()
+        self.held.sent(time.monotonic())
         if not self.link.connected:
             if cmd != "noMovment":
                 self.set_status("not connected to a robot", error=True)
@@ -64,7 +64,7 @@ class RobotLinkMixin:
             self.link_state = "not connected"
             p.connect.set_text("Connect")
             self.telemetry = {}
-            self.held_drive = None
+            self.held.cmd = None
             self.set_status(f"robot link closed: {ev.data.get('reason', '')}",
                             error="user" not in ev.data.get("reason", ""))
         elif ev.kind == "error":
