@@ -17,7 +17,7 @@ generated once per heuristic with every jump inline.
 
 from __future__ import annotations
 
-from functools import cache, partial
+from functools import cache
 from heapq import heappop, heappush
 
 from .grid import Grid
@@ -28,11 +28,10 @@ from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, is_consistent, relax, set
 # Headings are move numbers (gridindex.DIRECTIONS); 8 = none, the start.
 
 
-def _free(code: int, dx: int, dy: int) -> bool:
-    """True if neighbourhood byte ``code`` says the neighbour towards (dx, dy) is free."""
-    return bool(code >> DIRECTIONS.index((dx, dy)) & 1)
+_BIT = {d: i for i, d in enumerate(DIRECTIONS)}
 
 
+@cache
 def _successors() -> list[tuple[int, ...]]:
     """Canonical successor headings, indexed by heading * 256 + the neighbourhood byte.
 
@@ -44,24 +43,23 @@ def _successors() -> list[tuple[int, ...]]:
     table: list[tuple[int, ...]] = []
     for dx, dy in DIRECTIONS:
         for code in range(256):
-            free = partial(_free, code)
+            free = {d: code >> i & 1 for d, i in _BIT.items()}
             out: list[tuple[int, int]] = []
             if dx and dy:
-                out += [(0, dy)] if free(0, dy) else []
-                out += [(dx, 0)] if free(dx, 0) else []
-                out += [(dx, dy)] if free(0, dy) and free(dx, 0) else []
+                out += [(0, dy)] if free[0, dy] else []
+                out += [(dx, 0)] if free[dx, 0] else []
+                out += [(dx, dy)] if free[0, dy] and free[dx, 0] else []
             else:
-                out += [(dx, dy)] if free(dx, dy) else []
+                out += [(dx, dy)] if free[dx, dy] else []
                 for sx, sy in ((dy, dx), (-dy, -dx)):  # the two sides
-                    if free(sx, sy) and not free(sx - dx, sy - dy):
+                    if free[sx, sy] and not free[sx - dx, sy - dy]:
                         out += [(sx, sy)]
-                        out += [(dx + sx, dy + sy)] if free(dx, dy) else []
-            table.append(tuple(DIRECTIONS.index(d) for d in out))
+                        out += [(dx + sx, dy + sy)] if free[dx, dy] else []
+            table.append(tuple(_BIT[d] for d in out))
     table += [tuple(range(8))] * 256
     return table
 
 
-SUCCESSORS = _successors()
 
 _HEAD = '''
 def search(cells, nbhd, tcells, fwd, back, tfwd, tback, start, goal, stride, tstride, a, b, k):
@@ -166,7 +164,7 @@ def _compile(heuristic: str, consistent: bool):
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{JUMPS}", "\n".join(jumps))
            .replace("{RELAX}", relax(heuristic, "ng", consistent, "heading[nb] = d")))
-    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": SUCCESSORS}
+    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": _successors()}
     exec(compile(src, f"<jps {heuristic} cons={consistent}>", "exec"), scope)
     return scope["search"]
 
