@@ -148,7 +148,7 @@ def main() -> int:
         except ImportError:
             print(f"peer {name} not installed (pip install -e '.[bench]'); left out")
     totals: dict[str, float] = {}
-    prep: dict[str, float] = {}
+    prep: dict[str, tuple[float, float]] = {}
     mismatches = 0
     print(f"{'map':16} {'n':>3} " + " ".join(f"{k:>12}" for k in
           ["pathbot A*", "pathbot JPS", *[p for p in ("pathfinding", "networkx", "tcod") if p in peers]]))
