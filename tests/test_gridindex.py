@@ -80,3 +80,18 @@ def test_index_follows_edits():
     grid.set_blocked(1, 2)
     for algorithm in ("jps", "astar"):
         assert plan(grid, (0, 1), (3, 1), algorithm=algorithm).cost is None
+
+
+def test_inflated_grid_follows_edits():
+    """The inflated copy is kept per radius and rebuilt when the source cells change."""
+    grid = Grid.from_rows([".......", ".......", "......."])
+    first = plan(grid, (0, 1), (6, 1), inflation=0.8)
+    assert first.cost == 6
+    assert plan(grid, (0, 1), (6, 1), inflation=0.8).grid is first.grid  # reused
+    grid.set_blocked(3, 0)
+    detour = plan(grid, (0, 1), (6, 1), inflation=0.8)
+    assert detour.cost is not None and detour.cost > 6
+    assert not any(detour.grid.is_free(x, 1) for x in (2, 3, 4))
+    assert all(detour.grid.is_free(*c) for c in detour.path)
+    grid.set_blocked(3, 0, False)
+    assert plan(grid, (0, 1), (6, 1), inflation=0.8).cost == 6

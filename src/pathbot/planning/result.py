@@ -65,7 +65,9 @@ class PlanResult:
     note: str = ""
     options: PlanOptions = field(default_factory=PlanOptions)
     grid: Grid | None = None
-    """The grid that was searched: the inflated copy when inflation > 0 (None on early exits)."""
+    """The grid that was searched: the inflated copy when inflation > 0 (None on early exits).
+
+    The inflated copy is kept with the source grid for the next plan: read it, do not edit it."""
 
     @property
     def found(self) -> bool:
