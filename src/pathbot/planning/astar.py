@@ -18,8 +18,8 @@ from heapq import heappop, heappush
 
 from .grid import Grid
 from .gridindex import DIRECTIONS, legal_moves
-from .heuristics import NAMES, SQRT2
-from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, is_consistent, relax, setup
+from .heuristics import SQRT2
+from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, parent_chain, relax, search_kind, setup
 
 _HEAD = '''
 def search(moves, straight, diagonal, start, goal, stride, a, b, k):
@@ -53,11 +53,7 @@ def _compile(heuristic: str, consistent: bool):
 
 
 def _variant(heuristic: str, weight: float, diagonal: bool, d1: float, d2: float):
-    if heuristic not in NAMES:
-        raise ValueError(f"unknown heuristic {heuristic!r}")
-    if weight == 0.0:
-        heuristic = "zero"
-    return _compile(heuristic, is_consistent(heuristic, weight, diagonal, d1, d2))
+    return _compile(*search_kind(heuristic, weight, diagonal, d1, d2))
 
 
 def prepare(heuristic: str, weight: float, diagonal: bool, d1: float = 1.0,
@@ -87,10 +83,4 @@ def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: floa
                                     k * d1, k * (d2 - 2.0 * d1), k)
     if parent is None:
         return [], None, expanded
-    path = [goal]
-    node = goal
-    while node != start:
-        node = parent[node]
-        path.append(node)
-    path.reverse()
-    return path, cost, expanded
+    return parent_chain(parent, start, goal), cost, expanded

@@ -22,12 +22,10 @@ from heapq import heappop, heappush
 
 from .grid import Grid
 from .gridindex import DIRECTIONS, jump_index
-from .heuristics import NAMES, SQRT2
-from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, is_consistent, relax, setup
+from .heuristics import SQRT2
+from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, parent_chain, relax, search_kind, setup
 
 # Headings are move numbers (gridindex.DIRECTIONS); 8 = none, the start.
-
-
 _BIT = {d: i for i, d in enumerate(DIRECTIONS)}
 
 
@@ -58,7 +56,6 @@ def _successors() -> list[tuple[int, ...]]:
             table.append(tuple(_BIT[d] for d in out))
     table += [tuple(range(8))] * 256
     return table
-
 
 
 _HEAD = '''
@@ -170,11 +167,7 @@ def _compile(heuristic: str, consistent: bool):
 
 
 def _variant(heuristic: str, weight: float, d1: float, d2: float):
-    if heuristic not in NAMES:
-        raise ValueError(f"unknown heuristic {heuristic!r}")
-    if weight == 0.0:
-        heuristic = "zero"
-    return _compile(heuristic, is_consistent(heuristic, weight, True, d1, d2))
+    return _compile(*search_kind(heuristic, weight, True, d1, d2))
 
 
 def prepare(heuristic: str, weight: float, d1: float = 1.0, d2: float = SQRT2) -> None:
@@ -200,12 +193,7 @@ def _sign(v: int) -> int:
 
 def _expand_path(parent: list[int], start: int, goal: int, stride: int) -> list[int]:
     """Cells of the path, filling in the straight or diagonal runs between jump points."""
-    points = [goal]
-    node = goal
-    while node != start:
-        node = parent[node]
-        points.append(node)
-    points.reverse()
+    points = parent_chain(parent, start, goal)
     path = [points[0]]
     for a, b in zip(points, points[1:]):
         ay, ax = divmod(a, stride)

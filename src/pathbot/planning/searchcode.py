@@ -12,7 +12,7 @@ smallest f, and a node whose cost improves after it was closed is reopened.
 
 from __future__ import annotations
 
-from .heuristics import SQRT2
+from .heuristics import NAMES, SQRT2
 
 # After a pop, every loop skips a stale entry, closes the cell, records it and stops at
 # the goal.
@@ -128,6 +128,27 @@ def relax(heuristic: str, cost: str, consistent: bool, *extra: str) -> str:
 def indent(code: str, spaces: int) -> str:
     """One statement per ``;``-separated part of ``code``, indented by ``spaces``."""
     return "\n".join(" " * spaces + line.strip() for line in code.split(";"))
+
+
+def search_kind(heuristic: str, weight: float, diagonal: bool, d1: float,
+                d2: float) -> tuple[str, bool]:
+    """The heuristic a loop is generated for (K = 0 is Dijkstra) and whether it is consistent."""
+    if heuristic not in NAMES:
+        raise ValueError(f"unknown heuristic {heuristic!r}")
+    if weight == 0.0:
+        heuristic = "zero"
+    return heuristic, is_consistent(heuristic, weight, diagonal, d1, d2)
+
+
+def parent_chain(parent: list[int], start: int, goal: int) -> list[int]:
+    """The cells from ``start`` to ``goal`` by following ``parent`` back from the goal."""
+    chain = [goal]
+    node = goal
+    while node != start:
+        node = parent[node]
+        chain.append(node)
+    chain.reverse()
+    return chain
 
 
 def is_consistent(heuristic: str, weight: float, diagonal: bool, d1: float, d2: float) -> bool:
