@@ -26,6 +26,10 @@ add_executable(robot-sim main.cpp)
 target_link_libraries(robot-sim PRIVATE robot_net sim_hal)
 target_compile_options(robot-sim PRIVATE ${WARNINGS})
 
+add_executable(wheel-step wheel_step.cpp)
+target_link_libraries(wheel-step PRIVATE sim_hal)
+target_compile_options(wheel-step PRIVATE ${WARNINGS})
+
 file(GLOB CORE_SRCS ${FW}/components/robot_core/src/*.cpp)
 file(GLOB TEST_SRCS ${FW}/test/*.cpp)
 

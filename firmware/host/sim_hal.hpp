@@ -1,51 +1,67 @@
-// robot-sim's hardware: two geared DC motors behind an L298N, quadrature encoders, and the
-// robot body they move. Time is simulated; it advances only through SimWorld::advance().
+// robot-sim's hardware, modelled on the thesis robot: a 4S Li-ion pack, an L298N whose
+// inputs get the firmware's LEDC duties, two 1:50 geared DC motors, and Hall encoders with
+// channel A only on the motor shafts. Time is simulated; it advances only through
+// SimWorld::advance().
 #pragma once
 
 #include <cstdint>
 #include <random>
 
+#include "robot_core/bridge.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/hal.hpp"
 #include "robot_core/odometry.hpp"
+#include "robot_core/single_channel_encoder.hpp"
 
 namespace sim {
 
 struct MotorParams {
-    double supply_v = 7.4;        // battery
-    double bridge_drop_v = 1.4;   // L298N saturation drop at load
-    double speed_per_volt = 3.0;  // rad/s at the wheel per volt above friction (geared)
-    double friction_v = 0.5;      // below this the motor does not turn
-    double time_constant = 0.08;  // s, first-order response
-    double noise = 0.01;          // relative speed noise
-    double slip = 0.003;          // relative slip of wheel travel on the floor
+    double pack_v = 16.8;             // 4S Li-ion, full (issue: discharge is not modelled here)
+    double bridge_drop_v = 2.0;       // L298N: two saturated Darlington stages at load
+    double motor_rad_per_volt = 80.0; // motor-shaft rad/s per volt above friction, no load
+    double friction_v = 0.8;          // below this the motor does not turn
+    double time_constant = 0.06;      // s, first-order response of motor and load
+    double noise = 0.01;              // relative speed noise
+    double slip = 0.003;              // relative slip of wheel travel on the floor
 };
 
-// A first-order DC motor with gear, Coulomb friction and the bridge's duty-to-voltage map.
+// The simulated robot is wired the way its configuration says: on the thesis robot (inverted
+// PWM, nothing reversed) the wheel turns forward when OUT1 is below OUT2; each reversal or
+// a non-inverted PWM swaps the motor's leads.
+int lead_sign(const robot::BridgeConfig& b);
+
+// A first-order geared DC motor driven through the L298N by the two input duties.
 class SimMotor : public robot::MotorOutput {
 public:
-    explicit SimMotor(MotorParams p) : p_(p) {}
+    SimMotor(MotorParams p, robot::BridgeConfig bridge, double gear_ratio)
+        : p_(p), bridge_cfg_(bridge), gear_(gear_ratio), lead_(lead_sign(bridge)) {}
     void set_duty(double duty) override;
-    double duty() const { return duty_; }
-    // Advance dt seconds; returns the wheel rotation in radians over that time.
+    const robot::BridgeDuty& bridge() const { return bridge_; }
+    double volts() const;  // average voltage across the motor, forward positive
+    // Advance dt seconds; returns the motor shaft's rotation in radians over that time.
     double advance(double dt, std::mt19937& rng);
-    double speed() const { return omega_; }
+    double wheel_speed() const { return omega_ * gear_; }
 
 private:
     MotorParams p_;
-    double duty_ = 0.0;
-    double omega_ = 0.0;
+    robot::BridgeConfig bridge_cfg_;
+    double gear_;
+    int lead_;
+    robot::BridgeDuty bridge_{};
+    double omega_ = 0.0;  // motor shaft, rad/s
 };
 
-class SimEncoder : public robot::Encoder {
+// Channel A of a Hall encoder on the motor shaft: it counts falling edges either way round.
+class SimPulses : public robot::PulseCounter {
 public:
-    explicit SimEncoder(int32_t ticks_per_rev) : ticks_(ticks_per_rev) {}
-    void turn(double radians) { angle_ += radians; }
-    int64_t count() override;
+    explicit SimPulses(int32_t pulses_per_rev) : ppr_(pulses_per_rev) {}
+    void turn(double motor_radians);
+    int64_t pulses() override { return pulses_; }
 
 private:
-    int32_t ticks_;
+    int32_t ppr_;
     double angle_ = 0.0;
+    int64_t pulses_ = 0;
 };
 
 class SimClock : public robot::Clock {
@@ -57,6 +73,9 @@ private:
     uint64_t now_us_ = 1'000'000;
 };
 
+robot::BridgeConfig left_bridge(const robot::RobotConfig& cfg);
+robot::BridgeConfig right_bridge(const robot::RobotConfig& cfg);
+
 class SimWorld {
 public:
     SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed);
@@ -66,7 +85,8 @@ public:
     void set_true_pose(const robot::Pose& p) { pose_ = p; }
 
     SimMotor left_motor, right_motor;
-    SimEncoder left_encoder, right_encoder;
+    SimPulses left_pulses, right_pulses;
+    robot::SingleChannelEncoder left_encoder{left_pulses}, right_encoder{right_pulses};
     SimClock clock;
 
 private:

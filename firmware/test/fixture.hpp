@@ -8,7 +8,8 @@
 
 struct SimRobot {
     robot::RobotConfig cfg;
-    sim::SimWorld world{cfg, sim::MotorParams{}, 7};
+    uint32_t seed_ = 7;
+    sim::SimWorld world{cfg, sim::MotorParams{}, seed_};
     robot::Robot bot{cfg, world.left_motor, world.right_motor, world.left_encoder,
                      world.right_encoder, world.clock};
 

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "robot_core/config.hpp"
@@ -65,16 +66,53 @@ TEST(Pid, ResetClearsState) {
     EXPECT_DOUBLE_EQ(d_only.update(0.0, 3.0, 0.1), 0.0);  // no derivative from before the reset
 }
 
-TEST(Pid, SeedGainsReproduceTheSeedsIncrementalController) {
-    // the seed: duty_counts += P*e + I*e*dt + D*(e - e_prev)/dt, every 100 ms
-    const double P = 8, I = 0.1, D = 0.1, dt = 0.1;
-    const auto g = robot::PidGains::from_seed(P, I, D, dt);
-    Pid pid(g.kp, g.ki, g.kd, -1e9, 1e9);
-    double counts = 0, e_prev = 0;
-    const double errors[] = {5, 4, 2.5, -1, 0.5, 0, 3};
-    for (double e : errors) {
-        counts += P * e + I * e * dt + D * (e - e_prev) / dt;
-        e_prev = e;
-        EXPECT_NEAR(pid.update(e, 0.0, dt), counts * 100.0 / 8191.0, 1e-9);
+namespace {
+// The thesis's controller (Listing 11 and MotorController::update), in its own units: the
+// error in motor-shaft rad/s, every 100 ms, the output summed into the 13-bit duty.
+struct ThesisController {
+    double p, i, d;
+    int step_ms = 100;
+    double last = 0;    // _lastValue (the thesis left it uninitialised; 0 here)
+    double duty = 0;    // ledc_get_duty of the active channel
+    double calc(double current, double set) {
+        const double error = set - current;
+        const double der = (error - last) / (step_ms * 0.001);
+        const double out = p * error + i * error * step_ms * 0.001 + d * der;
+        last = error;
+        return out;
     }
+    void update(double set, double current) {
+        duty = std::clamp(duty + static_cast<double>(static_cast<int>(calc(current, set))), 0.0, 8192.0);
+    }
+};
+}  // namespace
+
+TEST(Pid, ThesisGainsReproduceTheThesisControllerOnMotorShaftSpeeds) {
+    const double P = 8, I = 0.1, D = 0.1, dt = 0.1, gear = 0.02;
+    const auto g = robot::PidGains::from_thesis(P, I, D, dt, gear);
+    Pid pid(g.kp, g.ki, g.kd, -1e9, 1e9);
+    ThesisController thesis{P, I, D};
+    // setpoint 240 motor rad/s (the thesis's manual 0.8 * 6 wheel rad/s); measured speeds as
+    // its 14-pulse encoder reports them (multiples of 2*pi/(14*0.1) = 4.488 rad/s)
+    const double set = 240.0, q = 2 * 3.14159265358979 / 1.4;
+    const int pulses[] = {0, 3, 10, 22, 35, 46, 52, 54, 53, 54, 53, 53, 54};
+    double fraction = 0;  // the thesis's (int) cast drops a fraction each step; keep it here
+    for (int n : pulses) {
+        const double current = n * q;
+        const double increment = thesis.calc(current, set);
+        const double whole = static_cast<double>(static_cast<int>(increment));
+        fraction += increment - whole;
+        thesis.duty = std::clamp(thesis.duty + whole, 0.0, 8192.0);
+        const double ours_counts = pid.update(set * gear, current * gear, dt) * 8192.0 / 100.0;
+        // ours is the exact sum; the thesis truncated each increment to whole counts
+        EXPECT_NEAR(ours_counts, thesis.duty + fraction, 1e-6) << "at " << n << " pulses";
+        ASSERT_GT(thesis.duty, 0.0);
+        ASSERT_LT(thesis.duty, 8192.0);  // unsaturated: the comparison holds exactly
+    }
+}
+
+TEST(Pid, ThesisReferenceSaturatesAt8192) {
+    ThesisController thesis{8, 0.1, 0.1};
+    for (int k = 0; k < 50; ++k) thesis.update(700.0, 0.0);
+    EXPECT_EQ(thesis.duty, 8192.0);
 }

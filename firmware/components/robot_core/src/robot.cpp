@@ -55,7 +55,7 @@ const char* to_string(State s) {
 Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Encoder& left_enc,
              Encoder& right_enc, Clock& clock)
     : cfg_(cfg), clock_(clock), left_(cfg, left, left_enc), right_(cfg, right, right_enc),
-      odom_(cfg.wheel_radius_m, cfg.track_width_m, cfg.ticks_per_rev),
+      odom_(cfg.wheel_radius_m, cfg.track_width_m, cfg.ticks_per_rev()),
       drive_{cfg.wheel_radius_m, cfg.track_width_m},
       manual_speed_(std::min(cfg.default_manual_speed, cfg.max_wheel_speed)),
       deadman_ms_(cfg.deadman_ms), last_step_us_(clock.now_us()) {

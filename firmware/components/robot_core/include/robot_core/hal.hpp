@@ -17,6 +17,15 @@ public:
     virtual ~Encoder() = default;
     // accumulated signed count since start; the core only ever takes differences
     virtual int64_t count() = 0;
+    // The direction the wheel is being driven in (+1 or -1), for encoders that cannot tell.
+    virtual void direction_hint(int /*sign*/) {}
+};
+
+// A raw edge counter on one encoder channel: it counts, it cannot tell the direction.
+class PulseCounter {
+public:
+    virtual ~PulseCounter() = default;
+    virtual int64_t pulses() = 0;  // edges since start, never decreasing
 };
 
 class Clock {

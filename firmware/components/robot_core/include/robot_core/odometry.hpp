@@ -18,7 +18,7 @@ Pose integrate_arc(const Pose& p, double dl, double dr, double track_width);
 
 class Odometry {
 public:
-    Odometry(double wheel_radius, double track_width, int32_t ticks_per_rev)
+    Odometry(double wheel_radius, double track_width, double ticks_per_rev)
         : r_(wheel_radius), b_(track_width), ticks_(ticks_per_rev) {}
 
     void update(int64_t dticks_left, int64_t dticks_right);
@@ -27,7 +27,7 @@ public:
 
 private:
     double r_, b_;
-    int32_t ticks_;
+    double ticks_;
     Pose pose_{};
 };
 

@@ -15,6 +15,7 @@ public:
     double update(double setpoint, double measurement, double dt, double feedforward = 0.0);
     void reset();
     void set_gains(double kp, double ki, double kd) { kp_ = kp; ki_ = ki; kd_ = kd; }
+    void set_limits(double out_min, double out_max) { min_ = out_min; max_ = out_max; }
     double integral() const { return integral_; }
 
 private:

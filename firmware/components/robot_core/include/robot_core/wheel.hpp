@@ -15,23 +15,30 @@ public:
 
     void set_target(double rad_s);          // clamped to +-max_wheel_speed
     double target() const { return target_; }
-    double speed() const { return speed_; } // measured, rad/s
+    double setpoint() const { return setpoint_; }  // the target behind the acceleration limit
+    double speed() const { return speed_; } // measured, wheel rad/s
+    double motor_speed() const { return speed_ / cfg_.gear_ratio; }  // motor-shaft rad/s
     double duty() const { return duty_; }
     // Read the encoder, update the measured speed; returns the tick delta (for odometry).
     int64_t sense(double dt);
     // Run the PID for the current target and drive the motor.
     void actuate(double dt);
-    void stop();                            // target 0, PID reset, motor off
+    void stop();                            // target 0 at once, PID reset, motor off (brake)
 
 private:
+    double feedforward() const;             // percent
+    void ramp(double dt);                   // move the setpoint towards the target
+
     const RobotConfig& cfg_;
     MotorOutput& motor_;
     Encoder& encoder_;
     Pid pid_;
     int64_t last_count_;
     double target_ = 0.0;
+    double setpoint_ = 0.0;
     double speed_ = 0.0;
     double duty_ = 0.0;
+    int drive_sign_ = 0;                    // direction the PID's output is limited to
 };
 
 }  // namespace robot
