@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <string>
 
 #include "fixture.hpp"
@@ -65,8 +67,45 @@ TEST(Commands, SpeedsAreClamped) {
     EXPECT_DOUBLE_EQ(r.bot.left().target(), r.cfg.max_wheel_speed);
     EXPECT_DOUBLE_EQ(r.bot.right().target(), -r.cfg.max_wheel_speed);
     EXPECT_EQ(r.cmd("setWheelRadialSpeed 99"), "ok");
-    EXPECT_EQ(r.cmd("forward"), "ok");
-    EXPECT_DOUBLE_EQ(r.bot.left().target(), r.cfg.max_wheel_speed);
+    EXPECT_EQ(r.cmd("forward"), "ok");  // the thesis: manual commands at 0.8 of the setting
+    EXPECT_DOUBLE_EQ(r.bot.left().target(), r.cfg.manual_share * r.cfg.max_wheel_speed);
+}
+
+TEST(Commands, RadialEngineSpeedIsTheMotorShaftAndWheelSpeedTheWheel) {
+    SimRobot r;
+    r.cmd("setDeadman 0");
+    r.cmd("setSpeed 5 -3");
+    r.run_ms(2000);
+    double ml, mr, wl, wr;
+    ASSERT_EQ(std::sscanf(r.cmd("getRadialEngineSpeed").c_str(), "%lf %lf", &ml, &mr), 2);
+    ASSERT_EQ(std::sscanf(r.cmd("getWheelSpeed").c_str(), "%lf %lf", &wl, &wr), 2);
+    EXPECT_NEAR(wl, 5.0, 0.3);
+    EXPECT_NEAR(wr, -3.0, 0.3);
+    EXPECT_NEAR(ml, wl * 50, 1e-3);  // 1:50
+    EXPECT_NEAR(mr, wr * 50, 1e-3);
+}
+
+TEST(Commands, RelativeMovesQueueWithWaypointsAndRunOnStart) {
+    SimRobot r;
+    r.cmd("setPose 0 0 0");
+    EXPECT_EQ(r.cmd("addForwardPath 30"), "error wrong mode: addForwardPath needs setMode auto");
+    r.cmd("setMode auto");
+    EXPECT_EQ(r.cmd("addForwardPath 30"), "ok");      // to (0.3, 0)
+    EXPECT_EQ(r.cmd("addTurnLeftPath 90"), "ok");     // facing -y
+    EXPECT_EQ(r.cmd("addForwardPath 20"), "ok");      // to (0.3, -0.2)
+    EXPECT_EQ(r.cmd("path add 0.5 -0.2"), "ok");      // then a waypoint
+    EXPECT_EQ(r.cmd("addBackwardPath 10"), "ok");     // back along the heading it arrived with
+    EXPECT_EQ(r.cmd("addTurnRightPath -5"), "error out of range: addTurnRightPath takes 0..3600 degrees");
+    EXPECT_EQ(r.cmd("addForwardPath nan"), "error bad number: nan");
+    EXPECT_NE(r.cmd("getStatus").find("wp=0 wps=5"), std::string::npos);
+    EXPECT_EQ(r.cmd("start"), "ok");  // the thesis's start: an alias of path start
+    int ms = 0;
+    while (r.bot.state() == robot::State::Driving && ms < 60000) { r.run_ms(100); ms += 100; }
+    ASSERT_EQ(r.bot.state(), robot::State::Arrived) << r.cmd("getStatus");
+    const auto& p = r.bot.pose();
+    EXPECT_NEAR(p.x, 0.4, 0.03);
+    EXPECT_NEAR(p.y, -0.2, 0.03);
+    EXPECT_NE(r.cmd("getStatus").find("wp=5 wps=5"), std::string::npos);
 }
 
 TEST(Commands, StopDropsThePathInAnyMode) {

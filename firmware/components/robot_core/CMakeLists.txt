@@ -2,7 +2,7 @@
 # and by firmware/host as a plain static library.
 set(ROBOT_CORE_SRCS
     src/bridge.cpp src/line_framer.cpp src/protocol.cpp src/pid.cpp src/odometry.cpp
-    src/follower.cpp src/wheel.cpp src/robot.cpp)
+    src/follower.cpp src/moves.cpp src/move_commands.cpp src/wheel.cpp src/robot.cpp)
 
 if(ESP_PLATFORM)
     idf_component_register(SRCS ${ROBOT_CORE_SRCS} INCLUDE_DIRS include)

@@ -10,9 +10,13 @@ namespace robot {
 namespace {
 
 constexpr const char* kHelp =
-    "commands: ping getRadialEngineSpeed setMode(manual|auto) setWheelRadialSpeed(F) "
-    "forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) setPose(X,Y,THETA) "
-    "getPose path(clear|add X Y|start) getStatus setDeadman(MS) help close";
+    "commands: ping getRadialEngineSpeed getWheelSpeed setMode(manual|auto) "
+    "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
+    "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
+    "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
+    "help close";
+
+constexpr double kMoveYawRate = 1.5;  // rad/s for the relative turns
 
 struct Arity {
     std::string_view name;
@@ -21,7 +25,9 @@ struct Arity {
 
 // Commands with a fixed number of arguments; path is checked on its own.
 constexpr Arity kArity[] = {
-    {"ping", 0}, {"getRadialEngineSpeed", 0}, {"setMode", 1}, {"setWheelRadialSpeed", 1},
+    {"ping", 0}, {"getRadialEngineSpeed", 0}, {"getWheelSpeed", 0}, {"setMode", 1},
+    {"setWheelRadialSpeed", 1}, {"start", 0}, {"addForwardPath", 1}, {"addBackwardPath", 1},
+    {"addTurnLeftPath", 1}, {"addTurnRightPath", 1},
     {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
     {"setDeadman", 1}, {"help", 0}, {"close", 0},
@@ -48,6 +54,7 @@ const char* to_string(State s) {
         case State::Driving: return "driving";
         case State::Arrived: return "arrived";
         case State::Stopped: return "stopped";
+        case State::Fault: return "fault";
     }
     return "idle";
 }
@@ -89,7 +96,9 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     if (cmd == "ping") return {"pong"};
     if (cmd == "help") return {kHelp};
     if (cmd == "close") return {"ok", true};
-    if (cmd == "getRadialEngineSpeed") return {fmt(left_.speed()) + " " + fmt(right_.speed())};
+    // motor-shaft rad/s, left then right, as the thesis answered; getWheelSpeed at the wheel
+    if (cmd == "getRadialEngineSpeed") return {fmt(left_.motor_speed()) + " " + fmt(right_.motor_speed())};
+    if (cmd == "getWheelSpeed") return {fmt(left_.speed()) + " " + fmt(right_.speed())};
     if (cmd == "getPose") {
         const Pose& p = odom_.pose();
         return {fmt(p.x) + " " + fmt(p.y) + " " + fmt(p.theta)};
@@ -128,11 +137,15 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         return Reply::ok();
     }
     if (cmd == "path") return path_command(w);
-    if (cmd == "forward") return manual_drive(client, manual_speed_, manual_speed_);
-    if (cmd == "backwards") return manual_drive(client, -manual_speed_, -manual_speed_);
+    if (cmd == "start") return path_start();
+    if (cmd.substr(0, 3) == "add" && w.size() == 2) return relative_move(w);
+    // the thesis drove manual commands at 0.8 of its wheel speed setting
+    const double m = manual_speed_ * cfg_.manual_share;
+    if (cmd == "forward") return manual_drive(client, m, m);
+    if (cmd == "backwards") return manual_drive(client, -m, -m);
     // turnLeft: right wheel forward, left back (heading turns towards -y)
-    if (cmd == "turnLeft") return manual_drive(client, -manual_speed_, manual_speed_);
-    if (cmd == "turnRight") return manual_drive(client, manual_speed_, -manual_speed_);
+    if (cmd == "turnLeft") return manual_drive(client, -m, m);
+    if (cmd == "turnRight") return manual_drive(client, m, -m);
     if (cmd == "noMovment") return manual_drive(client, 0.0, 0.0);
     if (cmd == "setSpeed") {
         if (auto err = parse_numbers(w, 1, 2, v)) return *err;
@@ -166,33 +179,44 @@ Reply Robot::path_command(const std::vector<std::string_view>& w) {
             right_.stop();
             state_ = State::Idle;
         }
+        moves_.clear();
         follower_.clear();
         return Reply::ok();
     }
-    if (sub == "add") {
-        if (w.size() != 4) return Reply::error("wrong number of arguments: path add takes 2");
-        double xy[2];
-        if (auto err = parse_numbers(w, 2, 2, xy)) return *err;
-        if (std::fabs(xy[0]) > 1e5 || std::fabs(xy[1]) > 1e5)
-            return Reply::error("out of range: path add takes |x|,|y| <= 100000 m");
-        if (follower_.size() >= cfg_.max_waypoints)
-            return Reply::error("out of range: path holds at most " + std::to_string(cfg_.max_waypoints) +
-                                " waypoints");
-        if (state_ == State::Driving && mode_ == Mode::Auto)
-            return Reply::error("wrong mode: path add while driving; send path clear first");
-        follower_.add({xy[0], xy[1]});
-        if (state_ == State::Arrived) state_ = State::Idle;
-        return Reply::ok();
-    }
+    if (sub == "add") return path_add(w);
     if (sub == "start") {
         if (w.size() != 2) return Reply::error("wrong number of arguments: path start takes 0");
-        if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
-        if (follower_.size() == 0) return Reply::error("empty path: add waypoints first");
-        follower_.restart();
-        state_ = State::Driving;
-        return Reply::ok();
+        return path_start();
     }
     return Reply::error("out of range: path takes clear, add or start");
+}
+
+Reply Robot::path_add(const std::vector<std::string_view>& w) {
+    if (w.size() != 4) return Reply::error("wrong number of arguments: path add takes 2");
+    double xy[2];
+    if (auto err = parse_numbers(w, 2, 2, xy)) return *err;
+    if (std::fabs(xy[0]) > 1e5 || std::fabs(xy[1]) > 1e5)
+        return Reply::error("out of range: path add takes |x|,|y| <= 100000 m");
+    return queue_leg({LegKind::Waypoint, {xy[0], xy[1]}, 0.0});
+}
+
+Reply Robot::queue_leg(const Leg& leg) {
+    if (moves_.size() >= cfg_.max_waypoints)
+        return Reply::error("out of range: path holds at most " + std::to_string(cfg_.max_waypoints) +
+                            " waypoints and moves");
+    if (state_ == State::Driving && mode_ == Mode::Auto)
+        return Reply::error("wrong mode: path add while driving; send path clear first");
+    moves_.add(leg);
+    if (state_ == State::Arrived) state_ = State::Idle;
+    return Reply::ok();
+}
+
+Reply Robot::path_start() {
+    if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
+    if (moves_.size() == 0) return Reply::error("empty path: add waypoints first");
+    moves_.start(odom_.pose(), follower_);
+    state_ = State::Driving;
+    return Reply::ok();
 }
 
 void Robot::set_mode(Mode m) {
@@ -208,8 +232,15 @@ void Robot::stop_all() {
     left_.stop();
     right_.stop();
     follower_.clear();
+    moves_.clear();
     motion_owner_ = -1;
     if (state_ == State::Driving) state_ = State::Stopped;
+}
+
+void Robot::watchdog_tripped() {
+    const bool was_moving = state_ == State::Driving;
+    stop_all();
+    if (was_moving) state_ = State::Fault;
 }
 
 void Robot::client_disconnected(int client) {
@@ -235,8 +266,8 @@ void Robot::control_step() {
         state_ = State::Stopped;
     }
     if (mode_ == Mode::Auto && state_ == State::Driving) {
-        const Twist t = follower_.step(odom_.pose());
-        if (follower_.arrived()) {
+        const Twist t = moves_.step(odom_.pose(), follower_, cfg_.follower_speed, kMoveYawRate);
+        if (moves_.finished()) {
             left_.stop();
             right_.stop();
             state_ = State::Arrived;
@@ -253,8 +284,8 @@ void Robot::control_step() {
 std::string Robot::status() const {
     const Pose& p = odom_.pose();
     std::string s = "mode=" + std::string(to_string(mode_)) + " state=" + to_string(state_) +
-                    " wp=" + std::to_string(std::min(follower_.index(), follower_.size())) +
-                    " wps=" + std::to_string(follower_.size()) +
+                    " wp=" + std::to_string(moves_.done()) +
+                    " wps=" + std::to_string(moves_.size()) +
                     " deadman=" + std::to_string(deadman_ms_) +
                     " speed=" + fmt(manual_speed_) +
                     " left=" + fmt(left_.speed()) + " right=" + fmt(right_.speed()) +

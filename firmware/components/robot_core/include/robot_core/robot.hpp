@@ -14,6 +14,7 @@
 #include "robot_core/hal.hpp"
 #include "robot_core/kinematics.hpp"
 #include "robot_core/line_framer.hpp"
+#include "robot_core/moves.hpp"
 #include "robot_core/odometry.hpp"
 #include "robot_core/protocol.hpp"
 #include "robot_core/wheel.hpp"
@@ -21,7 +22,7 @@
 namespace robot {
 
 enum class Mode { Manual, Auto };
-enum class State { Idle, Driving, Arrived, Stopped };
+enum class State { Idle, Driving, Arrived, Stopped, Fault };
 
 const char* to_string(Mode m);
 const char* to_string(State s);
@@ -40,6 +41,7 @@ public:
     void control_step();
     void client_disconnected(int client);
     void stop_all();                 // every motion stops, the path is dropped
+    void watchdog_tripped();         // the motors were stopped behind the core's back
     void set_extension(Extension e) { extension_ = std::move(e); }
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
     void set_clients(int n) { clients_ = n; }
@@ -56,6 +58,10 @@ private:
     Reply dispatch(int client, const std::vector<std::string_view>& w);
     Reply manual_drive(int client, double left, double right);
     Reply path_command(const std::vector<std::string_view>& w);
+    Reply path_add(const std::vector<std::string_view>& w);
+    Reply path_start();
+    Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
+    Reply queue_leg(const Leg& leg);
     void set_mode(Mode m);
 
     const RobotConfig& cfg_;
@@ -64,6 +70,7 @@ private:
     Odometry odom_;
     DiffDrive drive_;
     Follower follower_;
+    MoveQueue moves_;
     Mode mode_ = Mode::Manual;
     State state_ = State::Idle;
     double manual_speed_;

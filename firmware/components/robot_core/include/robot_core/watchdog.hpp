@@ -1,0 +1,30 @@
+// The motor watchdog: the control step feeds it; another task (the esp_timer task on the
+// ESP32, the physics thread in robot-sim) checks it and stops the motors itself when the
+// control step is late, so a stalled control task cannot keep them running.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+
+namespace robot {
+
+class MotorWatchdog {
+public:
+    explicit MotorWatchdog(uint64_t timeout_us) : timeout_us_(timeout_us) {}
+    void feed(uint64_t now_us) { last_us_.store(now_us); }
+    // True once the step is late; latched until take_trip().
+    bool check(uint64_t now_us) {
+        if (now_us > last_us_.load() + timeout_us_) tripped_.store(true);
+        return tripped_.load();
+    }
+    bool tripped() const { return tripped_.load(); }
+    // The control task, running again, learns of the trip once.
+    bool take_trip() { return tripped_.exchange(false); }
+
+private:
+    uint64_t timeout_us_;
+    std::atomic<uint64_t> last_us_{0};
+    std::atomic<bool> tripped_{false};
+};
+
+}  // namespace robot
