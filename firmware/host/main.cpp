@@ -1,14 +1,19 @@
 // robot-sim: the firmware's core and TCP server on Linux, with simulated motors and encoders.
 #include <asio.hpp>
 
+#include <atomic>
 #include <chrono>
+#include <cmath>
+#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
+#include <thread>
 
 #include "robot_core/robot.hpp"
+#include "robot_core/watchdog.hpp"
 #include "robot_net/server.hpp"
 #include "sim_hal.hpp"
 
@@ -20,15 +25,20 @@ struct Options {
     double time_scale = 1.0;
     uint32_t seed = 1;
     bool quiet = false;
+    int max_clients = 4;
+    int idle_evict_ms = 10000;
 };
 
 [[noreturn]] void usage(int code) {
     std::fprintf(code ? stderr : stdout,
                  "usage: robot-sim [--port P] [--bind ADDR] [--time-scale N] [--seed S] [--quiet]\n"
+                 "                 [--max-clients N] [--idle-evict-ms MS]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
                  "  --seed S        seed of the motor and encoder noise (default 1)\n"
+                 "  --max-clients N clients served at once (default 4)\n"
+                 "  --idle-evict-ms MS  a full server evicts a client silent this long (default 10000)\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);
 }
@@ -47,13 +57,17 @@ Options parse(int argc, char** argv) {
             else if (a == "--time-scale") o.time_scale = std::stod(value());
             else if (a == "--seed") o.seed = static_cast<uint32_t>(std::stoul(value()));
             else if (a == "--quiet") o.quiet = true;
+            else if (a == "--max-clients") o.max_clients = std::stoi(value());
+            else if (a == "--idle-evict-ms") o.idle_evict_ms = std::stoi(value());
             else if (a == "--help" || a == "-h") usage(0);
             else usage(2);
         } catch (const std::exception&) {
             usage(2);
         }
     }
-    if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000)) usage(2);
+    if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000) ||
+        o.max_clients < 1 || o.max_clients > 64 || o.idle_evict_ms < 0)
+        usage(2);
     return o;
 }
 
@@ -70,20 +84,71 @@ struct PeriodStats {
 
 }  // namespace
 
+// The physics runs on its own thread, so that it, and the motor watchdog with it, go on
+// while the io/control thread is stalled (simStall), as the ESP32's esp_timer task does.
+class Physics {
+public:
+    Physics(sim::SimWorld& world, robot::MotorWatchdog& wd, double time_scale)
+        : world_(world), wd_(wd), scale_(time_scale), thread_([this] { run(); }) {}
+    ~Physics() {
+        running_ = false;
+        thread_.join();
+    }
+
+private:
+    void run() {
+        using clock = std::chrono::steady_clock;
+        auto last = clock::now();
+        while (running_) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            const auto now = clock::now();
+            const double real_us = std::chrono::duration<double, std::micro>(now - last).count();
+            last = now;
+            world_.advance(static_cast<uint64_t>(real_us * scale_));
+            if (wd_.check(world_.clock.now_us())) {  // the control step is late: brake
+                world_.left_motor.force_stop();
+                world_.right_motor.force_stop();
+            }
+        }
+    }
+
+    sim::SimWorld& world_;
+    robot::MotorWatchdog& wd_;
+    double scale_;
+    std::atomic<bool> running_{true};
+    std::thread thread_;
+};
+
 int main(int argc, char** argv) {
     const Options opt = parse(argc, argv);
     robot::RobotConfig cfg;
+    cfg.max_clients = opt.max_clients;
+    cfg.idle_evict_ms = static_cast<uint32_t>(opt.idle_evict_ms);
     sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed);
     robot::Robot bot(cfg, world.left_motor, world.right_motor, world.left_encoder,
                      world.right_encoder, world.clock);
+    robot::MotorWatchdog watchdog(static_cast<uint64_t>(cfg.watchdog_periods) * cfg.period_ms * 1000);
+    watchdog.feed(world.clock.now_us());
     PeriodStats stats;
+    uint64_t watchdog_trips = 0;
     bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
     bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
         if (w[0] == "simTruePose") {
             if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
             else {
-                const auto& p = world.true_pose();
+                const auto p = world.true_pose();
                 r = {robot::fmt(p.x) + " " + robot::fmt(p.y) + " " + robot::fmt(p.theta)};
+            }
+            return true;
+        }
+        if (w[0] == "simStall") {
+            // block this (the io and control) thread; physics and watchdog go on
+            const auto ms = w.size() == 2 ? robot::parse_number(w[1]) : std::nullopt;
+            if (!ms || *ms < 0 || *ms > 10000 || *ms != std::floor(*ms))
+                r = robot::Reply::error("out of range: simStall takes whole milliseconds 0..10000");
+            else {
+                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(*ms / opt.time_scale));
+                r = robot::Reply::ok();
             }
             return true;
         }
@@ -91,7 +156,8 @@ int main(int argc, char** argv) {
             const double mean = stats.count ? stats.sum / stats.count : 0.0;
             r = {"steps=" + std::to_string(stats.count) + " period_ms_mean=" + robot::fmt(mean) +
                  " period_ms_min=" + robot::fmt(stats.count ? stats.min : 0.0) +
-                 " period_ms_max=" + robot::fmt(stats.max) + " time_scale=" + robot::fmt(opt.time_scale)};
+                 " period_ms_max=" + robot::fmt(stats.max) + " time_scale=" + robot::fmt(opt.time_scale) +
+                 " watchdog_trips=" + std::to_string(watchdog_trips)};
             if (w.size() == 2 && w[1] == "reset") stats = PeriodStats{};
             return true;
         }
@@ -107,6 +173,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "robot-sim: cannot listen on %s:%d: %s\n", opt.bind.c_str(), opt.port, e.what());
         return 1;
     }
+    Physics physics(world, watchdog, opt.time_scale);
 
     using clock = std::chrono::steady_clock;
     const auto real_period = std::chrono::duration_cast<clock::duration>(
@@ -120,8 +187,11 @@ int main(int argc, char** argv) {
         const double real_ms = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
         stats.add(real_ms * opt.time_scale);
-        // simulated time follows real time, scaled: load shows up as a longer dt
-        world.advance(static_cast<uint64_t>(real_ms * 1000.0 * opt.time_scale));
+        watchdog.feed(world.clock.now_us());
+        if (watchdog.take_trip()) {
+            ++watchdog_trips;
+            bot.watchdog_tripped();
+        }
         bot.control_step();
         next += real_period;
         if (next < now) next = now + real_period;  // fell behind: do not burst

@@ -9,12 +9,10 @@ namespace {
 constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 }
 
-void SimMotor::set_duty(double duty) { bridge_ = robot::bridge_duty(duty, bridge_cfg_); }
-
 int lead_sign(const robot::BridgeConfig& b) { return (b.invert ? -1 : 1) * (b.reversed ? -1 : 1); }
 
 double SimMotor::volts() const {
-    return lead_ * robot::bridge_voltage(bridge_, p_.pack_v - p_.bridge_drop_v);
+    return lead_ * robot::bridge_voltage(bridge(), p_.pack_v - p_.bridge_drop_v);
 }
 
 double SimMotor::advance(double dt, std::mt19937& rng) {
@@ -60,7 +58,10 @@ void SimWorld::advance(uint64_t dt_us) {
         right_pulses.turn(mr);
         const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));
         const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));
-        pose_ = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
+        {
+            std::lock_guard<std::mutex> lock(pose_mutex_);
+            pose_ = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
+        }
         clock.advance_us(step);
         dt_us -= step;
     }

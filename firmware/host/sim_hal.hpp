@@ -1,10 +1,13 @@
 // robot-sim's hardware, modelled on the thesis robot: a 4S Li-ion pack, an L298N whose
 // inputs get the firmware's LEDC duties, two 1:50 geared DC motors, and Hall encoders with
 // channel A only on the motor shafts. Time is simulated; it advances only through
-// SimWorld::advance().
+// SimWorld::advance(). The HAL side (duties, pulses, clock, pose) may be used from another
+// thread than the one that advances the physics.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <mutex>
 #include <random>
 
 #include "robot_core/bridge.hpp"
@@ -35,8 +38,10 @@ class SimMotor : public robot::MotorOutput {
 public:
     SimMotor(MotorParams p, robot::BridgeConfig bridge, double gear_ratio)
         : p_(p), bridge_cfg_(bridge), gear_(gear_ratio), lead_(lead_sign(bridge)) {}
-    void set_duty(double duty) override;
-    const robot::BridgeDuty& bridge() const { return bridge_; }
+    void set_duty(double duty) override { duty_.store(duty); }
+    // What the L298N inputs get now (the watchdog may have zeroed it behind the core's back).
+    robot::BridgeDuty bridge() const { return robot::bridge_duty(duty_.load(), bridge_cfg_); }
+    void force_stop() { duty_.store(0.0); }  // the watchdog, from the physics thread
     double volts() const;  // average voltage across the motor, forward positive
     // Advance dt seconds; returns the motor shaft's rotation in radians over that time.
     double advance(double dt, std::mt19937& rng);
@@ -47,8 +52,8 @@ private:
     robot::BridgeConfig bridge_cfg_;
     double gear_;
     int lead_;
-    robot::BridgeDuty bridge_{};
-    double omega_ = 0.0;  // motor shaft, rad/s
+    std::atomic<double> duty_{0.0};
+    double omega_ = 0.0;  // motor shaft, rad/s (physics thread only)
 };
 
 // Channel A of a Hall encoder on the motor shaft: it counts falling edges either way round.
@@ -56,21 +61,21 @@ class SimPulses : public robot::PulseCounter {
 public:
     explicit SimPulses(int32_t pulses_per_rev) : ppr_(pulses_per_rev) {}
     void turn(double motor_radians);
-    int64_t pulses() override { return pulses_; }
+    int64_t pulses() override { return pulses_.load(); }
 
 private:
     int32_t ppr_;
     double angle_ = 0.0;
-    int64_t pulses_ = 0;
+    std::atomic<int64_t> pulses_{0};
 };
 
 class SimClock : public robot::Clock {
 public:
-    uint64_t now_us() override { return now_us_; }
+    uint64_t now_us() override { return now_us_.load(); }
     void advance_us(uint64_t us) { now_us_ += us; }
 
 private:
-    uint64_t now_us_ = 1'000'000;
+    std::atomic<uint64_t> now_us_{1'000'000};
 };
 
 robot::BridgeConfig left_bridge(const robot::RobotConfig& cfg);
@@ -81,8 +86,8 @@ public:
     SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed);
     // Integrate the physics for dt_us microseconds of simulated time (1 ms sub-steps).
     void advance(uint64_t dt_us);
-    const robot::Pose& true_pose() const { return pose_; }
-    void set_true_pose(const robot::Pose& p) { pose_ = p; }
+    robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
+    void set_true_pose(const robot::Pose& p) { std::lock_guard<std::mutex> l(pose_mutex_); pose_ = p; }
 
     SimMotor left_motor, right_motor;
     SimPulses left_pulses, right_pulses;
@@ -93,6 +98,7 @@ private:
     const robot::RobotConfig& cfg_;
     MotorParams p_;
     std::mt19937 rng_;
+    mutable std::mutex pose_mutex_;  // the physics thread moves the body, commands read it
     robot::Pose pose_{};
 };
 

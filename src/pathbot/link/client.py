@@ -127,6 +127,11 @@ class RobotClient:
         return time.perf_counter() - t0
 
     def wheel_speeds(self) -> tuple[float, float]:
+        """Measured wheel speeds in rad/s, left and right."""
+        return P.parse_floats(self.request("getWheelSpeed"), 2)
+
+    def motor_speeds(self) -> tuple[float, float]:
+        """Motor-shaft speeds in rad/s (the thesis's getRadialEngineSpeed)."""
         return P.parse_floats(self.request("getRadialEngineSpeed"), 2)
 
     def set_mode(self, mode: str) -> None:

@@ -1,12 +1,13 @@
 #include "robot_net/server.hpp"
 
+#include <algorithm>
 #include <utility>
 
 namespace robot_net {
 
 Session::Session(asio::ip::tcp::socket socket, Server& server, int id)
     : socket_(std::move(socket)), server_(server), id_(id), framer_(server.cfg_.max_line),
-      write_timer_(server.io_) {}
+      pause_timer_(server.io_), progress_timer_(server.io_), last_rx_(Clock::now()) {}
 
 void Session::start() { read(); }
 
@@ -17,63 +18,115 @@ void Session::read() {
             close();
             return;
         }
-        framer_.feed(buf_, n, [this](std::string_view line, robot::FrameError err) {
-            if (closing_ || closed_) return;  // nothing is answered after close
-            robot::Reply r = err == robot::FrameError::None ? server_.robot_.handle(id_, line)
-                                                           : robot::Robot::frame_error(err);
-            if (r.close) closing_ = true;
-            send(r.text);
-        });
+        on_bytes(n);
         if (closing_ || closed_) return;
-        if (backlog() > Server::kMaxQueuedBytes) paused_ = true;  // resumes in on_written
+        if (backlog() > Server::kMaxQueuedBytes) paused_ = true;  // resumes when written
         else read();
+    });
+}
+
+void Session::on_bytes(std::size_t n) {
+    last_rx_ = Clock::now();
+    const bool wait = framer_.feed(buf_, n, [this](std::string_view line, robot::FrameError err) {
+        handle(line, err);
+    });
+    if (wait) arm_pause();
+}
+
+void Session::handle(std::string_view line, robot::FrameError err) {
+    if (closing_ || closed_) return;  // nothing is answered after close
+    robot::Reply r = err == robot::FrameError::None ? server_.robot_.handle(id_, line)
+                                                   : robot::Robot::frame_error(err);
+    if (r.close) closing_ = true;
+    send(r.text);
+}
+
+void Session::arm_pause() {
+    auto self = shared_from_this();
+    pause_timer_.expires_after(std::chrono::milliseconds(server_.cfg_.seed_pause_ms));
+    pause_timer_.async_wait([this, self](std::error_code ec) {
+        if (ec || closed_) return;
+        framer_.pause([this](std::string_view line, robot::FrameError err) { handle(line, err); });
     });
 }
 
 void Session::send(const std::string& text) {
     pending_ += text;
-    pending_.push_back('\n');
+    if (framer_.framing() != robot::Framing::Seed) pending_.push_back('\n');  // seed: bare replies
     if (!writing_) flush();
+}
+
+void Session::close_with(const std::string& text) {
+    if (closed_ || closing_) return;
+    closing_ = true;
+    send(text);
 }
 
 void Session::flush() {
     if (closed_) return;
     if (pending_.empty()) {
         writing_ = false;
+        progress_timer_.cancel();
         if (closing_) close();
         return;
     }
+    const bool was_writing = writing_;
     writing_ = true;
     inflight_.swap(pending_);
     pending_.clear();
+    written_ = 0;
+    if (!was_writing) {
+        stuck_ticks_ = 0;
+        progress_seen_ = progress_;
+        watch_progress();
+    }
+    write_some();
+}
+
+void Session::write_some() {
     auto self = shared_from_this();
-    write_timer_.expires_after(Server::kWriteTimeout);
-    write_timer_.async_wait([this, self](std::error_code ec) {
-        if (!ec) close();  // no progress: the client stopped reading
-    });
-    asio::async_write(socket_, asio::buffer(inflight_), [this, self](std::error_code ec, std::size_t) {
-        write_timer_.cancel();
+    socket_.async_write_some(asio::buffer(inflight_.data() + written_, inflight_.size() - written_),
+                             [this, self](std::error_code ec, std::size_t n) {
         if (ec) {
             close();
             return;
         }
-        on_written();
+        written_ += n;
+        progress_ += n;
+        if (written_ < inflight_.size()) {
+            write_some();
+            return;
+        }
+        inflight_.clear();
+        written_ = 0;
+        flush();
+        if (paused_ && !closed_ && !closing_ && backlog() <= Server::kMaxQueuedBytes / 2) {
+            paused_ = false;
+            read();
+        }
     });
 }
 
-void Session::on_written() {
-    inflight_.clear();
-    flush();
-    if (paused_ && !closed_ && !closing_ && backlog() <= Server::kMaxQueuedBytes / 2) {
-        paused_ = false;
-        read();
-    }
+void Session::watch_progress() {
+    auto self = shared_from_this();
+    progress_timer_.expires_after(Server::kProgressTick);
+    progress_timer_.async_wait([this, self](std::error_code ec) {
+        if (ec || closed_ || !writing_) return;
+        stuck_ticks_ = progress_ == progress_seen_ ? stuck_ticks_ + 1 : 0;
+        progress_seen_ = progress_;
+        if (stuck_ticks_ >= Server::kStuckTicks) {
+            close();  // the client stopped reading
+            return;
+        }
+        watch_progress();
+    });
 }
 
 void Session::close() {
     if (closed_) return;
     closed_ = true;
-    write_timer_.cancel();
+    pause_timer_.cancel();
+    progress_timer_.cancel();
     std::error_code ignored;
     socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
     socket_.close(ignored);
@@ -83,29 +136,61 @@ void Session::close() {
 Server::Server(asio::io_context& io, robot::Robot& robot, const robot::RobotConfig& cfg,
                const std::string& bind_address, std::uint16_t port)
     : io_(io), robot_(robot), cfg_(cfg),
-      acceptor_(io, asio::ip::tcp::endpoint(asio::ip::make_address(bind_address), port)) {
+      acceptor_(io, asio::ip::tcp::endpoint(asio::ip::make_address(bind_address), port)),
+      backoff_timer_(io) {
     accept();
 }
 
 void Server::accept() {
     acceptor_.async_accept([this](std::error_code ec, asio::ip::tcp::socket socket) {
         if (ec) {
-            if (ec != asio::error::operation_aborted) accept();
+            on_accept_error(ec);
             return;
         }
-        std::error_code ignored;
-        socket.set_option(asio::ip::tcp::no_delay(true), ignored);
-        if (static_cast<int>(sessions_.size()) >= cfg_.max_clients) {
-            reject_busy(std::move(socket));
-        } else {
-            const int id = next_id_++;
-            auto s = std::make_shared<Session>(std::move(socket), *this, id);
-            sessions_[id] = s;
-            robot_.set_clients(static_cast<int>(sessions_.size()));
-            s->start();
-        }
+        backoff_ = std::chrono::milliseconds(0);
+        admit(std::move(socket));
         accept();
     });
+}
+
+// Out of descriptors or memory: the pending connection stays queued and accept() would fail
+// again at once, so wait (100 ms, doubling to 1 s) instead of spinning a core.
+void Server::on_accept_error(const std::error_code& ec) {
+    if (ec == asio::error::operation_aborted || !acceptor_.is_open()) return;
+    backoff_ = std::min(std::chrono::milliseconds(1000),
+                        std::max(std::chrono::milliseconds(100), backoff_ * 2));
+    backoff_timer_.expires_after(backoff_);
+    backoff_timer_.async_wait([this](std::error_code e) {
+        if (!e) accept();
+    });
+}
+
+void Server::admit(asio::ip::tcp::socket socket) {
+    std::error_code ignored;
+    socket.set_option(asio::ip::tcp::no_delay(true), ignored);
+    enable_keepalive(socket, kKeepIdleS, kKeepIntervalS, kKeepCount);
+    if (static_cast<int>(sessions_.size()) >= cfg_.max_clients && !evict_idle()) {
+        reject_busy(std::move(socket));
+        return;
+    }
+    const int id = next_id_++;
+    auto s = std::make_shared<Session>(std::move(socket), *this, id);
+    sessions_[id] = s;
+    robot_.set_clients(static_cast<int>(sessions_.size()));
+    s->start();
+}
+
+// The client silent longest, if silent for idle_evict_ms, makes room; clients that keep
+// talking are never evicted.
+bool Server::evict_idle() {
+    const auto now = Clock::now();
+    std::shared_ptr<Session> oldest;
+    for (auto& [id, s] : sessions_)
+        if (!oldest || s->last_request() < oldest->last_request()) oldest = s;
+    if (!oldest || now - oldest->last_request() < std::chrono::milliseconds(cfg_.idle_evict_ms)) return false;
+    oldest->close_with("error evicted: idle");
+    removed(oldest->id());  // its slot is free now; the socket closes once the reply is out
+    return true;
 }
 
 void Server::reject_busy(asio::ip::tcp::socket socket) {
@@ -130,6 +215,7 @@ void Server::removed(int id) {
 void Server::close_all() {
     std::error_code ignored;
     acceptor_.close(ignored);
+    backoff_timer_.cancel();
     auto copy = sessions_;
     for (auto& [id, s] : copy) s->close();
 }

@@ -1,5 +1,7 @@
-// The Asio TCP server: line framing per client, one reply per request, bounded write queues.
-// Shared by the ESP32 target and robot-sim. Every handler runs on the io_context's thread.
+// The Asio TCP server: framing per client (newline or the thesis's seed framing), one reply
+// per request, bounded write queues, TCP keepalive, idle eviction when full, and accept()
+// that backs off on errors. Shared by the ESP32 target and robot-sim; every handler runs on
+// the io_context's thread.
 #pragma once
 
 #include <asio.hpp>
@@ -11,37 +13,51 @@
 #include <string>
 
 #include "robot_core/config.hpp"
-#include "robot_core/line_framer.hpp"
 #include "robot_core/robot.hpp"
+#include "robot_core/seed_framer.hpp"
 
 namespace robot_net {
 
 class Server;
+using Clock = std::chrono::steady_clock;
 
 class Session : public std::enable_shared_from_this<Session> {
 public:
     Session(asio::ip::tcp::socket socket, Server& server, int id);
     void start();
     void close();
+    // Send a last reply, then close (used for eviction).
+    void close_with(const std::string& text);
     int id() const { return id_; }
+    Clock::time_point last_request() const { return last_rx_; }
 
 private:
     void read();
+    void on_bytes(std::size_t n);
+    void handle(std::string_view line, robot::FrameError err);
+    void arm_pause();
     void send(const std::string& text);
     void flush();
-    void on_written();
-    std::size_t backlog() const { return pending_.size() + inflight_.size(); }
+    void write_some();
+    void watch_progress();
+    std::size_t backlog() const { return pending_.size() + inflight_.size() - written_; }
 
     asio::ip::tcp::socket socket_;
     Server& server_;
     int id_;
-    robot::LineFramer framer_;
+    robot::ConnectionFramer framer_;
+    asio::steady_timer pause_timer_;
     std::string pending_;     // replies not yet handed to the socket
-    std::string inflight_;    // replies being written, all in one write
-    asio::steady_timer write_timer_;
+    std::string inflight_;    // replies being written
+    std::size_t written_ = 0; // bytes of inflight_ written so far
+    asio::steady_timer progress_timer_;
+    uint64_t progress_ = 0;   // bytes written since the start, for the write timeout
+    uint64_t progress_seen_ = 0;
+    int stuck_ticks_ = 0;
+    Clock::time_point last_rx_;
     bool writing_ = false;
     bool paused_ = false;     // reading stopped until the backlog drains
-    bool closing_ = false;  // reply "ok" to close, then shut the connection
+    bool closing_ = false;    // send what is queued, then shut the connection
     bool closed_ = false;
     char buf_[1024];
 };
@@ -56,12 +72,20 @@ public:
     void close_all();
     // Reading from a client pauses while its unsent replies exceed this (backpressure)...
     static constexpr std::size_t kMaxQueuedBytes = 64 * 1024;
-    // ...and a client whose replies make no progress for this long is dropped.
-    static constexpr std::chrono::milliseconds kWriteTimeout{3000};
+    // ...and a client whose replies make no progress for kStuckTicks checks, kProgressTick
+    // apart, is dropped. Counting checks instead of one deadline means a stall of the server
+    // itself (no check runs while it is stalled) never closes a client that is reading.
+    static constexpr std::chrono::milliseconds kProgressTick{1000};
+    static constexpr int kStuckTicks = 3;
+    // TCP keepalive: idle seconds, probe interval, probes before the peer counts as gone.
+    static constexpr int kKeepIdleS = 3, kKeepIntervalS = 1, kKeepCount = 3;
 
 private:
     friend class Session;
     void accept();
+    void on_accept_error(const std::error_code& ec);
+    void admit(asio::ip::tcp::socket socket);
+    bool evict_idle();
     void reject_busy(asio::ip::tcp::socket socket);
     void removed(int id);
 
@@ -69,8 +93,13 @@ private:
     robot::Robot& robot_;
     const robot::RobotConfig& cfg_;
     asio::ip::tcp::acceptor acceptor_;
+    asio::steady_timer backoff_timer_;
+    std::chrono::milliseconds backoff_{0};
     std::map<int, std::shared_ptr<Session>> sessions_;
     int next_id_ = 1;
 };
+
+// Keepalive with short timers, so a vanished peer frees its slot in seconds.
+void enable_keepalive(asio::ip::tcp::socket& socket, int idle_s, int interval_s, int count);
 
 }  // namespace robot_net

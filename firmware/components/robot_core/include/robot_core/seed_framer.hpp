@@ -1,0 +1,39 @@
+// Framing of one connection, chosen by how the client talks. A client whose first bytes end
+// in a newline is newline-framed (LineFramer). The thesis's clients send one command per TCP
+// write with no newline and read whatever one recv returns: a connection whose first bytes
+// stop without a newline and are then followed by a pause is served in seed framing, where
+// each pause-ended chunk is one command and replies carry no newline.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+#include "robot_core/line_framer.hpp"
+
+namespace robot {
+
+enum class Framing { Undecided, Line, Seed };
+
+class ConnectionFramer {
+public:
+    explicit ConnectionFramer(std::size_t max_line = 256) : max_line_(max_line), lines_(max_line) {}
+
+    // Bytes arrived. In line framing, complete lines go to sink at once. Returns true when
+    // the caller must (re)arm the pause timer: bytes wait for a pause to end their chunk.
+    bool feed(const char* data, std::size_t len, const LineFramer::Sink& sink);
+    // The connection was silent for the pause: the waiting chunk is one command.
+    void pause(const LineFramer::Sink& sink);
+    Framing framing() const { return framing_; }
+    bool waiting() const { return !chunk_.empty() || chunk_error_ != FrameError::None; }
+
+private:
+    void seed_bytes(const char* data, std::size_t len);
+
+    std::size_t max_line_;
+    LineFramer lines_;
+    Framing framing_ = Framing::Undecided;
+    std::string chunk_;                     // undecided or seed: bytes before the pause
+    FrameError chunk_error_ = FrameError::None;
+};
+
+}  // namespace robot
