@@ -24,14 +24,15 @@ import subprocess  # noqa: E402
 class RobotSim:
     """A running robot-sim process on an ephemeral loopback port."""
 
-    def __init__(self, time_scale: float = 1.0, seed: int = 1) -> None:
+    def __init__(self, time_scale: float = 1.0, seed: int = 1, extra: tuple[str, ...] = (),
+                 preexec_fn=None) -> None:
         exe = Path(os.environ.get("ROBOT_SIM", ROOT / "build" / "host" / "robot-sim"))
         if not exe.exists():
             pytest.fail(f"{exe} is missing: run 'make firmware' (make test does it)")
         self.proc = subprocess.Popen(
             [str(exe), "--port", "0", "--bind", "127.0.0.1", "--time-scale", str(time_scale),
-             "--seed", str(seed), "--quiet"],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+             "--seed", str(seed), "--quiet", *extra],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=preexec_fn)
         line = self.proc.stdout.readline().split()
         if len(line) != 2 or line[0] != "LISTENING":
             self.stop()

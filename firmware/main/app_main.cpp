@@ -1,7 +1,11 @@
 // ESP32 entry point: wires the portable core to LEDC, PCNT, esp_timer and Wi-Fi, and runs
 // the Asio server on its own task pinned to the second core. The control step is posted
 // to that same io_context every period, so the core is only ever touched from one thread.
+// The motor watchdog runs in the esp_timer task: if the control step stops running, it
+// brakes the motors itself.
 #include <asio.hpp>
+
+#include <memory>
 
 #include "esp_log.h"
 #include "esp_timer.h"
@@ -9,6 +13,8 @@
 #include "freertos/task.h"
 #include "nvs_flash.h"
 #include "robot_core/robot.hpp"
+#include "robot_core/single_channel_encoder.hpp"
+#include "robot_core/watchdog.hpp"
 #include "robot_hal_esp/hal_esp.hpp"
 #include "robot_net/server.hpp"
 #include "sdkconfig.h"
@@ -20,17 +26,44 @@ constexpr const char* TAG = "pathbot";
 robot::RobotConfig make_config() {
     robot::RobotConfig c;
     c.period_ms = CONFIG_ROBOT_PERIOD_MS;
-    c.pid = robot::PidGains::from_seed(CONFIG_ROBOT_PID_P_MILLI / 1000.0,
-                                       CONFIG_ROBOT_PID_I_MILLI / 1000.0,
-                                       CONFIG_ROBOT_PID_D_MILLI / 1000.0, c.period_ms / 1000.0);
-    c.ticks_per_rev = CONFIG_ROBOT_TICKS_PER_REV;
+    c.gear_ratio = CONFIG_ROBOT_GEAR_RATIO_MICRO / 1e6;
+    c.encoder_pulses = CONFIG_ROBOT_ENCODER_PULSES;
+    c.pid = robot::PidGains::from_thesis(CONFIG_ROBOT_PID_P_MILLI / 1000.0, CONFIG_ROBOT_PID_I_MILLI / 1000.0,
+                                         CONFIG_ROBOT_PID_D_MILLI / 1000.0, c.period_ms / 1000.0, c.gear_ratio);
+#ifdef CONFIG_ROBOT_FEEDFORWARD
+    c.feedforward = true;
+#else
+    c.feedforward = false;
+#endif
+#ifdef CONFIG_ROBOT_PWM_INVERT
+    c.pwm_invert = true;
+#else
+    c.pwm_invert = false;
+#endif
+#ifdef CONFIG_ROBOT_LEFT_REVERSED
+    c.left_reversed = true;
+#endif
+#ifdef CONFIG_ROBOT_RIGHT_REVERSED
+    c.right_reversed = true;
+#endif
     c.wheel_radius_m = CONFIG_ROBOT_WHEEL_RADIUS_UM / 1e6;
     c.track_width_m = CONFIG_ROBOT_TRACK_WIDTH_UM / 1e6;
     c.max_wheel_speed = CONFIG_ROBOT_MAX_WHEEL_SPEED_MRAD / 1000.0;
+    c.max_wheel_accel = CONFIG_ROBOT_MAX_WHEEL_ACCEL_MRAD / 1000.0;
     c.deadman_ms = CONFIG_ROBOT_DEADMAN_MS;
+    c.watchdog_periods = CONFIG_ROBOT_WATCHDOG_PERIODS;
     c.port = CONFIG_ROBOT_PORT;
     c.max_clients = CONFIG_ROBOT_MAX_CLIENTS;
+    c.idle_evict_ms = CONFIG_ROBOT_IDLE_EVICT_MS;
+    c.seed_pause_ms = CONFIG_ROBOT_SEED_PAUSE_MS;
     return c;
+}
+
+// Channel B wired: quadrature in the PCNT unit; only A: pulses signed by the driven direction.
+robot::Encoder& make_encoder(int gpio_a, int gpio_b) {
+    if (gpio_b >= 0) return *new robot_esp::PcntQuadrature(gpio_a, gpio_b);
+    auto* pulses = new robot_esp::PcntPulses(gpio_a);
+    return *new robot::SingleChannelEncoder(*pulses);
 }
 
 void io_task(void* arg) {
@@ -38,6 +71,15 @@ void io_task(void* arg) {
     auto guard = asio::make_work_guard(*io);
     io->run();
     vTaskDelete(nullptr);
+}
+
+void start_periodic(const char* name, void (*cb)(void*), uint64_t period_us) {
+    esp_timer_create_args_t args = {};
+    args.callback = cb;
+    args.name = name;
+    esp_timer_handle_t timer = nullptr;
+    ESP_ERROR_CHECK(esp_timer_create(&args, &timer));
+    ESP_ERROR_CHECK(esp_timer_start_periodic(timer, period_us));
 }
 
 }  // namespace
@@ -49,30 +91,48 @@ extern "C" void app_main() {
         err = nvs_flash_init();
     }
     ESP_ERROR_CHECK(err);
+    robot_esp::heartbeat_start(CONFIG_ROBOT_HEARTBEAT_GPIO, CONFIG_ROBOT_HEARTBEAT_MS);
 
     static robot::RobotConfig cfg = make_config();
     robot_esp::ledc_timer_init();
-    static robot_esp::LedcMotor left(CONFIG_ROBOT_LEFT_IN1, CONFIG_ROBOT_LEFT_IN2, LEDC_CHANNEL_0, LEDC_CHANNEL_1);
-    static robot_esp::LedcMotor right(CONFIG_ROBOT_RIGHT_IN1, CONFIG_ROBOT_RIGHT_IN2, LEDC_CHANNEL_2, LEDC_CHANNEL_3);
-    static robot_esp::PcntEncoder left_enc(CONFIG_ROBOT_LEFT_ENC_A, CONFIG_ROBOT_LEFT_ENC_B, left);
-    static robot_esp::PcntEncoder right_enc(CONFIG_ROBOT_RIGHT_ENC_A, CONFIG_ROBOT_RIGHT_ENC_B, right);
+    static robot_esp::LedcMotor left(CONFIG_ROBOT_LEFT_IN1, CONFIG_ROBOT_LEFT_IN2, LEDC_CHANNEL_2,
+                                     LEDC_CHANNEL_3, {cfg.pwm_invert, cfg.left_reversed});
+    static robot_esp::LedcMotor right(CONFIG_ROBOT_RIGHT_IN1, CONFIG_ROBOT_RIGHT_IN2, LEDC_CHANNEL_0,
+                                      LEDC_CHANNEL_1, {cfg.pwm_invert, cfg.right_reversed});
+    static robot::Encoder& left_enc = make_encoder(CONFIG_ROBOT_LEFT_ENC_A, CONFIG_ROBOT_LEFT_ENC_B);
+    static robot::Encoder& right_enc = make_encoder(CONFIG_ROBOT_RIGHT_ENC_A, CONFIG_ROBOT_RIGHT_ENC_B);
     static robot_esp::EspClock clock;
     static robot::Robot bot(cfg, left, right, left_enc, right_enc, clock);
+    static robot::MotorWatchdog watchdog(static_cast<uint64_t>(cfg.watchdog_periods) * cfg.period_ms * 1000);
     static asio::io_context io;
 
-    robot_esp::wifi_start(CONFIG_ROBOT_WIFI_SSID, CONFIG_ROBOT_WIFI_PASSWORD, [](bool up) {
+    static const robot_esp::WifiNetwork networks[] = {
+        {CONFIG_ROBOT_WIFI_SSID, CONFIG_ROBOT_WIFI_PASSWORD},
+        {CONFIG_ROBOT_WIFI_SSID2, CONFIG_ROBOT_WIFI_PASSWORD2},
+        {CONFIG_ROBOT_WIFI_SSID3, CONFIG_ROBOT_WIFI_PASSWORD3},
+    };
+    robot_esp::wifi_connect(networks, 3, CONFIG_ROBOT_WIFI_CONNECT_TIMEOUT_MS, [](bool up) {
         if (!up) asio::post(io, [] { bot.stop_all(); });  // no link, no motion
     });
 
     static robot_net::Server server(io, bot, cfg, "0.0.0.0", cfg.port);
-    ESP_LOGI(TAG, "command server on port %u", server.port());
+    ESP_LOGI(TAG, "command server listening on port %u", server.port());
 
-    esp_timer_create_args_t targs = {};
-    targs.callback = [](void*) { asio::post(io, [] { bot.control_step(); }); };
-    targs.name = "control";
-    esp_timer_handle_t timer = nullptr;
-    ESP_ERROR_CHECK(esp_timer_create(&targs, &timer));
-    ESP_ERROR_CHECK(esp_timer_start_periodic(timer, cfg.period_ms * 1000ULL));
+    watchdog.feed(clock.now_us());
+    start_periodic("control", [](void*) {
+        asio::post(io, [] {
+            watchdog.feed(clock.now_us());
+            if (watchdog.take_trip()) bot.watchdog_tripped();
+            bot.control_step();
+        });
+    }, cfg.period_ms * 1000ULL);
+    // in the esp_timer task, not the io task: it works while the io task is stalled
+    start_periodic("motor_watchdog", [](void*) {
+        if (watchdog.check(clock.now_us())) {
+            left.brake();
+            right.brake();
+        }
+    }, 10 * 1000ULL);
 
     xTaskCreatePinnedToCore(io_task, "asio", 8192, &io, 5, nullptr, 1);
 }

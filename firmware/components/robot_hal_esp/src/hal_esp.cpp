@@ -1,25 +1,17 @@
 #include "robot_hal_esp/hal_esp.hpp"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
 
-#include "esp_event.h"
-#include "esp_log.h"
-#include "esp_netif.h"
 #include "esp_timer.h"
-#include "esp_wifi.h"
 
 namespace robot_esp {
 
 namespace {
-constexpr const char* TAG = "robot_hal";
 constexpr ledc_mode_t kMode = LEDC_LOW_SPEED_MODE;
 constexpr ledc_timer_t kTimer = LEDC_TIMER_0;
-constexpr uint32_t kMaxDuty = (1u << 13) - 1;  // 13-bit resolution
-constexpr int kLimit = 30000;                  // PCNT counts before the watch point folds them
+constexpr int kLimit = 30000;  // PCNT counts before the watch point folds them
 
-void channel_init(int gpio, ledc_channel_t ch) {
+void channel_init(int gpio, ledc_channel_t ch, bool invert) {
     ledc_channel_config_t c;
     std::memset(&c, 0, sizeof c);
     c.gpio_num = gpio;
@@ -29,12 +21,45 @@ void channel_init(int gpio, ledc_channel_t ch) {
     c.timer_sel = kTimer;
     c.duty = 0;
     c.hpoint = 0;
+    c.flags.output_invert = invert ? 1 : 0;
     ESP_ERROR_CHECK(ledc_channel_config(&c));
 }
 
 void write_duty(ledc_channel_t ch, uint32_t duty) {
     ESP_ERROR_CHECK(ledc_set_duty(kMode, ch, duty));
     ESP_ERROR_CHECK(ledc_update_duty(kMode, ch));
+}
+
+pcnt_unit_handle_t new_unit() {
+    pcnt_unit_config_t uc;
+    std::memset(&uc, 0, sizeof uc);
+    uc.low_limit = -kLimit;
+    uc.high_limit = kLimit;
+    uc.flags.accum_count = 1;  // the driver folds each overflow at the limits into the count
+    pcnt_unit_handle_t unit = nullptr;
+    ESP_ERROR_CHECK(pcnt_new_unit(&uc, &unit));
+    pcnt_glitch_filter_config_t filter = {.max_glitch_ns = 1000};
+    ESP_ERROR_CHECK(pcnt_unit_set_glitch_filter(unit, &filter));
+    return unit;
+}
+
+void start_unit(pcnt_unit_handle_t unit) {
+    // overflow compensation needs watch points at both limits
+    ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit, kLimit));
+    ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit, -kLimit));
+    ESP_ERROR_CHECK(pcnt_unit_enable(unit));
+    ESP_ERROR_CHECK(pcnt_unit_clear_count(unit));
+    ESP_ERROR_CHECK(pcnt_unit_start(unit));
+}
+
+pcnt_channel_handle_t new_channel(pcnt_unit_handle_t unit, int edge_gpio, int level_gpio) {
+    pcnt_chan_config_t cc;
+    std::memset(&cc, 0, sizeof cc);
+    cc.edge_gpio_num = edge_gpio;
+    cc.level_gpio_num = level_gpio;
+    pcnt_channel_handle_t ch = nullptr;
+    ESP_ERROR_CHECK(pcnt_new_channel(unit, &cc, &ch));
+    return ch;
 }
 }  // namespace
 
@@ -49,118 +74,65 @@ void ledc_timer_init() {
     ESP_ERROR_CHECK(ledc_timer_config(&t));
 }
 
-LedcMotor::LedcMotor(int in1, int in2, ledc_channel_t fwd, ledc_channel_t back)
-    : fwd_(fwd), back_(back) {
-    channel_init(in1, fwd_);
-    channel_init(in2, back_);
+LedcMotor::LedcMotor(int in1, int in2, ledc_channel_t ch1, ledc_channel_t ch2, robot::BridgeConfig cfg)
+    : in1_(ch1), in2_(ch2), cfg_(cfg) {
+    channel_init(in1, in1_, cfg_.invert);
+    channel_init(in2, in2_, cfg_.invert);
 }
 
 void LedcMotor::set_duty(double duty) {
-    duty = std::clamp(duty, -1.0, 1.0);
-    const auto counts = static_cast<uint32_t>(std::lround(std::fabs(duty) * kMaxDuty));
-    sign_ = counts == 0 ? 0 : (duty > 0 ? 1 : -1);
-    // the idle channel first, so the bridge never sees both inputs driven
-    if (duty >= 0) {
-        write_duty(back_, 0);
-        write_duty(fwd_, counts);
+    const robot::BridgeDuty d = robot::bridge_duty(duty, cfg_);
+    // the idle input first, so the bridge never sees both inputs driven
+    if (d.in1 == 0) {
+        write_duty(in1_, 0);
+        write_duty(in2_, d.in2);
     } else {
-        write_duty(fwd_, 0);
-        write_duty(back_, counts);
+        write_duty(in2_, 0);
+        write_duty(in1_, d.in1);
     }
 }
 
-PcntEncoder::PcntEncoder(int gpio_a, int gpio_b, const LedcMotor& motor)
-    : motor_(motor), single_(gpio_b < 0) {
-    pcnt_unit_config_t uc;
-    std::memset(&uc, 0, sizeof uc);
-    uc.low_limit = -kLimit;
-    uc.high_limit = kLimit;
-    uc.flags.accum_count = 1;  // the driver folds each overflow at the limits into the count
-    ESP_ERROR_CHECK(pcnt_new_unit(&uc, &unit_));
-    pcnt_glitch_filter_config_t filter = {.max_glitch_ns = 1000};
-    ESP_ERROR_CHECK(pcnt_unit_set_glitch_filter(unit_, &filter));
-    pcnt_chan_config_t ca;
-    std::memset(&ca, 0, sizeof ca);
-    ca.edge_gpio_num = gpio_a;
-    ca.level_gpio_num = single_ ? -1 : gpio_b;
-    pcnt_channel_handle_t chan_a = nullptr;
-    ESP_ERROR_CHECK(pcnt_new_channel(unit_, &ca, &chan_a));
-    if (single_) {
-        // count both edges of A; the direction comes from the motor's sign at read time
-        ESP_ERROR_CHECK(pcnt_channel_set_edge_action(chan_a, PCNT_CHANNEL_EDGE_ACTION_INCREASE,
-                                                     PCNT_CHANNEL_EDGE_ACTION_INCREASE));
-    } else {
-        pcnt_chan_config_t cb;
-        std::memset(&cb, 0, sizeof cb);
-        cb.edge_gpio_num = gpio_b;
-        cb.level_gpio_num = gpio_a;
-        pcnt_channel_handle_t chan_b = nullptr;
-        ESP_ERROR_CHECK(pcnt_new_channel(unit_, &cb, &chan_b));
-        // x4 quadrature decoding
-        ESP_ERROR_CHECK(pcnt_channel_set_edge_action(chan_a, PCNT_CHANNEL_EDGE_ACTION_DECREASE,
-                                                     PCNT_CHANNEL_EDGE_ACTION_INCREASE));
-        ESP_ERROR_CHECK(pcnt_channel_set_level_action(chan_a, PCNT_CHANNEL_LEVEL_ACTION_KEEP,
-                                                      PCNT_CHANNEL_LEVEL_ACTION_INVERSE));
-        ESP_ERROR_CHECK(pcnt_channel_set_edge_action(chan_b, PCNT_CHANNEL_EDGE_ACTION_INCREASE,
-                                                     PCNT_CHANNEL_EDGE_ACTION_DECREASE));
-        ESP_ERROR_CHECK(pcnt_channel_set_level_action(chan_b, PCNT_CHANNEL_LEVEL_ACTION_KEEP,
-                                                      PCNT_CHANNEL_LEVEL_ACTION_INVERSE));
-    }
-    // overflow compensation needs watch points at both limits
-    ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit_, kLimit));
-    ESP_ERROR_CHECK(pcnt_unit_add_watch_point(unit_, -kLimit));
-    ESP_ERROR_CHECK(pcnt_unit_enable(unit_));
-    ESP_ERROR_CHECK(pcnt_unit_clear_count(unit_));
-    ESP_ERROR_CHECK(pcnt_unit_start(unit_));
+void LedcMotor::brake() {
+    ledc_set_duty(kMode, in1_, 0);
+    ledc_update_duty(kMode, in1_);
+    ledc_set_duty(kMode, in2_, 0);
+    ledc_update_duty(kMode, in2_);
 }
 
-int64_t PcntEncoder::count() {
+PcntQuadrature::PcntQuadrature(int gpio_a, int gpio_b) : unit_(new_unit()) {
+    pcnt_channel_handle_t a = new_channel(unit_, gpio_a, gpio_b);
+    pcnt_channel_handle_t b = new_channel(unit_, gpio_b, gpio_a);
+    ESP_ERROR_CHECK(pcnt_channel_set_edge_action(a, PCNT_CHANNEL_EDGE_ACTION_DECREASE,
+                                                 PCNT_CHANNEL_EDGE_ACTION_INCREASE));
+    ESP_ERROR_CHECK(pcnt_channel_set_level_action(a, PCNT_CHANNEL_LEVEL_ACTION_KEEP,
+                                                  PCNT_CHANNEL_LEVEL_ACTION_INVERSE));
+    ESP_ERROR_CHECK(pcnt_channel_set_edge_action(b, PCNT_CHANNEL_EDGE_ACTION_INCREASE,
+                                                 PCNT_CHANNEL_EDGE_ACTION_DECREASE));
+    ESP_ERROR_CHECK(pcnt_channel_set_level_action(b, PCNT_CHANNEL_LEVEL_ACTION_KEEP,
+                                                  PCNT_CHANNEL_LEVEL_ACTION_INVERSE));
+    start_unit(unit_);
+}
+
+int64_t PcntQuadrature::count() {
     int raw = 0;
     ESP_ERROR_CHECK(pcnt_unit_get_count(unit_, &raw));  // accumulated across overflows
-    const int64_t total = raw;
-    if (!single_) return total;
-    const int64_t delta = total - last_raw_;
-    last_raw_ = raw;
-    single_total_ += motor_.sign() >= 0 ? delta : -delta;
-    return single_total_;
+    return raw;
+}
+
+PcntPulses::PcntPulses(int gpio_a) : unit_(new_unit()) {
+    pcnt_channel_handle_t a = new_channel(unit_, gpio_a, -1);
+    // falling edges only, one count a pulse (the thesis: GPIO_INTR_NEGEDGE)
+    ESP_ERROR_CHECK(pcnt_channel_set_edge_action(a, PCNT_CHANNEL_EDGE_ACTION_HOLD,
+                                                 PCNT_CHANNEL_EDGE_ACTION_INCREASE));
+    start_unit(unit_);
+}
+
+int64_t PcntPulses::pulses() {
+    int raw = 0;
+    ESP_ERROR_CHECK(pcnt_unit_get_count(unit_, &raw));
+    return raw;
 }
 
 uint64_t EspClock::now_us() { return static_cast<uint64_t>(esp_timer_get_time()); }
-
-namespace {
-std::function<void(bool)> g_on_link;
-
-void on_wifi_event(void*, esp_event_base_t base, int32_t id, void*) {
-    if (base == WIFI_EVENT && id == WIFI_EVENT_STA_START) {
-        esp_wifi_connect();
-    } else if (base == WIFI_EVENT && id == WIFI_EVENT_STA_DISCONNECTED) {
-        ESP_LOGW(TAG, "Wi-Fi link down: motors stop, reconnecting");
-        if (g_on_link) g_on_link(false);
-        esp_wifi_connect();
-    } else if (base == IP_EVENT && id == IP_EVENT_STA_GOT_IP) {
-        ESP_LOGI(TAG, "Wi-Fi link up");
-        if (g_on_link) g_on_link(true);
-    }
-}
-}  // namespace
-
-void wifi_start(const char* ssid, const char* password, std::function<void(bool)> on_link) {
-    g_on_link = std::move(on_link);
-    ESP_ERROR_CHECK(esp_netif_init());
-    ESP_ERROR_CHECK(esp_event_loop_create_default());
-    esp_netif_create_default_wifi_sta();
-    wifi_init_config_t init = WIFI_INIT_CONFIG_DEFAULT();
-    ESP_ERROR_CHECK(esp_wifi_init(&init));
-    ESP_ERROR_CHECK(esp_event_handler_register(WIFI_EVENT, ESP_EVENT_ANY_ID, &on_wifi_event, nullptr));
-    ESP_ERROR_CHECK(esp_event_handler_register(IP_EVENT, IP_EVENT_STA_GOT_IP, &on_wifi_event, nullptr));
-    wifi_config_t cfg;
-    std::memset(&cfg, 0, sizeof cfg);
-    std::strncpy(reinterpret_cast<char*>(cfg.sta.ssid), ssid, sizeof cfg.sta.ssid - 1);
-    std::strncpy(reinterpret_cast<char*>(cfg.sta.password), password, sizeof cfg.sta.password - 1);
-    ESP_ERROR_CHECK(esp_wifi_set_mode(WIFI_MODE_STA));
-    ESP_ERROR_CHECK(esp_wifi_set_config(WIFI_IF_STA, &cfg));
-    ESP_ERROR_CHECK(esp_wifi_set_ps(WIFI_PS_NONE));  // low latency for the command link
-    ESP_ERROR_CHECK(esp_wifi_start());
-}
 
 }  // namespace robot_esp
