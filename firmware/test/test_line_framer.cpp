@@ -81,3 +81,37 @@ TEST(LineFramer, EmptyLinesAreLines) {
     f.feed("\n\r\n", c.sink());
     EXPECT_EQ(c.lines, (std::vector<std::string>{"", ""}));
 }
+
+#include "robot_core/seed_framer.hpp"
+
+TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
+    robot::ConnectionFramer f(16);
+    std::vector<std::string> got;
+    auto sink = [&](std::string_view l, robot::FrameError e) {
+        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
+    };
+    EXPECT_TRUE(f.feed("pi", 2, sink));
+    EXPECT_TRUE(f.feed("ng", 2, sink));  // still one chunk: no pause yet
+    f.pause(sink);
+    EXPECT_EQ(f.framing(), robot::Framing::Seed);
+    EXPECT_TRUE(f.feed("setMode auto", 12, sink));
+    f.pause(sink);
+    f.feed("bad\x01", 4, sink);
+    f.pause(sink);
+    f.feed("0123456789abcdefg", 17, sink);
+    f.pause(sink);
+    f.pause(sink);  // a pause with nothing waiting answers nothing
+    EXPECT_EQ(got, (std::vector<std::string>{"ping", "setMode auto", "ERR", "ERR"}));
+}
+
+TEST(ConnectionFramer, NewlineBeforeAnyPauseIsLineFramingForGood) {
+    robot::ConnectionFramer f(64);
+    std::vector<std::string> got;
+    auto sink = [&](std::string_view l, robot::FrameError) { got.emplace_back(l); };
+    EXPECT_TRUE(f.feed("pi", 2, sink));
+    EXPECT_FALSE(f.feed("ng\nget", 6, sink));
+    EXPECT_EQ(f.framing(), robot::Framing::Line);
+    f.pause(sink);  // ignored in line framing: "get" waits for its newline
+    f.feed("Pose\n", 5, sink);
+    EXPECT_EQ(got, (std::vector<std::string>{"ping", "getPose"}));
+}
