@@ -68,6 +68,7 @@ bench: setup
 	$(PY) -m pip install -q -e '.[dev,bench]'
 	$(PY) benchmarks/planner_vs_peers.py
 	$(PY) benchmarks/robot_sim_load.py --robot-sim $(ROBOT_SIM)
+	$(PY) benchmarks/wheel_step_response.py --wheel-step $(BUILD)/wheel-step
 	$(PY) benchmarks/gui_frames.py
 
 fuzz: sysdeps
