@@ -172,7 +172,7 @@ def test_deadman_in_simulated_time(fast_sim):
     assert status(c)["state"] == "driving"
     # 500 ms of simulated time are 50 ms of real time at time scale 10
     assert wait_until(lambda: status(c)["state"] == "stopped", 2)
-    assert wait_until(lambda: max(abs(v) for v in nums(c.ask("getRadialEngineSpeed"))) < 0.05, 2)
+    assert wait_until(lambda: max(abs(v) for v in nums(c.ask("getWheelSpeed"))) < 0.05, 2)
 
 
 def test_disconnect_mid_drive_stops_motors(robot_sim):
@@ -180,10 +180,10 @@ def test_disconnect_mid_drive_stops_motors(robot_sim):
     watcher = Line(robot_sim.port)
     assert a.ask("setDeadman 0") == "ok"
     assert a.ask("setSpeed 8 8") == "ok"
-    assert wait_until(lambda: nums(watcher.ask("getRadialEngineSpeed"))[0] > 4, 3)
+    assert wait_until(lambda: nums(watcher.ask("getWheelSpeed"))[0] > 4, 3)
     a.close()
     assert wait_until(lambda: status(watcher)["state"] == "stopped", 2)
-    assert wait_until(lambda: max(abs(v) for v in nums(watcher.ask("getRadialEngineSpeed"))) < 0.05, 3)
+    assert wait_until(lambda: max(abs(v) for v in nums(watcher.ask("getWheelSpeed"))) < 0.05, 3)
 
 
 def test_square_path_in_auto_mode(fast_sim):
