@@ -42,7 +42,8 @@ def main() -> None:
     for name, (kp, ki) in GAINS.items():
         for target in (4.8, 12.0):
             r = run(args.wheel_step, kp, ki, target)
-            print(f"{name:34} {target:>5.1f}/s {float(r['rise_s']):>9.3f}s {float(r['overshoot_pct']):>8.1f}% "
+            print(f"{name:34} {target:>5.1f}/s {float(r['rise_s']):>9.3f}s "
+                  f"{float(r['overshoot_pct']):>8.1f}% "
                   f"{float(r['steady_error_pct']):>7.2f}% {float(r['ripple_pct']):>6.1f}% "
                   f"{float(r['settle_s']):>8.2f}s")
     print("(one wheel on robot-sim's motor model: 16.8 V pack, 2 V L298N drop, 1:50 gear, 14-pulse "

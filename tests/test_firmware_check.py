@@ -6,7 +6,6 @@ import shutil
 import subprocess
 
 import pytest
-
 from conftest import ROOT
 
 BUNDLE = ROOT.parent / "shared" / "esp-idf" / "esp-idf-v5.5.5-subset.tar.xz"
