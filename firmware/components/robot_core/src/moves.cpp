@@ -50,14 +50,15 @@ std::size_t MoveQueue::waypoints() const {
         [](const Leg& l) { return l.kind == LegKind::Waypoint; }));
 }
 
-void MoveQueue::start(const Pose& pose, Follower& follower) {
+void MoveQueue::start(Follower& follower) {
     done_ = group_end_ = 0;
     move_.reset();
     started_ = true;
-    begin_leg(pose, follower);
+    begin_leg(follower);
 }
 
-void MoveQueue::begin_leg(const Pose& pose, Follower& follower) {
+// A waypoint group goes to the follower; a relative move takes its start pose on its first step.
+void MoveQueue::begin_leg(Follower& follower) {
     move_.reset();
     if (done_ >= legs_.size()) return;
     if (legs_[done_].kind == LegKind::Waypoint) {
@@ -67,7 +68,6 @@ void MoveQueue::begin_leg(const Pose& pose, Follower& follower) {
             group.push_back(legs_[group_end_++].wp);
         follower.set_path(std::move(group));
     }
-    (void)pose;  // a relative move takes its start pose on its first step
 }
 
 Twist MoveQueue::step(const Pose& pose, Follower& follower, double speed, double yaw_rate) {
@@ -84,7 +84,7 @@ Twist MoveQueue::step(const Pose& pose, Follower& follower, double speed, double
             if (!move_->done()) return out;
             ++done_;
         }
-        begin_leg(pose, follower);
+        begin_leg(follower);
     }
     return {};
 }

@@ -214,7 +214,7 @@ Reply Robot::queue_leg(const Leg& leg) {
 Reply Robot::path_start() {
     if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
     if (moves_.size() == 0) return Reply::error("empty path: add waypoints first");
-    moves_.start(odom_.pose(), follower_);
+    moves_.start(follower_);
     state_ = State::Driving;
     return Reply::ok();
 }

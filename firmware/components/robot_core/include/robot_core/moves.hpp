@@ -46,12 +46,12 @@ public:
     std::size_t waypoints() const;
     std::size_t done() const { return done_; }
     bool finished() const { return started_ && done_ >= legs_.size(); }
-    void start(const Pose& pose, Follower& follower);
+    void start(Follower& follower);
     // The twist for this step; advances through the legs.
     Twist step(const Pose& pose, Follower& follower, double speed, double yaw_rate);
 
 private:
-    void begin_leg(const Pose& pose, Follower& follower);
+    void begin_leg(Follower& follower);
 
     std::vector<Leg> legs_;
     std::size_t done_ = 0;
