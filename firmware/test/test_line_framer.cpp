@@ -104,6 +104,17 @@ TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
     EXPECT_EQ(got, (std::vector<std::string>{"ping", "setMode auto", "ERR", "ERR"}));
 }
 
+TEST(ConnectionFramer, ABadByteBeforeTheFirstNewlineStillSpoilsThatLine) {
+    robot::ConnectionFramer f(64);
+    std::vector<std::string> got;
+    auto sink = [&](std::string_view l, robot::FrameError e) {
+        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
+    };
+    f.feed("\x01st", 3, sink);
+    f.feed("op\nping\n", 8, sink);
+    EXPECT_EQ(got, (std::vector<std::string>{"ERR", "ping"}));
+}
+
 TEST(ConnectionFramer, NewlineBeforeAnyPauseIsLineFramingForGood) {
     robot::ConnectionFramer f(64);
     std::vector<std::string> got;

@@ -16,7 +16,7 @@ void LineFramer::feed(const char* data, std::size_t len, const Sink& sink) {
             continue;
         }
         if (error_ != FrameError::None) continue;  // discard up to the next newline
-        if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
+        if (is_control_byte(c)) {
             error_ = FrameError::BadByte;
             buf_.clear();
             continue;

@@ -1,5 +1,8 @@
 #include "robot_core/seed_framer.hpp"
 
+#include <algorithm>
+#include <cstring>
+
 namespace robot {
 
 bool ConnectionFramer::feed(const char* data, std::size_t len, const LineFramer::Sink& sink) {
@@ -7,51 +10,44 @@ bool ConnectionFramer::feed(const char* data, std::size_t len, const LineFramer:
         lines_.feed(data, len, sink);
         return false;
     }
-    if (framing_ == Framing::Undecided) {
-        for (std::size_t i = 0; i < len; ++i) {
-            if (data[i] != '\n') continue;
-            // a newline before any pause: newline framing from the first byte on
-            framing_ = Framing::Line;
-            const std::string before = chunk_;
-            chunk_.clear();
-            chunk_error_ = FrameError::None;
-            lines_.feed(before, sink);
-            lines_.feed(data, len, sink);
-            return false;
-        }
+    if (framing_ == Framing::Undecided && std::memchr(data, '\n', len) != nullptr) {
+        // a newline before any pause: newline framing from the first byte on
+        framing_ = Framing::Line;
+        std::string before;
+        before.swap(chunk_);
+        overflow_ = false;
+        lines_.feed(before, sink);
+        lines_.feed(data, len, sink);
+        return false;
     }
-    seed_bytes(data, len);
+    keep(data, len);
     return true;
 }
 
-void ConnectionFramer::seed_bytes(const char* data, std::size_t len) {
+void ConnectionFramer::keep(const char* data, std::size_t len) {
+    const std::size_t cap = max_line_ + 2;  // enough for LineFramer to see a line too long
     for (std::size_t i = 0; i < len; ++i) {
-        const unsigned char c = static_cast<unsigned char>(data[i]);
-        if (chunk_error_ != FrameError::None) continue;
-        if (framing_ == Framing::Seed && (c == '\n' || c == '\r')) continue;  // tolerated ends
-        if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f) {
-            chunk_error_ = FrameError::BadByte;
-            chunk_.clear();
-        } else if (chunk_.size() >= max_line_) {
-            chunk_error_ = FrameError::TooLong;
-            chunk_.clear();
-        } else {
-            chunk_.push_back(static_cast<char>(c));
-        }
+        if (framing_ == Framing::Seed && (data[i] == '\n' || data[i] == '\r')) continue;
+        if (chunk_.size() < cap) chunk_.push_back(data[i]);
+        else overflow_ = true;
     }
+}
+
+// Seed framing: \r and \n are ignored anywhere; then the line rules (length, control bytes).
+FrameError ConnectionFramer::check(std::string_view cmd) const {
+    for (std::size_t i = 0; i < cmd.size() && i < max_line_; ++i)
+        if (is_control_byte(static_cast<unsigned char>(cmd[i]))) return FrameError::BadByte;
+    return overflow_ || cmd.size() > max_line_ ? FrameError::TooLong : FrameError::None;
 }
 
 void ConnectionFramer::pause(const LineFramer::Sink& sink) {
     if (framing_ == Framing::Line || !waiting()) return;
     framing_ = Framing::Seed;
-    std::string_view cmd(chunk_);
-    while (!cmd.empty() && cmd.back() == '\r') cmd.remove_suffix(1);
-    if (chunk_error_ == FrameError::None && cmd.find('\r') != std::string_view::npos)
-        chunk_error_ = FrameError::BadByte;
-    const FrameError err = chunk_error_;
-    const std::string text(err == FrameError::None ? cmd : std::string_view{});
+    chunk_.erase(std::remove(chunk_.begin(), chunk_.end(), '\r'), chunk_.end());  // first chunk
+    const FrameError err = check(chunk_);
+    const std::string text = err == FrameError::None ? chunk_ : std::string();
     chunk_.clear();
-    chunk_error_ = FrameError::None;
+    overflow_ = false;
     sink(text, err);
 }
 

@@ -10,6 +10,9 @@ namespace robot {
 
 enum class FrameError { None, TooLong, BadByte };
 
+// A byte no request may hold: control bytes other than tab and \r, and DEL.
+inline bool is_control_byte(unsigned char c) { return (c < 0x20 && c != '\t' && c != '\r') || c == 0x7f; }
+
 class LineFramer {
 public:
     // on_line gets each complete line (without \n or a trailing \r) and the error, if any,

@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 
 #include "robot_core/line_framer.hpp"
 
@@ -24,16 +25,19 @@ public:
     // The connection was silent for the pause: the waiting chunk is one command.
     void pause(const LineFramer::Sink& sink);
     Framing framing() const { return framing_; }
-    bool waiting() const { return !chunk_.empty() || chunk_error_ != FrameError::None; }
+    bool waiting() const { return !chunk_.empty() || overflow_; }
 
 private:
-    void seed_bytes(const char* data, std::size_t len);
+    void keep(const char* data, std::size_t len);
+    FrameError check(std::string_view cmd) const;
 
     std::size_t max_line_;
     LineFramer lines_;
     Framing framing_ = Framing::Undecided;
-    std::string chunk_;                     // undecided or seed: bytes before the pause
-    FrameError chunk_error_ = FrameError::None;
+    // Bytes before the pause, as they came while undecided (they may yet be read as a line),
+    // without \n and \r in seed framing; at most max_line_ + 2, overflow_ once more came.
+    std::string chunk_;
+    bool overflow_ = false;
 };
 
 }  // namespace robot
