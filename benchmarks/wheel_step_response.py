@@ -12,23 +12,16 @@ import subprocess
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-SCALE = 100.0 / 8192.0 / 0.02  # percent of full duty per wheel rad/s, per count per motor rad/s
-PERIOD = 0.1
 
-
-def thesis_gains(p: float, i: float, d: float) -> tuple[float, float]:
-    """kp, ki in percent per wheel rad/s from the thesis's incremental form."""
-    return d / PERIOD * SCALE, (p + i * PERIOD) / PERIOD * SCALE
-
-
+# thesis-form P, I, D; wheel-step converts them exactly as the firmware does
 GAINS = {
-    "default (thesis P=8 I=0.1 D=0.1)": thesis_gains(8.0, 0.1, 0.1),
-    "recommended (P=4 I=0.1 D=0.2)": thesis_gains(4.0, 0.1, 0.2),
+    "default (thesis P=8 I=0.1 D=0.1)": (8.0, 0.1, 0.1),
+    "recommended (P=4 I=0.1 D=0.2)": (4.0, 0.1, 0.2),
 }
 
 
-def run(exe: Path, kp: float, ki: float, target: float) -> dict[str, str]:
-    out = subprocess.run([str(exe), "--kp", f"{kp:.6f}", "--ki", f"{ki:.6f}", "--target", str(target)],
+def run(exe: Path, pid: tuple[float, float, float], target: float) -> dict[str, str]:
+    out = subprocess.run([str(exe), "--thesis-pid", *map(str, pid), "--target", str(target)],
                          capture_output=True, text=True, check=True).stdout
     return dict(item.split("=", 1) for item in out.split())
 
@@ -39,9 +32,9 @@ def main() -> None:
     args = ap.parse_args()
     print(f"{'gains':34} {'target':>7} {'rise 10-90':>10} {'overshoot':>9} {'ss error':>8} "
           f"{'ripple':>7} {'settle 2%':>9}")
-    for name, (kp, ki) in GAINS.items():
+    for name, pid in GAINS.items():
         for target in (4.8, 12.0):
-            r = run(args.wheel_step, kp, ki, target)
+            r = run(args.wheel_step, pid, target)
             print(f"{name:34} {target:>5.1f}/s {float(r['rise_s']):>9.3f}s "
                   f"{float(r['overshoot_pct']):>8.1f}% "
                   f"{float(r['steady_error_pct']):>7.2f}% {float(r['ripple_pct']):>6.1f}% "

@@ -4,11 +4,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <optional>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -187,8 +187,7 @@ int main(int argc, char** argv) {
         const double real_ms = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
         stats.add(real_ms * opt.time_scale);
-        watchdog.feed(world.clock.now_us());
-        if (watchdog.take_trip()) {
+        if (watchdog.step_ran(world.clock.now_us())) {
             ++watchdog_trips;
             bot.watchdog_tripped();
         }

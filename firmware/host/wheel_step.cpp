@@ -19,7 +19,8 @@ struct Step {
 
 [[noreturn]] void usage() {
     std::fprintf(stderr,
-                 "usage: wheel-step [--kp K --ki K --kd K] [--feedforward|--no-feedforward] [--target RAD_S] [--accel RAD_S2]\n"
+                 "usage: wheel-step [--kp K --ki K --kd K | --thesis-pid P I D] [--feedforward|--no-feedforward]\n"
+                 "                  [--target RAD_S] [--accel RAD_S2]\n"
                  "                  [--seconds S] [--trace]\n"
                  "  gains in percent of full duty per wheel rad/s (default: the thesis's, converted)\n");
     std::exit(2);
@@ -59,6 +60,10 @@ int main(int argc, char** argv) {
         if (a == "--kp") cfg.pid.kp = num();
         else if (a == "--ki") cfg.pid.ki = num();
         else if (a == "--kd") cfg.pid.kd = num();
+        else if (a == "--thesis-pid") {  // P I D in the thesis's form, converted as the robot does
+            const double P = num(), I = num(), D = num();
+            cfg.pid = robot::PidGains::from_thesis(P, I, D, cfg.period_ms * 1e-3, cfg.gear_ratio);
+        }
         else if (a == "--no-feedforward") cfg.feedforward = false;
         else if (a == "--feedforward") cfg.feedforward = true;
         else if (a == "--target") target = num();

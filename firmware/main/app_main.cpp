@@ -121,8 +121,7 @@ extern "C" void app_main() {
     watchdog.feed(clock.now_us());
     start_periodic("control", [](void*) {
         asio::post(io, [] {
-            watchdog.feed(clock.now_us());
-            if (watchdog.take_trip()) bot.watchdog_tripped();
+            if (watchdog.step_ran(clock.now_us())) bot.watchdog_tripped();
             bot.control_step();
         });
     }, cfg.period_ms * 1000ULL);

@@ -45,11 +45,6 @@ void MoveQueue::clear() {
     started_ = false;
 }
 
-std::size_t MoveQueue::waypoints() const {
-    return static_cast<std::size_t>(std::count_if(legs_.begin(), legs_.end(),
-        [](const Leg& l) { return l.kind == LegKind::Waypoint; }));
-}
-
 void MoveQueue::start(Follower& follower) {
     done_ = group_end_ = 0;
     move_.reset();

@@ -30,8 +30,6 @@ public:
     explicit Follower(FollowerParams p = {}) : p_(p) {}
 
     void set_path(std::vector<Waypoint> path) { path_ = std::move(path); index_ = 0; }
-    void add(Waypoint w) { path_.push_back(w); }
-    void restart() { index_ = 0; }             // drive again from the first waypoint
     void clear() { path_.clear(); index_ = 0; }
     // The twist to drive now; marks waypoints passed. Zero once arrived.
     Twist step(const Pose& pose);

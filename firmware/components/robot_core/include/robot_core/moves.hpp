@@ -43,7 +43,6 @@ public:
     void clear();
     void add(const Leg& leg) { legs_.push_back(leg); }
     std::size_t size() const { return legs_.size(); }
-    std::size_t waypoints() const;
     std::size_t done() const { return done_; }
     bool finished() const { return started_ && done_ >= legs_.size(); }
     void start(Follower& follower);

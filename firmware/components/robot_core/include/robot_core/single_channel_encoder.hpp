@@ -27,7 +27,6 @@ public:
         count();
         sign_ = sign > 0 ? 1 : -1;
     }
-    int direction() const { return sign_; }
 
 private:
     PulseCounter& counter_;

@@ -12,6 +12,12 @@ class MotorWatchdog {
 public:
     explicit MotorWatchdog(uint64_t timeout_us) : timeout_us_(timeout_us) {}
     void feed(uint64_t now_us) { last_us_.store(now_us); }
+    // The control step is running: feed first, so a check in between cannot trip again,
+    // then say whether it tripped since the step before.
+    bool step_ran(uint64_t now_us) {
+        feed(now_us);
+        return take_trip();
+    }
     // True once the step is late; latched until take_trip().
     bool check(uint64_t now_us) {
         if (now_us > last_us_.load() + timeout_us_) tripped_.store(true);
