@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 BUILD := build/host
 ROBOT_SIM := $(BUILD)/robot-sim
 MAP ?= maps/m02.json
-APT_PKGS := cmake g++ make libgtest-dev libasio-dev xvfb xauth
+APT_PKGS := cmake g++ make libgtest-dev libasio-dev libmbedtls-dev xvfb xauth
 FUZZ_SECONDS ?= 60
 
 .PHONY: all setup sysdeps venv firmware firmware-check firmware-check-if-bundle run test pytest ctest lint bench fuzz clean

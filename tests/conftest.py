@@ -25,24 +25,24 @@ class RobotSim:
     """A running robot-sim process on an ephemeral loopback port."""
 
     def __init__(self, time_scale: float = 1.0, seed: int = 1, extra: tuple[str, ...] = (),
-                 preexec_fn=None) -> None:
+                 preexec_fn=None, bind: str = "127.0.0.1") -> None:
         exe = Path(os.environ.get("ROBOT_SIM", ROOT / "build" / "host" / "robot-sim"))
         if not exe.exists():
             pytest.fail(f"{exe} is missing: run 'make firmware' (make test does it)")
         self.proc = subprocess.Popen(
-            [str(exe), "--port", "0", "--bind", "127.0.0.1", "--time-scale", str(time_scale),
+            [str(exe), "--port", "0", "--bind", bind, "--time-scale", str(time_scale),
              "--seed", str(seed), "--quiet", *extra],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=preexec_fn)
         line = self.proc.stdout.readline().split()
         if len(line) != 2 or line[0] != "LISTENING":
             self.stop()
             pytest.fail(f"robot-sim did not start: {line} {self.proc.stderr.read()}")
-        self.host, self.port = "127.0.0.1", int(line[1])
+        self.host, self.port = bind, int(line[1])
         self.time_scale = time_scale
 
     @property
     def address(self) -> str:
-        return f"{self.host}:{self.port}"
+        return f"[{self.host}]:{self.port}" if ":" in self.host else f"{self.host}:{self.port}"
 
     def stop(self) -> None:
         if self.proc.poll() is None:

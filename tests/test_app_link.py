@@ -135,3 +135,24 @@ def test_drive_tool_headless(robot_sim):
             assert "wheels" in w.wheels.text and "L +" in w.wheels.text
     finally:
         w.close()
+
+
+def test_the_key_field_unlocks_a_keyed_robot(app, tmp_path):
+    from conftest import RobotSim
+    key = tmp_path / "robot.key"
+    key.write_text("gui key\n")
+    sim = RobotSim(time_scale=4.0, extra=("--key-file", str(key)))
+    try:
+        d = Driver(app)
+        d.frames(2)
+        d.type_into(app.panel.port, str(sim.port))
+        d.type_into(app.panel.key, "not it")
+        d.click(app.panel.connect)
+        assert wait_frames(d, lambda: "refused the key" in app.status, 5), app.status
+        d.type_into(app.panel.key, "gui key")
+        d.click(app.panel.connect)
+        assert wait_frames(d, lambda: app.telemetry, 5), app.status
+        assert app.telemetry["status"]["auth"] == "on"
+        assert app.panel.key.is_text_hidden  # typed as dots
+    finally:
+        sim.stop()

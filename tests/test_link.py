@@ -6,11 +6,11 @@ import math
 import socket
 import subprocess
 import sys
-import threading
 import time
 from pathlib import Path
 
 import pytest
+from fakeserver import line_server as FakeServer
 
 from pathbot.link import LinkError, LinkLost, LinkRefused, LinkTimeout, LinkWorker, RobotClient, RobotError
 from pathbot.link import protocol as P
@@ -56,39 +56,6 @@ def test_refused_connection():
     s.close()
     with pytest.raises(LinkRefused):
         RobotClient("127.0.0.1", port, timeout=1).connect()
-
-
-class FakeServer:
-    """Loopback server that answers each request with a scripted behaviour."""
-
-    def __init__(self, behaviour) -> None:
-        self.sock = socket.socket()
-        self.sock.bind(("127.0.0.1", 0))
-        self.sock.listen(1)
-        self.port = self.sock.getsockname()[1]
-        self.behaviour = behaviour
-        self.thread = threading.Thread(target=self._serve, daemon=True)
-        self.thread.start()
-
-    def _serve(self) -> None:
-        conn, _ = self.sock.accept()
-        with conn:
-            buf = b""
-            while True:
-                try:
-                    data = conn.recv(4096)
-                except OSError:
-                    return
-                if not data:
-                    return
-                buf += data
-                while b"\n" in buf:
-                    line, buf = buf.split(b"\n", 1)
-                    if self.behaviour(conn, line.decode()) is False:
-                        return
-
-    def close(self) -> None:
-        self.sock.close()
 
 
 def _client(server, timeout=0.5) -> RobotClient:

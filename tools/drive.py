@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The seed's small manual-control window: W/A/S/D or buttons, a speed slider, live wheel speeds.
 
-Usage: drive.py [HOST[:PORT]]. Holding a key repeats its command every 150 ms (the robot's
+Usage: drive.py [HOST[:PORT]] [--key-file PATH]. Holding a key repeats its command every 150 ms (the robot's
 deadman stops it 500 ms after the last one); releasing it sends noMovment.
 """
 
@@ -21,15 +21,16 @@ KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
 class DriveWindow:
     """A 420x300 window; ``frame()`` runs one loop iteration (tests call it)."""
 
-    def __init__(self, host: str, port: int) -> None:
+    def __init__(self, host: str, port: int, key: bytes | None = None) -> None:
         import pygame
         import pygame_gui
         from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel
 
         from pathbot.link import HeldDrive, LinkWorker
+        from pathbot.link.protocol import format_address
         pygame.display.init()
         pygame.font.init()
-        pygame.display.set_caption(f"pathbot drive — {host}:{port}")
+        pygame.display.set_caption(f"pathbot drive — {format_address(host, port)}")
         self.pg, self.gui = pygame, pygame_gui
         self.screen = pygame.display.set_mode((420, 300))
         self.manager = pygame_gui.UIManager((420, 300))
@@ -48,7 +49,7 @@ class DriveWindow:
         self.state = UILabel(R(10, 236, 400, 20), "connecting…", m)
         self.wheels = UILabel(R(10, 260, 400, 20), "", m)
         self.link = LinkWorker(poll_interval=0.25)
-        self.link.connect(host, port)
+        self.link.connect(host, port, key)
         self.held = HeldDrive()
         self.running = True
         self.last_speed = 6.0
@@ -101,21 +102,24 @@ class DriveWindow:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from pathbot.link.keys import KeyFileError, resolve_key
     from pathbot.link.protocol import parse_address
     ap = argparse.ArgumentParser(description="Manual control window for the pathbot robot.")
     ap.add_argument("address", nargs="?", default="127.0.0.1:3333", help="HOST[:PORT]")
     ap.add_argument("--frames", type=int, help="quit after this many frames (scripts, tests)")
     ap.add_argument("--headless", action="store_true", help="no window (SDL dummy driver)")
+    ap.add_argument("--key-file", help="the robot's link key, one line (default $PATHBOT_KEY_FILE)")
     args = ap.parse_args(argv)
     try:
         host, port = parse_address(args.address)
-    except ValueError as e:
+        key = resolve_key(args.key_file)
+    except (KeyFileError, ValueError) as e:
         print(f"drive: {e}", file=sys.stderr)
         return 1
     if args.headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    w = DriveWindow(host, port)
+    w = DriveWindow(host, port, key)
     n = 0
     try:
         while w.running and (args.frames is None or n < args.frames):

@@ -14,16 +14,18 @@ set(FW ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 add_subdirectory(${FW}/components/robot_core robot_core)
 add_subdirectory(${FW}/components/robot_net robot_net)
+add_subdirectory(${FW}/components/robot_crypto robot_crypto)
 target_compile_options(robot_core PRIVATE ${WARNINGS})
 target_compile_options(robot_net PRIVATE ${WARNINGS})
+target_compile_options(robot_crypto PRIVATE ${WARNINGS})
 
 add_library(sim_hal STATIC sim_hal.cpp)
 target_include_directories(sim_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_hal PUBLIC robot_core)
 target_compile_options(sim_hal PRIVATE ${WARNINGS})
 
-add_executable(robot-sim main.cpp)
-target_link_libraries(robot-sim PRIVATE robot_net sim_hal)
+add_executable(robot-sim main.cpp key_file.cpp)
+target_link_libraries(robot-sim PRIVATE robot_net robot_crypto sim_hal)
 target_compile_options(robot-sim PRIVATE ${WARNINGS})
 
 add_executable(wheel-step wheel_step.cpp)
@@ -47,18 +49,20 @@ include(GoogleTest)
 enable_testing()
 
 add_executable(robot_tests ${TEST_SRCS})
-target_link_libraries(robot_tests PRIVATE robot_core sim_hal GTest::gtest GTest::gtest_main)
+target_link_libraries(robot_tests PRIVATE robot_core robot_crypto sim_hal GTest::gtest GTest::gtest_main)
 target_compile_options(robot_tests PRIVATE ${WARNINGS})
 gtest_discover_tests(robot_tests)
 
 if(ROBOT_SANITIZE_TESTS)
     # The same core and tests again, instrumented: one ctest entry that runs them all.
     set(SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-    add_executable(robot_tests_sanitized ${TEST_SRCS} ${CORE_SRCS} sim_hal.cpp)
+    add_executable(robot_tests_sanitized ${TEST_SRCS} ${CORE_SRCS} sim_hal.cpp
+                   ${FW}/components/robot_crypto/src/crypto.cpp)
     target_include_directories(robot_tests_sanitized PRIVATE ${FW}/components/robot_core/include
                                ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(robot_tests_sanitized PRIVATE ${WARNINGS} ${SAN} -g -O1)
     target_link_options(robot_tests_sanitized PRIVATE ${SAN})
-    target_link_libraries(robot_tests_sanitized PRIVATE GTest::gtest GTest::gtest_main)
+    target_include_directories(robot_tests_sanitized PRIVATE ${FW}/components/robot_crypto/include)
+    target_link_libraries(robot_tests_sanitized PRIVATE ${MBEDCRYPTO} GTest::gtest GTest::gtest_main)
     add_test(NAME sanitized.all_unit_tests COMMAND robot_tests_sanitized)
 endif()

@@ -14,6 +14,8 @@
 
 #include "robot_core/robot.hpp"
 #include "robot_core/watchdog.hpp"
+#include "key_file.hpp"
+#include "robot_crypto/crypto.hpp"
 #include "robot_net/server.hpp"
 #include "sim_hal.hpp"
 
@@ -27,18 +29,24 @@ struct Options {
     bool quiet = false;
     int max_clients = 4;
     int idle_evict_ms = 10000;
+    std::string key_file;
+    bool seed_framing = false;
 };
 
 [[noreturn]] void usage(int code) {
     std::fprintf(code ? stderr : stdout,
                  "usage: robot-sim [--port P] [--bind ADDR] [--time-scale N] [--seed S] [--quiet]\n"
-                 "                 [--max-clients N] [--idle-evict-ms MS]\n"
+                 "                 [--max-clients N] [--idle-evict-ms MS] [--key-file PATH]\n"
+                 "                 [--seed-framing]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
                  "  --seed S        seed of the motor and encoder noise (default 1)\n"
                  "  --max-clients N clients served at once (default 4)\n"
                  "  --idle-evict-ms MS  a full server evicts a client silent this long (default 10000)\n"
+                 "  --key-file PATH clients must authenticate with the key in PATH (one line;\n"
+                 "                  docs/SECURITY.md); without it the link is open\n"
+                 "  --seed-framing  serve the thesis's seed framing even with a key\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);
 }
@@ -59,6 +67,8 @@ Options parse(int argc, char** argv) {
             else if (a == "--quiet") o.quiet = true;
             else if (a == "--max-clients") o.max_clients = std::stoi(value());
             else if (a == "--idle-evict-ms") o.idle_evict_ms = std::stoi(value());
+            else if (a == "--key-file") o.key_file = value();
+            else if (a == "--seed-framing") o.seed_framing = true;
             else if (a == "--help" || a == "-h") usage(0);
             else usage(2);
         } catch (const std::exception&) {
@@ -164,11 +174,21 @@ int main(int argc, char** argv) {
         return false;
     });
 
+    robot_crypto::PlatformCrypto crypto;
+    robot_net::AuthSettings auth{{}, opt.seed_framing, &crypto};
+    if (!opt.key_file.empty()) {
+        try {
+            auth.key = sim::read_key_file(opt.key_file);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "robot-sim: %s\n", e.what());
+            return 2;
+        }
+    }
     asio::io_context io;
     std::unique_ptr<robot_net::Server> server;
     try {
         server = std::make_unique<robot_net::Server>(io, bot, cfg, opt.bind,
-                                                     static_cast<uint16_t>(opt.port));
+                                                     static_cast<uint16_t>(opt.port), auth);
     } catch (const std::exception& e) {
         std::fprintf(stderr, "robot-sim: cannot listen on %s:%d: %s\n", opt.bind.c_str(), opt.port, e.what());
         return 1;
@@ -210,8 +230,8 @@ int main(int argc, char** argv) {
     std::printf("LISTENING %u\n", server->port());
     std::fflush(stdout);
     if (!opt.quiet)
-        std::fprintf(stderr, "robot-sim: listening on %s:%u, time scale %g\n", opt.bind.c_str(),
-                     server->port(), opt.time_scale);
+        std::fprintf(stderr, "robot-sim: listening on %s:%u, time scale %g, auth %s\n",
+                     opt.bind.c_str(), server->port(), opt.time_scale, auth.key.empty() ? "off" : "on");
     io.run();
     return 0;
 }

@@ -15,6 +15,7 @@
 #include "robot_core/robot.hpp"
 #include "robot_core/single_channel_encoder.hpp"
 #include "robot_core/watchdog.hpp"
+#include "robot_crypto/crypto.hpp"
 #include "robot_hal_esp/hal_esp.hpp"
 #include "robot_net/server.hpp"
 #include "sdkconfig.h"
@@ -115,7 +116,14 @@ extern "C" void app_main() {
         if (!up) asio::post(io, [] { bot.stop_all(); });  // no link, no motion
     });
 
-    static robot_net::Server server(io, bot, cfg, "0.0.0.0", cfg.port);
+    static robot_crypto::PlatformCrypto crypto;
+    robot_net::AuthSettings auth{CONFIG_ROBOT_AUTH_KEY, false, &crypto};
+#ifdef CONFIG_ROBOT_AUTH_ALLOW_SEED
+    auth.seed_allowed = true;
+#endif
+    if (auth.key.empty())
+        ESP_LOGW(TAG, "no link key (CONFIG_ROBOT_AUTH_KEY): anyone on this network can drive the robot");
+    static robot_net::Server server(io, bot, cfg, "0.0.0.0", cfg.port, auth);
     ESP_LOGI(TAG, "command server listening on port %u", server.port());
 
     watchdog.feed(clock.now_us());

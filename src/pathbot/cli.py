@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import statistics
 import sys
@@ -157,7 +158,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
         return run_app(args.map, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
                        frame_stats=args.frame_stats, save=not args.no_save, robot_address=address,
-                       connect=args.connect)
+                       connect=args.connect, key=_link_key(args))
     finally:
         if sim is not None:
             sim.terminate()
@@ -197,10 +198,27 @@ def cmd_convert(args: argparse.Namespace) -> int:
     return 0
 
 
+def _link_key(args: argparse.Namespace) -> bytes | None:
+    """The key of --key-file or $PATHBOT_KEY_FILE; a bad key file exits 2 with one line."""
+    from .link.keys import KeyFileError, resolve_key
+    try:
+        return resolve_key(args.key_file)
+    except KeyFileError as e:
+        print(f"error: key file {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+
+
 def cmd_send(args: argparse.Namespace) -> int:
     from .link.send import send_map
+    if not (args.timeout > 0 and math.isfinite(args.timeout)):
+        print("error: --timeout takes seconds > 0", file=sys.stderr)
+        return 2
     return send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
-                    shortcut_on=args.shortcut)
+                    shortcut_on=args.shortcut, key=_link_key(args))
+
+
+KEY_HELP = ("file whose one line is the robot's link key (default: $PATHBOT_KEY_FILE; "
+            "docs/SECURITY.md)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -245,6 +263,7 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--robot-sim", help="start this robot-sim binary first (its address fills the "
                                       "robot panel)")
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
+    s.add_argument("--key-file", help=KEY_HELP)
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
@@ -268,7 +287,9 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("map", help="map file (.json)")
     d.add_argument("--robot", type=_address, default=("127.0.0.1", 3333), help="HOST:PORT")
     d.add_argument("--wait", action="store_true", help="wait for arrival; exit 0 only on arrival")
-    d.add_argument("--timeout", type=float, default=120.0, help="seconds to wait (default 120)")
+    d.add_argument("--timeout", type=float, default=120.0,
+                   help="seconds for all of it: connecting, upload and --wait (default 120)")
+    d.add_argument("--key-file", help=KEY_HELP)
     d.add_argument("--shortcut", action="store_true", help="line-of-sight shortcut waypoints")
     d.set_defaults(func=cmd_send)
     return parser

@@ -42,7 +42,7 @@ class App(EditMixin, RobotLinkMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = True, fps: int = 60,
-                 robot_address: tuple[str, int] | None = None) -> None:
+                 robot_address: tuple[str, int] | None = None, key: bytes | None = None) -> None:
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
@@ -75,6 +75,7 @@ class App(EditMixin, RobotLinkMixin):
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
+        self.link_key = key  # from --key-file or $PATHBOT_KEY_FILE; the Key field overrides it
         if robot_address:
             self.panel.host.set_text(robot_address[0])
             self.panel.port.set_text(str(robot_address[1]))
@@ -373,13 +374,14 @@ class App(EditMixin, RobotLinkMixin):
 def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
             frame_stats: bool = False, save: bool = True,
-            robot_address: tuple[str, int] | None = None, connect: bool = False) -> int:
+            robot_address: tuple[str, int] | None = None, connect: bool = False,
+            key: bytes | None = None) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     try:
-        app = App(map_path, save_on_close=save, robot_address=robot_address)
+        app = App(map_path, save_on_close=save, robot_address=robot_address, key=key)
     except pygame.error as e:
         print(f"error: cannot open a window ({e}); without a display use --headless "
               "or run under xvfb-run", file=sys.stderr)

@@ -42,6 +42,8 @@ class Panel:
         self.new_w, self.new_h, self.new_map = self.new_map_row()
         self.section("Robot")
         self.host, self.port, self.connect = self.address_row()
+        self.key = self.entry("", "Key")
+        self.key.set_text_hidden(True)  # the link key; never saved with the map
         self.send_path, self.robot_start, self.robot_stop = self.buttons(
             "Send path", "Start", "Stop")
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(

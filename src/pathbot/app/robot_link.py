@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 import time
 
+from ..link.keys import KeyFileError, key_from_text
+from ..link.protocol import format_address
 from ..planning import to_metres
 
 
@@ -17,7 +19,12 @@ class RobotLinkMixin:
         if self.link.connected:
             self.link.disconnect()
             return
-        host = self.panel.host.get_text().strip()
+        host = self.panel.host.get_text().strip().removeprefix("[").removesuffix("]")
+        try:
+            key = key_from_text(self.panel.key.get_text()) or self.link_key
+        except KeyFileError as e:
+            self.set_status(f"key: {e}", error=True)
+            return
         try:
             port = int(self.panel.port.get_text())
             if not 0 < port < 65536:
@@ -25,9 +32,9 @@ class RobotLinkMixin:
         except ValueError:
             self.set_status("port must be a whole number 1..65535", error=True)
             return
-        self.link_state = f"connecting to {host}:{port}…"
+        self.link_state = f"connecting to {format_address(host, port)}…"
         self.panel.link_state.set_text(self.link_state)
-        self.link.connect(host, port)
+        self.link.connect(host, port, key)
 
     def robot_call(self, name: str, fn) -> None:
         if not self.link.connected:
@@ -57,9 +64,10 @@ class RobotLinkMixin:
     def on_link_event(self, ev) -> None:
         p = self.panel
         if ev.kind == "connected":
-            self.link_state = f"connected {ev.data['host']}:{ev.data['port']}"
+            where = format_address(ev.data["host"], ev.data["port"])
+            self.link_state = f"connected {where}"
             p.connect.set_text("Disconnect")
-            self.set_status(f"connected to {ev.data['host']}:{ev.data['port']}")
+            self.set_status(f"connected to {where}")
         elif ev.kind == "disconnected":
             self.link_state = "not connected"
             p.connect.set_text("Connect")

@@ -6,6 +6,7 @@ import socket
 import time
 
 from . import protocol as P
+from .keys import respond
 
 
 class LinkError(Exception):
@@ -24,6 +25,10 @@ class LinkLost(LinkError):
     """The connection closed or broke."""
 
 
+class AuthFailed(LinkError):
+    """The robot refused the key, or wants one that was not given."""
+
+
 class RobotError(LinkError):
     """The robot replied ``error <reason>``."""
 
@@ -32,30 +37,77 @@ class RobotError(LinkError):
         self.command, self.reason = command, reason
 
 
+class Unauthorized(RobotError, AuthFailed):
+    """``error unauthorized``: the robot wants a key and none was given."""
+
+    def __init__(self, command: str) -> None:
+        super().__init__(command, "unauthorized")
+        self.args = (f"{command!r}: the robot needs a key (--key-file or $PATHBOT_KEY_FILE)",)
+
+    def __str__(self) -> str:
+        return self.args[0]
+
+
 MAX_REPLY = 64 * 1024
 
 
 class RobotClient:
-    """Talks to robot-sim or the robot; not thread-safe (the worker owns one)."""
+    """Talks to robot-sim or the robot; not thread-safe (the worker owns one).
 
-    def __init__(self, host: str = "127.0.0.1", port: int = 3333, timeout: float = 3.0) -> None:
+    ``timeout`` bounds each reply; ``deadline`` (time.monotonic()) bounds everything, the
+    connection included. With ``key``, connect() authenticates (docs/SECURITY.md)."""
+
+    def __init__(self, host: str = "127.0.0.1", port: int = 3333, timeout: float = 3.0,
+                 key: bytes | None = None, deadline: float | None = None) -> None:
         self.host, self.port, self.timeout = host, port, timeout
+        self.key, self.deadline = key, deadline
         self.sock: socket.socket | None = None
         self.buf = b""
+
+    @property
+    def where(self) -> str:
+        return P.format_address(self.host, self.port)
+
+    def _budget(self, what: str) -> float:
+        """Seconds the next wait may take: the reply timeout, cut to the deadline."""
+        if self.deadline is None:
+            return self.timeout
+        left = self.deadline - time.monotonic()
+        if left <= 0:
+            self.close()
+            raise LinkTimeout(f"{what}: out of time")
+        return min(self.timeout, left)
 
     # -- connection ---------------------------------------------------------------------
     def connect(self) -> RobotClient:
         try:
-            self.sock = socket.create_connection((self.host, self.port), timeout=self.timeout)
+            self.sock = socket.create_connection((self.host, self.port),
+                                                 timeout=self._budget(f"connecting to {self.where}"))
         except TimeoutError:
-            raise LinkTimeout(f"connecting to {self.host}:{self.port} timed out") from None
+            raise LinkTimeout(f"connecting to {self.where} timed out") from None
         except ConnectionRefusedError:
-            raise LinkRefused(f"{self.host}:{self.port} refused the connection") from None
+            raise LinkRefused(f"{self.where} refused the connection") from None
         except OSError as e:
-            raise LinkRefused(f"cannot reach {self.host}:{self.port}: {e.strerror or e}") from None
+            raise LinkRefused(f"cannot reach {self.where}: {e.strerror or e}") from None
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.buf = b""
+        if self.key is not None:
+            self.authenticate(self.key)
         return self
+
+    def authenticate(self, key: bytes) -> None:
+        """hello, then auth with HMAC-SHA256(key, nonce); an open robot needs nothing."""
+        reply = self.request("hello")
+        if reply == "open":
+            return
+        word, _, nonce = reply.partition(" ")
+        if word != "nonce" or not nonce:
+            raise LinkError(f"hello: expected a nonce, got {P.safe_text(reply)[:80]!r}")
+        try:
+            self._ok(f"auth {respond(key, nonce)}")
+        except RobotError as e:
+            self.close()
+            raise AuthFailed(f"{self.where} refused the key ({e.reason})") from None
 
     @property
     def connected(self) -> bool:
@@ -82,20 +134,23 @@ class RobotClient:
         if "\n" in line or "\r" in line:
             raise ValueError("a request is one line")
         try:
+            self.sock.settimeout(self._budget(line))
             self.sock.sendall(line.encode("utf-8") + b"\n")
-            reply = self._read_line()
+            reply = self._read_line(line)
         except TimeoutError:
             self.close()
-            raise LinkTimeout(f"no reply to {line!r} within {self.timeout} s") from None
+            raise LinkTimeout(f"no reply to {line!r} in time") from None
         except OSError as e:
             self.close()
             raise LinkLost(f"connection lost: {e.strerror or e}") from None
+        if reply == "error unauthorized":
+            raise Unauthorized(line)
         if reply.startswith("error"):
             raise RobotError(line, reply[6:].strip() or reply)
         return reply
 
-    def _read_line(self) -> str:
-        deadline = time.monotonic() + self.timeout
+    def _read_line(self, what: str = "a reply") -> str:
+        deadline = time.monotonic() + self._budget(what)
         while b"\n" not in self.buf:
             remaining = deadline - time.monotonic()
             if remaining <= 0:
@@ -110,7 +165,7 @@ class RobotClient:
                 self.close()
                 raise LinkLost("reply line too long: not a pathbot robot?")
         line, self.buf = self.buf.split(b"\n", 1)
-        return line.decode("utf-8", "replace").rstrip("\r")
+        return line.decode("utf-8", "backslashreplace").rstrip("\r")
 
     def _ok(self, line: str) -> None:
         reply = self.request(line)

@@ -2,19 +2,63 @@
 
 from __future__ import annotations
 
+import ipaddress
 import math
 
 DEFAULT_PORT = 3333
 
 
 def parse_address(text: str) -> tuple[str, int]:
-    """``HOST[:PORT]`` to (host, port); the host defaults to 127.0.0.1, the port to 3333."""
+    """``HOST[:PORT]``, ``[IPV6]:PORT`` or a bare IPv6 literal to (host, port); the host
+    defaults to 127.0.0.1, the port to 3333."""
+    text = text.strip()
+    if any(not c.isprintable() or c.isspace() for c in text):
+        raise ValueError(f"bad address {safe_text(text)!r}")
+    if text.startswith("["):
+        host, sep, rest = text[1:].partition("]")
+        if not sep or not _is_ipv6(host) or (rest and not rest.startswith(":")):
+            raise ValueError(f"bad address {text!r}: expected [IPV6]:PORT")
+        return host, _port(rest[1:], text) if rest else DEFAULT_PORT
+    if text.count(":") > 1:
+        if not _is_ipv6(text):
+            raise ValueError(f"bad address {text!r}: write an IPv6 address as [IPV6]:PORT")
+        return text, DEFAULT_PORT
     host, sep, port = text.rpartition(":")
     if not sep:
         return text or "127.0.0.1", DEFAULT_PORT
-    if not port.isdigit() or not 0 < int(port) < 65536:
-        raise ValueError(f"bad port in {text!r}")
-    return host or "127.0.0.1", int(port)
+    return host or "127.0.0.1", _port(port, text)
+
+
+def format_address(host: str, port: int) -> str:
+    """The inverse of parse_address: IPv6 literals get brackets."""
+    return f"[{host}]:{port}" if ":" in host else f"{host}:{port}"
+
+
+def _is_ipv6(host: str) -> bool:
+    try:
+        return ipaddress.ip_address(host.split("%", 1)[0]).version == 6
+    except ValueError:
+        return False
+
+
+def _port(text: str, whole: str) -> int:
+    if not text.isascii() or not text.isdigit() or not 0 < int(text) < 65536:
+        raise ValueError(f"bad port in {whole!r}")
+    return int(text)
+
+
+def safe_text(text: str) -> str:
+    """``text`` with control characters escaped (\\xNN, \\uNNNN), safe to print to a terminal."""
+    out = []
+    for c in text:
+        o = ord(c)
+        if c == "\\" or c.isprintable():
+            out.append(c)
+        elif o < 0x100:
+            out.append(f"\\x{o:02x}")
+        else:
+            out.append(f"\\u{o:04x}" if o < 0x10000 else f"\\U{o:08x}")
+    return "".join(out)
 
 
 MANUAL_COMMANDS = ("forward", "backwards", "turnLeft", "turnRight", "noMovment")

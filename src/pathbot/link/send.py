@@ -9,11 +9,15 @@ import time
 from ..maps.loader import load_any
 from ..planning import plan, plan_waypoints, to_metres
 from .client import LinkError, RobotClient
+from .protocol import format_address
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
-             shortcut_on: bool = False) -> int:
-    """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error."""
+             shortcut_on: bool = False, key: bytes | None = None) -> int:
+    """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error.
+
+    ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting."""
+    deadline = time.monotonic() + timeout
     doc = load_any(map_path)
     if doc.start is None or doc.goal is None:
         print(f"error: {map_path} has no start and goal", file=sys.stderr)
@@ -24,17 +28,17 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
         return 1
     points = to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)
     host, port = address
+    where = format_address(host, port)
     try:
-        with RobotClient(host, port, timeout=5.0) as c:
+        with RobotClient(host, port, timeout=5.0, key=key, deadline=deadline) as c:
             c.send_path(points)
-            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {host}:{port}")
+            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
             if not wait:
                 return 0
-            end = time.monotonic() + timeout
             state = ""
-            while time.monotonic() < end:
+            while True:
                 state = c.status().get("state", "")
-                if state in ("arrived", "stopped", "idle"):
+                if state in ("arrived", "stopped", "idle") or time.monotonic() + 0.1 >= deadline:
                     break
                 time.sleep(0.1)
             x, y, th = c.pose()

@@ -38,8 +38,9 @@ class LinkWorker:
         self.connected = False
 
     # -- called from the GUI thread ---------------------------------------------------------
-    def connect(self, host: str, port: int) -> None:
-        self._jobs.put(("connect", (host, port)))
+    def connect(self, host: str, port: int, key: bytes | None = None) -> None:
+        """Connect (authenticating with ``key`` if given) and start polling."""
+        self._jobs.put(("connect", (host, port, key)))
 
     def disconnect(self) -> None:
         self._jobs.put(("disconnect", None))
@@ -104,8 +105,8 @@ class LinkWorker:
     def _handle(self, job: str, arg: Any) -> None:
         if job == "connect":
             self._drop("reconnecting")
-            host, port = arg
-            self._client = RobotClient(host, port, self.timeout).connect()
+            host, port, key = arg
+            self._client = RobotClient(host, port, self.timeout, key=key).connect()
             self.connected = True
             self._emit("connected", host=host, port=port, rtt=self._client.ping())
         elif job == "disconnect":

@@ -14,7 +14,7 @@ constexpr const char* kHelp =
     "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
     "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
-    "help close";
+    "hello auth(HEX) help close";
 
 constexpr double kMoveYawRate = 1.5;  // rad/s for the relative turns
 
@@ -290,7 +290,8 @@ std::string Robot::status() const {
                     " speed=" + fmt(manual_speed_) +
                     " left=" + fmt(left_.speed()) + " right=" + fmt(right_.speed()) +
                     " x=" + fmt(p.x) + " y=" + fmt(p.y) + " theta=" + fmt(p.theta) +
-                    " clients=" + std::to_string(clients_);
+                    " clients=" + std::to_string(clients_) +
+                    " auth=" + (auth_required_ ? "on" : "off");
     return s;
 }
 

@@ -1,13 +1,16 @@
 #include "robot_net/server.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace robot_net {
 
 Session::Session(asio::ip::tcp::socket socket, Server& server, int id)
-    : socket_(std::move(socket)), server_(server), id_(id), framer_(server.cfg_.max_line),
-      pause_timer_(server.io_), progress_timer_(server.io_), last_rx_(Clock::now()) {}
+    : socket_(std::move(socket)), server_(server), id_(id),
+      framer_(server.cfg_.max_line, server.auth_.key.empty() || server.auth_.seed_allowed),
+      gate_(server.auth_.key, server.auth_.crypto), pause_timer_(server.io_),
+      auth_timer_(server.io_), progress_timer_(server.io_), last_rx_(Clock::now()) {}
 
 void Session::start() { read(); }
 
@@ -20,7 +23,7 @@ void Session::read() {
         }
         on_bytes(n);
         if (closing_ || closed_) return;
-        if (backlog() > Server::kMaxQueuedBytes) paused_ = true;  // resumes when written
+        if (delaying_ || backlog() > Server::kMaxQueuedBytes) paused_ = true;  // resumed later
         else read();
     });
 }
@@ -35,10 +38,65 @@ void Session::on_bytes(std::size_t n) {
 
 void Session::handle(std::string_view line, robot::FrameError err) {
     if (closing_ || closed_) return;  // nothing is answered after close
-    robot::Reply r = err == robot::FrameError::None ? server_.robot_.handle(id_, line)
-                                                   : robot::Robot::frame_error(err);
+    if (!delaying_) {
+        serve(line, err);
+        return;
+    }
+    if (held_.size() >= Server::kMaxHeld) {
+        close();
+        return;
+    }
+    held_.emplace_back(std::string(line), err);
+}
+
+void Session::serve(std::string_view line, robot::FrameError err) {
+    if (err != robot::FrameError::None) {
+        send(robot::Robot::frame_error(err).text);
+        return;
+    }
+    const robot::AuthGate::Result g = gate_.on_request(line);
+    if (g.verdict == robot::AuthGate::Verdict::Reply) {
+        send(g.text);
+        return;
+    }
+    if (g.verdict != robot::AuthGate::Verdict::Serve) {
+        delay_failure(g);
+        return;
+    }
+    robot::Reply r = server_.robot_.handle(id_, line);
     if (r.close) closing_ = true;
     send(r.text);
+}
+
+// A failed auth is answered after kAuthFailDelay, and nothing after it is served before; the
+// last allowed failure closes the connection.
+void Session::delay_failure(const robot::AuthGate::Result& result) {
+    delaying_ = true;
+    auto self = shared_from_this();
+    const bool last = result.verdict == robot::AuthGate::Verdict::FailClose;
+    auth_timer_.expires_after(Server::kAuthFailDelay);
+    auth_timer_.async_wait([this, self, text = result.text, last](std::error_code ec) {
+        if (ec || closed_) return;
+        delaying_ = false;
+        if (last) {
+            held_.clear();
+            close_with(text);
+            return;
+        }
+        send(text);
+        while (!held_.empty() && !delaying_ && !closing_ && !closed_) {
+            auto [line, err] = std::move(held_.front());
+            held_.pop_front();
+            serve(line, err);
+        }
+        resume_reading();
+    });
+}
+
+void Session::resume_reading() {
+    if (!paused_ || delaying_ || closed_ || closing_ || backlog() > Server::kMaxQueuedBytes / 2) return;
+    paused_ = false;
+    read();
 }
 
 void Session::arm_pause() {
@@ -100,10 +158,7 @@ void Session::write_some() {
         inflight_.clear();
         written_ = 0;
         flush();
-        if (paused_ && !closed_ && !closing_ && backlog() <= Server::kMaxQueuedBytes / 2) {
-            paused_ = false;
-            read();
-        }
+        resume_reading();
     });
 }
 
@@ -126,6 +181,7 @@ void Session::close() {
     if (closed_) return;
     closed_ = true;
     pause_timer_.cancel();
+    auth_timer_.cancel();
     progress_timer_.cancel();
     std::error_code ignored;
     socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
@@ -134,10 +190,13 @@ void Session::close() {
 }
 
 Server::Server(asio::io_context& io, robot::Robot& robot, const robot::RobotConfig& cfg,
-               const std::string& bind_address, std::uint16_t port)
-    : io_(io), robot_(robot), cfg_(cfg),
+               const std::string& bind_address, std::uint16_t port, AuthSettings auth)
+    : io_(io), robot_(robot), cfg_(cfg), auth_(std::move(auth)),
       acceptor_(io, asio::ip::tcp::endpoint(asio::ip::make_address(bind_address), port)),
       backoff_timer_(io) {
+    if (!auth_.key.empty() && auth_.crypto == nullptr)
+        throw std::invalid_argument("robot_net::Server: a key needs an AuthCrypto");
+    robot_.set_auth_required(!auth_.key.empty());
     accept();
 }
 

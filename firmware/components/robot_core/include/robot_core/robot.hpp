@@ -45,6 +45,7 @@ public:
     void set_extension(Extension e) { extension_ = std::move(e); }
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
     void set_clients(int n) { clients_ = n; }
+    void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
 
     Mode mode() const { return mode_; }
     State state() const { return state_; }
@@ -79,6 +80,7 @@ private:
     int motion_owner_ = -1;          // client whose manual command is moving the robot
     uint64_t last_step_us_;
     int clients_ = 0;
+    bool auth_required_ = false;
     Extension extension_;
     PoseHook pose_hook_;
 };

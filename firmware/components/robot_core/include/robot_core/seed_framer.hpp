@@ -17,7 +17,11 @@ enum class Framing { Undecided, Line, Seed };
 
 class ConnectionFramer {
 public:
-    explicit ConnectionFramer(std::size_t max_line = 256) : max_line_(max_line), lines_(max_line) {}
+    // Without seed framing (a key is set: seed clients cannot authenticate), every connection
+    // is newline-framed from the first byte.
+    explicit ConnectionFramer(std::size_t max_line = 256, bool seed_allowed = true)
+        : max_line_(max_line), lines_(max_line),
+          framing_(seed_allowed ? Framing::Undecided : Framing::Line) {}
 
     // Bytes arrived. In line framing, complete lines go to sink at once. Returns true when
     // the caller must (re)arm the pause timer: bytes wait for a pause to end their chunk.
@@ -33,7 +37,7 @@ private:
 
     std::size_t max_line_;
     LineFramer lines_;
-    Framing framing_ = Framing::Undecided;
+    Framing framing_;
     // Bytes before the pause, as they came while undecided (they may yet be read as a line),
     // without \n and \r in seed framing; at most max_line_ + 2, overflow_ once more came.
     std::string chunk_;

@@ -8,10 +8,12 @@
 
 #include <chrono>
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "robot_core/auth.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/robot.hpp"
 #include "robot_core/seed_framer.hpp"
@@ -20,6 +22,13 @@ namespace robot_net {
 
 class Server;
 using Clock = std::chrono::steady_clock;
+
+// Who may command the robot (docs/SECURITY.md). An empty key leaves the link open.
+struct AuthSettings {
+    std::string key;
+    bool seed_allowed = false;          // seed framing while a key is set
+    robot::AuthCrypto* crypto = nullptr; // required when key is set
+};
 
 class Session : public std::enable_shared_from_this<Session> {
 public:
@@ -35,6 +44,9 @@ private:
     void read();
     void on_bytes(std::size_t n);
     void handle(std::string_view line, robot::FrameError err);
+    void serve(std::string_view line, robot::FrameError err);
+    void delay_failure(const robot::AuthGate::Result& result);
+    void resume_reading();
     void arm_pause();
     void send(const std::string& text);
     void flush();
@@ -46,7 +58,12 @@ private:
     Server& server_;
     int id_;
     robot::ConnectionFramer framer_;
+    robot::AuthGate gate_;
     asio::steady_timer pause_timer_;
+    asio::steady_timer auth_timer_;
+    // Requests that came while a failed auth waits out its delay (at most kMaxHeld).
+    std::deque<std::pair<std::string, robot::FrameError>> held_;
+    bool delaying_ = false;
     std::string pending_;     // replies not yet handed to the socket
     std::string inflight_;    // replies being written
     std::size_t written_ = 0; // bytes of inflight_ written so far
@@ -66,7 +83,7 @@ class Server {
 public:
     // Listens on bind_address:port (port 0 picks a free one).
     Server(asio::io_context& io, robot::Robot& robot, const robot::RobotConfig& cfg,
-           const std::string& bind_address, std::uint16_t port);
+           const std::string& bind_address, std::uint16_t port, AuthSettings auth = {});
     std::uint16_t port() const { return acceptor_.local_endpoint().port(); }
     std::size_t clients() const { return sessions_.size(); }
     void close_all();
@@ -79,6 +96,10 @@ public:
     static constexpr int kStuckTicks = 3;
     // TCP keepalive: idle seconds, probe interval, probes before the peer counts as gone.
     static constexpr int kKeepIdleS = 3, kKeepIntervalS = 1, kKeepCount = 3;
+    // A failed auth is answered this late; requests after it wait (up to kMaxHeld, then the
+    // connection closes).
+    static constexpr std::chrono::milliseconds kAuthFailDelay{1000};
+    static constexpr std::size_t kMaxHeld = 16;
 
 private:
     friend class Session;
@@ -92,6 +113,7 @@ private:
     asio::io_context& io_;
     robot::Robot& robot_;
     const robot::RobotConfig& cfg_;
+    AuthSettings auth_;
     asio::ip::tcp::acceptor acceptor_;
     asio::steady_timer backoff_timer_;
     std::chrono::milliseconds backoff_{0};
