@@ -84,7 +84,7 @@ def test_grid_errors_name_the_grid_file_and_line(tmp_path):
 def test_unknown_format(tmp_path):
     p = tmp_path / "m.png"
     p.write_bytes(b"x")
-    assert "unknown map format" in error_of(p).message
+    assert "not a map format pathbot reads" in error_of(p).message
 
 
 def _doc() -> MapDoc:

@@ -211,3 +211,24 @@ def test_grid_round_trip_and_errors():
         PlanOptions(weight=float("nan"))
     with pytest.raises(ValueError):
         PlanOptions(algorithm="bfs")
+
+
+@settings(max_examples=300, deadline=None)
+@given(grids(max_size=14), st.sampled_from([0.3, 1.7, 2.3, 5.9, 6.6, 7.2, 9.9, 15.3, 1e3, 1e9]))
+def test_inflation_matches_brute_force_at_every_radius(case, radius):
+    """Small radii use the offset list, large ones the separable pass, huge ones the
+    shortcut; all must block the cells the definition blocks."""
+    from pathbot.planning import inflate
+    walls, _, _ = case
+    expected = inflate_walls(walls, radius)
+    got = inflate(Grid.from_rows(walls), radius)
+    assert [[not got.is_free(x, y) for x in range(len(walls[0]))] for y in range(len(walls))] == expected
+
+
+def test_a_huge_inflation_radius_is_fast_and_blocks_everything():
+    grid = Grid(400, 300)
+    grid.set_blocked(10, 10)
+    for r in (3000.0, 1e9):
+        out = _inflated(grid, PlanOptions(inflation=r))
+        assert not any(out.is_free(x, y) for x, y in ((0, 0), (399, 299), (200, 150)))
+    assert _inflated(Grid(50, 50), PlanOptions(inflation=1e9)).is_free(25, 25)  # no wall at all

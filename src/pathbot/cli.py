@@ -70,7 +70,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
     if start is None or goal is None:
         print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
         return 2
-    cell_size = args.cell_size or (None if Path(args.map).suffix == ".map" else loaded.cell_size)
+    cell_size = args.cell_size or (loaded.cell_size if loaded.source in ("pathbot", "thesis", "ros")
+                                   else None)
     opts = options_from_args(args, loaded.options, cell_size)
     result = plan(loaded.grid, start, goal, opts)
     print(f"map        {args.map} ({loaded.grid.width}x{loaded.grid.height})")
@@ -151,13 +152,17 @@ def cmd_sim(args: argparse.Namespace) -> int:
     signal.signal(signal.SIGTERM, on_term)
     sim = None
     address = args.robot
+    map_path, save = args.map, not args.no_save
+    if map_path is None:  # the bundled default: opened from the package, never saved over
+        from .maps.bundled import bundled_map
+        map_path, save = str(bundled_map()), False
     if args.robot_sim:
         sim, port = _start_robot_sim(args.robot_sim)
         address = ("127.0.0.1", port)
     try:
-        return run_app(args.map, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
+        return run_app(map_path, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
-                       frame_stats=args.frame_stats, save=not args.no_save, robot_address=address,
+                       frame_stats=args.frame_stats, save=save, robot_address=address,
                        connect=args.connect, key=_link_key(args))
     finally:
         if sim is not None:
@@ -192,7 +197,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
     if args.cell_size:
         doc.cell_size = args.cell_size
     doc.path = None
-    save_any(doc, args.output)
+    save_any(doc, args.output, args.to)
     print(f"wrote {args.output} ({doc.grid.width}x{doc.grid.height}, "
           f"{len(doc.grid.blocked_cells())} blocked cells)")
     return 0
@@ -217,6 +222,17 @@ def cmd_send(args: argparse.Namespace) -> int:
                     shortcut_on=args.shortcut, key=_link_key(args))
 
 
+MAP_HELP = "map file, any format pathbot reads (default: the bundled m02.json)"
+
+
+def _default_maps(args: argparse.Namespace) -> None:
+    """Commands run without a MAP use the bundled m02.json, found from any folder."""
+    if getattr(args, "map", "") is None and args.func is not cmd_sim:
+        from .maps.bundled import bundled_map
+        args.map = str(bundled_map())
+
+
+FORMATS_CHOICES = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")
 KEY_HELP = ("file whose one line is the robot's link key (default: $PATHBOT_KEY_FILE; "
             "docs/SECURITY.md)")
 
@@ -228,7 +244,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("plan", help="plan one path and print cost, expansions and time",
                        description="Plan one path on a map (.json, .map or ROS .yaml).")
-    p.add_argument("map", help="map file")
+    p.add_argument("map", nargs="?", help=MAP_HELP)
     p.add_argument("--start", type=_cell, help="start cell X,Y (default: the map's)")
     p.add_argument("--goal", type=_cell, help="goal cell X,Y (default: the map's)")
     p.add_argument("--cell-size", type=float, help="metres per cell, for costs in metres")
@@ -251,7 +267,8 @@ def build_parser() -> argparse.ArgumentParser:
     s = sub.add_parser("sim", help="open the editor and simulator window",
                        description="The desktop editor and simulator. Headless flags run the real "
                                    "app without a display (tests, screenshots).")
-    s.add_argument("map", nargs="?", default="maps/m02.json", help="map file (default maps/m02.json)")
+    s.add_argument("map", nargs="?", help="map file (default: the bundled m02.json, which is "
+                                          "never saved over)")
     s.add_argument("--headless", action="store_true", help="no window (SDL dummy video driver)")
     s.add_argument("--plan", action="store_true", help="find the path at start")
     s.add_argument("--simulate", action="store_true", help="plan and start the robot simulation")
@@ -269,22 +286,26 @@ def build_parser() -> argparse.ArgumentParser:
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
                        description="Plan the map's query with every setting of the seed's tests "
                                    "and draw the panels side by side.")
-    c.add_argument("map", help="map file with a start and goal (.json)")
+    c.add_argument("map", nargs="?", help=MAP_HELP)
     c.add_argument("--out", required=True, help="PNG to write")
     c.set_defaults(func=cmd_compare)
 
-    v = sub.add_parser("convert", help="convert maps between .json, .map and ROS .yaml",
-                       description="Convert by file extension: .json (pathbot), .map (MovingAI), "
-                                   ".yaml (ROS map_server, with a .pgm beside it).")
+    v = sub.add_parser("convert", help="convert maps between every format pathbot reads",
+                       description="The input's format is read from its content. The output's "
+                                   "comes from --to, else its extension: .json (pathbot), "
+                                   ".map (MovingAI), .txt (thesis digit grid), .yaml (ROS "
+                                   "map_server, with a .pgm beside it), .png/.bmp (image).")
     v.add_argument("input")
     v.add_argument("output")
+    v.add_argument("--to", choices=FORMATS_CHOICES,
+                   help="output format; 'thesis' writes the thesis app's JSON and digit grid")
     v.add_argument("--cell-size", type=float, help="metres per cell for the output")
     v.set_defaults(func=cmd_convert)
 
     d = sub.add_parser("send", help="plan a map and send the path to the robot",
                        description="Plan with the map's settings, send the path, start; with "
                                    "--wait, poll until the robot arrives.")
-    d.add_argument("map", help="map file (.json)")
+    d.add_argument("map", nargs="?", help=MAP_HELP)
     d.add_argument("--robot", type=_address, default=("127.0.0.1", 3333), help="HOST:PORT")
     d.add_argument("--wait", action="store_true", help="wait for arrival; exit 0 only on arrival")
     d.add_argument("--timeout", type=float, default=120.0,
@@ -299,10 +320,11 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``pathbot`` console script."""
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
     args = build_parser().parse_args(argv)
+    _default_maps(args)
     try:
         return args.func(args)
     except MapError as e:
-        print(f"error: {e}", file=sys.stderr)
+        print(e, file=sys.stderr)  # one line: "file: reason"
         return 2
     except ValueError as e:
         print(f"error: {e}", file=sys.stderr)

@@ -1,31 +1,89 @@
-"""The one error type of every map reader."""
+"""The one error type of every map reader, and bounded, safe reading of map files."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
+# Limits that keep a hostile file from eating memory: no map file is read past
+# MAX_FILE_BYTES, and no grid larger than MAX_CELLS is allocated.
+MAX_FILE_BYTES = 64 * 1024 * 1024
+MAX_CELLS = 25_000_000  # 5000 x 5000
+
+
+def printable(text: str, limit: int = 200) -> str:
+    """``text`` with every non-printable character escaped, cut to ``limit`` characters."""
+    out = []
+    for c in text[:limit]:
+        out.append(c if c.isprintable() else c.encode("unicode_escape").decode("ascii"))
+    return "".join(out) + ("…" if len(text) > limit else "")
+
+
+def quote(value: object, limit: int = 40) -> str:
+    """A short, escaped quotation of something read from a file, for error messages."""
+    text = value if isinstance(value, str) else repr(value)
+    return "'" + printable(text, limit) + "'"
+
 
 class MapError(Exception):
-    """A map file that cannot be read: names the file, the line (when known) and what is wrong."""
+    """A map file that cannot be read: names the file, the line (when known) and what is wrong.
+
+    The message is one line: the path and reason have their control characters escaped."""
 
     def __init__(self, path: str | Path, message: str, line: int | None = None) -> None:
         self.path = str(path)
         self.line = line
-        self.message = message
-        where = f"{self.path}:{line}" if line is not None else self.path
-        super().__init__(f"{where}: {message}")
+        self.message = printable(message, 400)
+        shown = printable(self.path, 300)
+        where = f"{shown}:{line}" if line is not None else shown
+        super().__init__(f"{where}: {self.message}")
 
 
-def read_text(path: str | Path, encoding: str = "utf-8") -> str:
-    """The text of a map file; any failure (missing, a folder, undecodable) is a MapError."""
+def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of a map file, at most ``limit``; any failure is a MapError."""
     path = Path(path)
     try:
-        return path.read_bytes().decode(encoding)
+        with open(path, "rb") as f:
+            data = f.read(limit + 1)
     except FileNotFoundError:
         raise MapError(path, "file not found") from None
     except IsADirectoryError:
         raise MapError(path, "is a directory, not a map file") from None
-    except UnicodeDecodeError as e:
-        raise MapError(path, f"not {encoding.upper()} text (byte {e.start})") from None
+    except ValueError:  # an embedded NUL byte in the path
+        raise MapError(path, "the file name holds a NUL byte") from None
     except OSError as e:
         raise MapError(path, e.strerror or str(e)) from None
+    if len(data) > limit:
+        raise MapError(path, f"larger than {limit // (1024 * 1024)} MiB: not a map this tool reads")
+    return data
+
+
+def read_text(path: str | Path, encoding: str = "utf-8") -> str:
+    """The text of a map file; any failure (missing, a folder, undecodable) is a MapError."""
+    data = read_bytes(path)
+    try:
+        return data.decode(encoding)
+    except UnicodeDecodeError as e:
+        raise MapError(path, f"not {encoding.upper()} text (byte {e.start})") from None
+
+
+def check_size(path: str | Path, width: int, height: int, line: int | None = None) -> None:
+    """Refuse a declared size before anything of that size is allocated."""
+    if width < 1 or height < 1:
+        raise MapError(path, f"bad size {width}x{height}", line)
+    if width * height > MAX_CELLS:
+        raise MapError(path, f"{width}x{height} is more than {MAX_CELLS:,} cells", line)
+
+
+def child_path(path: Path, name: str, key: str) -> Path:
+    """A file named inside a map file (its grid or image), checked before it is opened."""
+    if "\0" in name:
+        raise MapError(path, f"{key}: the file name holds a NUL byte")
+    if not name.strip():
+        raise MapError(path, f"{key}: empty file name")
+    return real_parent(path) / name
+
+
+def real_parent(path: Path) -> Path:
+    """The folder a map file's relative names start from: a symlink's target's folder."""
+    import os
+    return Path(os.path.realpath(path)).parent if path.is_symlink() else path.parent

@@ -1,43 +1,138 @@
-"""One loader for every map format, chosen by file extension."""
+"""One loader for every map format, chosen by the file's content, and one saver."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
-from .errors import MapError
-from .mapfile import MapDoc, load_json_map, save_json_map
-from .movingai import load_map, save_map
+from .digits import format_digits, looks_like_digits, parse_digits
+from .errors import MapError, read_bytes
+from .image import image_bytes, image_kind, load_image
+from .mapfile import MapDoc, load_json_map, parse_grid_text, save_json_map
+from .movingai import format_map, parse_map
+from .safe_save import atomic_write
 
-FORMATS = (".json", ".map", ".yaml", ".yml")
+SNIFF = 4096
+FORMATS = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")
+BY_EXTENSION = {".json": "pathbot", ".map": "movingai", ".yaml": "ros", ".yml": "ros",
+                ".png": "image", ".bmp": "image", ".txt": "digits"}
+
+
+def detect(path: Path, head: bytes) -> str:
+    """The format of a map file from its first bytes; the extension only breaks ties."""
+    if image_kind(head):
+        return "image"
+    text = head.lstrip(b"\xef\xbb\xbf \t\r\n")
+    if text.startswith((b"{", b"[")):
+        return "json"
+    first = text.split(b"\n", 1)[0].strip().lower()
+    if first.split(b" ", 1)[0] in (b"type", b"height", b"width"):
+        return "movingai"
+    if first.startswith((b"image:", b"resolution:")) or b"\nimage:" in text:
+        return "ros"
+    if first[:2] in (b"p2", b"p5"):
+        return "pgm"
+    sample = text.decode("ascii", "replace")
+    if looks_like_digits(sample):
+        return "digits"
+    if sample and set(sample) <= set(".#\r\n"):
+        return "grid"
+    if path.suffix.lower() == ".map":
+        return "movingai"  # let the MovingAI reader say what is wrong
+    raise MapError(path, "not a map format pathbot reads (pathbot or thesis JSON, MovingAI "
+                         ".map, thesis digit grid, ROS .yaml, PNG or BMP)")
 
 
 def load_any(path: str | Path) -> MapDoc:
-    """Read a ``.json`` project map, a MovingAI ``.map`` or a ROS ``.yaml`` map."""
+    """Read any map pathbot knows; every problem is a one-line MapError naming the file."""
     path = Path(path)
-    ext = path.suffix.lower()
-    if ext == ".json":
-        return load_json_map(path)
-    if ext == ".map":
-        return MapDoc(grid=load_map(path), path=path)
-    if ext in (".yaml", ".yml"):
-        from .rosmap import load_ros_map
-        grid, resolution = load_ros_map(path)
-        return MapDoc(grid=grid, cell_size=resolution, path=path)
-    raise MapError(path, f"unknown map format {ext or '(no extension)'!r}; "
-                         f"use one of {', '.join(FORMATS)}")
+    data = read_bytes(path)
+    kind = detect(path, data[:SNIFF])
+    if kind == "json":
+        return _load_json(path, data)
+    if kind == "image":
+        return MapDoc(grid=load_image(path), path=path, source="image")
+    if kind in ("ros", "pgm"):
+        return _load_ros(path, kind)
+    text = _text(path, data)
+    if kind == "movingai":
+        return MapDoc(grid=parse_map(text.splitlines(), path), path=path, source="movingai")
+    if kind == "digits":
+        grid, start, goal = parse_digits(text, path)
+        return MapDoc(grid=grid, start=start, goal=goal, path=path, source="digits")
+    return MapDoc(grid=parse_grid_text(text, path), path=path, source="grid")
 
 
-def save_any(doc: MapDoc, path: str | Path) -> None:
-    """Write ``doc`` in the format named by the extension of ``path``."""
-    path = Path(path)
+def _text(path: Path, data: bytes) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
+
+
+def _load_json(path: Path, data: bytes) -> MapDoc:
+    from .thesis import is_thesis_json, load_thesis_map
+    text = _text(path, data)
+    try:
+        parsed = json.loads(text)
+    except json.JSONDecodeError as e:
+        raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
+    except RecursionError:
+        raise MapError(path, "bad JSON: nested too deeply") from None
+    if is_thesis_json(parsed):
+        return load_thesis_map(path, text, parsed)
+    return load_json_map(path)
+
+
+def _load_ros(path: Path, kind: str) -> MapDoc:
+    from .rosmap import load_ros_map, read_pgm
+    if kind == "pgm":
+        from ..planning import Grid
+        w, h, maxval, pixels = read_pgm(path)
+        grid = Grid(w, h)
+        for i, v in enumerate(pixels):
+            if v * 2 < maxval:
+                grid.set_blocked(i % w, i // w)
+        return MapDoc(grid=grid, path=path, source="ros")
+    grid, resolution = load_ros_map(path)
+    return MapDoc(grid=grid, cell_size=resolution, path=path, source="ros")
+
+
+def output_format(doc: MapDoc, path: Path, fmt: str | None) -> str:
+    """The format a save writes: ``fmt``, else the map's own when saved over itself, else
+    the one the extension names."""
+    if fmt:
+        if fmt not in FORMATS:
+            raise MapError(path, f"unknown format {fmt!r}; use one of {', '.join(FORMATS)}")
+        return fmt
+    same = doc.path is not None and Path(doc.path).resolve() == path.resolve()
+    if same and doc.source in FORMATS:
+        return doc.source
     ext = path.suffix.lower()
-    if ext == ".json":
+    if ext not in BY_EXTENSION:
+        raise MapError(path, f"unknown map format {ext or '(no extension)'!r}; use one of "
+                             f"{', '.join(sorted(BY_EXTENSION))} or --to FORMAT")
+    return BY_EXTENSION[ext]
+
+
+def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
+    """Write ``doc`` to ``path`` (see output_format), crash-safe."""
+    path = Path(path)
+    kind = output_format(doc, path, fmt)
+    if kind == "pathbot":
         save_json_map(doc, path)
-    elif ext == ".map":
-        save_map(doc.grid, path)
-    elif ext in (".yaml", ".yml"):
+    elif kind == "thesis":
+        from .thesis import save_thesis_map
+        save_thesis_map(doc, path)
+    elif kind == "movingai":
+        atomic_write(path, format_map(doc.grid).encode("ascii"))
+    elif kind == "digits":
+        atomic_write(path, format_digits(doc.grid, doc.start, doc.goal).encode("ascii"))
+    elif kind == "grid":
+        atomic_write(path, ("\n".join(doc.grid.to_rows()) + "\n").encode("ascii"))
+    elif kind == "image":
+        ext = path.suffix.lower().lstrip(".")
+        atomic_write(path, image_bytes(doc.grid, ext if ext in ("png", "bmp") else "png"))
+    else:
         from .rosmap import save_ros_map
         save_ros_map(doc.grid, doc.cell_size, path)
-    else:
-        raise MapError(path, f"unknown map format {ext or '(no extension)'!r}; "
-                             f"use one of {', '.join(FORMATS)}")

@@ -9,8 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from ..planning import Grid, PlanOptions
-from .errors import MapError, read_text
-from .movingai import atomic_write
+from .errors import MapError, check_size, child_path, quote, read_text, real_parent
+from .safe_save import read_companion, save_with_companions, sha256
 
 WALL, FREE = "#", "."
 
@@ -38,6 +38,11 @@ class MapDoc:
     options: PlanOptions = field(default_factory=PlanOptions)
     path: Path | None = None
     grid_name: str | None = None
+    # The format the map was read in ("pathbot", "thesis", "digits", "movingai", "ros",
+    # "image"): saving to the same file writes that format again.
+    source: str = "pathbot"
+    # A thesis map's JSON as read, so that a save keeps the keys pathbot does not use.
+    original: dict | None = None
 
 
 def _line_of(text: str, key: str) -> int | None:
@@ -55,7 +60,7 @@ class _Fields:
     def __init__(self, path: Path, text: str, section: str, obj: Any) -> None:
         self.path, self.text, self.section = path, text, section
         if not isinstance(obj, dict):
-            raise MapError(path, f"section {section!r} must be an object", _line_of(text, section))
+            raise MapError(path, f"section {quote(section)} must be an object", _line_of(text, section))
         self.obj = obj
 
     def err(self, key: str, msg: str) -> MapError:
@@ -69,7 +74,7 @@ class _Fields:
             return default
         v = self.obj[key]
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise self.err(key, f"expected a number, got {json.dumps(v)}")
+            raise self.err(key, f"expected a number, got {quote(json.dumps(v))}")
         if v < 0 or (positive and v == 0):
             raise self.err(key, f"must be {'positive' if positive else '>= 0'}, got {v}")
         return float(v)
@@ -80,19 +85,19 @@ class _Fields:
             return None
         if (not isinstance(v, list) or len(v) != 2
                 or not all(isinstance(c, int) and not isinstance(c, bool) for c in v)):
-            raise self.err(key, f"expected [x, y] whole numbers, got {json.dumps(v)}")
+            raise self.err(key, f"expected [x, y] whole numbers, got {quote(json.dumps(v))}")
         return v[0], v[1]
 
     def string(self, key: str, default: str | None = None) -> str:
         v = self.obj.get(key, default)
         if not isinstance(v, str):
-            raise self.err(key, f"expected a string, got {json.dumps(v)}")
+            raise self.err(key, f"expected a string, got {quote(json.dumps(v))}")
         return v
 
     def flag(self, key: str, default: bool) -> bool:
         v = self.obj.get(key, default)
         if not isinstance(v, bool):
-            raise self.err(key, f"expected true or false, got {json.dumps(v)}")
+            raise self.err(key, f"expected true or false, got {quote(json.dumps(v))}")
         return v
 
 
@@ -106,6 +111,7 @@ def parse_grid_text(text: str, path: str | Path) -> Grid:
     width = len(rows[0])
     if width == 0:
         raise MapError(path, "first row is empty", 1)
+    check_size(path, width, len(rows), 1)
     grid = Grid(width, len(rows))
     for y, row in enumerate(rows):
         if len(row) != width:
@@ -114,7 +120,7 @@ def parse_grid_text(text: str, path: str | Path) -> Grid:
             if ch == WALL:
                 grid.set_blocked(x, y)
             elif ch != FREE:
-                raise MapError(path, f"unknown cell character {ch!r} at column {x + 1} "
+                raise MapError(path, f"unknown cell character {quote(ch)} at column {x + 1} "
                                      f"(use '{FREE}' free, '{WALL}' wall)", y + 1)
     return grid
 
@@ -136,10 +142,11 @@ def load_json_map(path: str | Path) -> MapDoc:
     m = _Fields(path, text, "map", data["map"])
     r = _Fields(path, text, "robot", data.get("robot", {}))
     grid_name = m.string("grid")
-    grid_path = path.parent / grid_name
-    grid = parse_grid_text(read_text(grid_path), grid_path)
+    grid_path = child_path(path, grid_name, "map.grid")
+    grid = parse_grid_text(_decode(read_companion(grid_path, m.obj.get("grid_sha256")), grid_path),
+                           grid_path)
     doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
-                 tile_size=int(m.number("tile_size", 20, positive=True)),
+                 tile_size=_tile_size(m),
                  start=m.cell("start"), goal=m.cell("goal"), path=path, grid_name=grid_name)
     for key in ("start", "goal"):
         cell = getattr(doc, key)
@@ -152,6 +159,20 @@ def load_json_map(path: str | Path) -> MapDoc:
                             max_speed=r.number("max_speed", 0.5, positive=True))
     doc.options = _planner_options(path, text, data.get("planner", {}), doc)
     return doc
+
+
+def _decode(data: bytes, path: Path) -> str:
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
+
+
+def _tile_size(m: _Fields) -> int:
+    v = m.number("tile_size", 20, positive=True)
+    if v > 400:
+        raise m.err("tile_size", f"must be at most 400 pixels, got {v:g}")
+    return max(1, int(v))
 
 
 def _planner_options(path: Path, text: str, obj: Any, doc: MapDoc) -> PlanOptions:
@@ -167,8 +188,8 @@ def _planner_options(path: Path, text: str, obj: Any, doc: MapDoc) -> PlanOption
         raise MapError(path, f"planner: {e}", _line_of(text, "planner")) from None
 
 
-def map_json(doc: MapDoc, grid_name: str) -> str:
-    """The JSON text of a map document."""
+def map_json(doc: MapDoc, grid_name: str, grid_sha: str | None = None) -> str:
+    """The JSON text of a map document (``grid_sha256``: the grid file it was saved with)."""
     o = doc.options
     data = {
         "map": {"grid": grid_name, "cell_size": doc.cell_size, "tile_size": doc.tile_size,
@@ -179,15 +200,18 @@ def map_json(doc: MapDoc, grid_name: str) -> str:
                     "diagonal": o.diagonal, "corner_correction": o.corner_correction,
                     "inflate": o.inflation > 0},
     }
+    if grid_sha:
+        data["map"]["grid_sha256"] = grid_sha
     return json.dumps(data, indent=2) + "\n"
 
 
 def save_json_map(doc: MapDoc, path: str | Path) -> None:
-    """Write the JSON and its grid text, each through a temporary file renamed over the target."""
+    """Write the JSON and its grid text so that a kill at any instant leaves the old map or
+    the new one (safe_save)."""
     path = Path(path)
-    grid_name = doc.grid_name if doc.path and doc.path.resolve() == path.resolve() and doc.grid_name \
-        else path.with_suffix(".txt").name
-    grid_text = "\n".join(doc.grid.to_rows(WALL, FREE)) + "\n"
-    atomic_write(path.parent / grid_name, grid_text.encode("ascii"))
-    atomic_write(path, map_json(doc, grid_name).encode("utf-8"))
-    doc.path, doc.grid_name = path, grid_name
+    same = doc.path is not None and doc.source == "pathbot" and doc.path.resolve() == path.resolve()
+    grid_name = doc.grid_name if same and doc.grid_name else path.with_suffix(".txt").name
+    grid = ("\n".join(doc.grid.to_rows(WALL, FREE)) + "\n").encode("ascii")
+    text = map_json(doc, grid_name, sha256(grid)).encode("utf-8")
+    save_with_companions(path, text, [(real_parent(path) / grid_name, grid)])
+    doc.path, doc.grid_name, doc.source, doc.original = path, grid_name, "pathbot", None

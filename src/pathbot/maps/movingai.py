@@ -2,13 +2,12 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 
 from ..planning.grid import Grid
-from .errors import MapError, read_text
+from .errors import MapError, check_size, quote, read_text
+from .safe_save import atomic_write
 
 FREE = set(".GS")
 BLOCKED = set("@OTW")
@@ -43,32 +42,31 @@ def parse_map(text_lines: list[str], path: str | Path = "<map>") -> Grid:
         if line == "map":
             break
         parts = line.split()
-        if len(parts) != 2:
-            raise MapError(path, f"expected a 'key value' header line, got {line!r}", i)
+        if len(parts) != 2 or i > 16:
+            raise MapError(path, f"expected a 'key value' header line, got {quote(line)}", i)
         header[parts[0]] = parts[1]
     else:
         raise MapError(path, "no 'map' line: not a MovingAI map", len(text_lines) or None)
     try:
         width, height = int(header["width"]), int(header["height"])
     except KeyError as e:
-        raise MapError(path, f"header lacks {e.args[0]!r}", 1) from None
+        raise MapError(path, f"header lacks {quote(e.args[0])}", 1) from None
     except ValueError:
         raise MapError(path, "width and height must be whole numbers", 1) from None
-    if width < 1 or height < 1:
-        raise MapError(path, f"bad size {width}x{height}", 1)
+    check_size(path, width, height, 1)
     rows = text_lines[i:i + height]
     if len(rows) < height:
         raise MapError(path, f"expected {height} rows, found {len(rows)}", len(text_lines))
+    for y, row in enumerate(rows):  # every row checked before the grid is allocated
+        if len(row.rstrip("\r\n")) != width:
+            raise MapError(path, f"row has {len(row.rstrip())} cells, expected {width}", i + y + 1)
     grid = Grid(width, height)
     for y, row in enumerate(rows):
-        row = row.rstrip("\r\n")
-        if len(row) != width:
-            raise MapError(path, f"row has {len(row)} cells, expected {width}", i + y + 1)
-        for x, ch in enumerate(row):
+        for x, ch in enumerate(row.rstrip("\r\n")):
             if ch in BLOCKED:
                 grid.set_blocked(x, y)
             elif ch not in FREE:
-                raise MapError(path, f"unknown cell character {ch!r} at column {x + 1}", i + y + 1)
+                raise MapError(path, f"unknown cell character {quote(ch)} at column {x + 1}", i + y + 1)
     return grid
 
 
@@ -118,20 +116,3 @@ def matches_optimal(cost: float | None, scen: Scenario) -> bool:
     decimals = len(text.split(".", 1)[1]) if "." in text else 0
     tol = max(1e-6 * abs(scen.optimal), 0.5 * 10.0 ** -decimals)
     return abs(cost - scen.optimal) <= tol
-
-
-def atomic_write(path: Path, data: bytes) -> None:
-    """Write to a temporary file beside ``path`` and rename it over, so a crash leaves the old file."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent or ".")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise

@@ -11,8 +11,8 @@ import math
 from pathlib import Path
 
 from ..planning import Grid
-from .errors import MapError, read_text
-from .movingai import atomic_write
+from .errors import MapError, check_size, child_path, quote, read_bytes, read_text
+from .safe_save import atomic_write
 
 KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
 
@@ -41,7 +41,7 @@ def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
         if not line.strip():
             continue
         if ":" not in line:
-            raise MapError(path, f"expected 'key: value', got {raw.strip()!r}", n)
+            raise MapError(path, f"expected 'key: value', got {quote(raw.strip())}", n)
         key, val = line.split(":", 1)
         out[key.strip()] = (_value(val), n)
     return out
@@ -49,10 +49,7 @@ def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
 
 def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
     """(width, height, maxval, pixels row by row) of a P5 (binary) or P2 (ASCII) PGM file."""
-    try:
-        data = path.read_bytes()
-    except OSError as e:
-        raise MapError(path, e.strerror or "cannot read the image") from None
+    data = read_bytes(path)
     tokens: list[bytes] = []
     pos = 0
     while len(tokens) < 4:
@@ -70,13 +67,14 @@ def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
         tokens.append(data[start:pos])
     magic = tokens[0]
     if magic not in (b"P5", b"P2"):
-        raise MapError(path, f"not a PGM image (magic {magic[:4]!r}, expected P5 or P2)", 1)
+        raise MapError(path, f"not a PGM image (magic {quote(magic[:4])}, expected P5 or P2)", 1)
     try:
         w, h, maxval = (int(t) for t in tokens[1:4])
     except ValueError:
         raise MapError(path, "bad PGM header numbers", 1) from None
-    if w < 1 or h < 1 or not 0 < maxval < 65536:
-        raise MapError(path, f"bad PGM size {w}x{h} or maxval {maxval}", 1)
+    if not 0 < maxval < 65536:
+        raise MapError(path, f"bad PGM maxval {maxval}", 1)
+    check_size(path, w, h, 1)
     if magic == b"P5":
         body = data[pos + 1:]
         size = 2 if maxval > 255 else 1
@@ -94,6 +92,9 @@ def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
             pixels = [int(v) for v in values[:w * h]]
         except ValueError:
             raise MapError(path, "PGM pixel that is not a number") from None
+    bad = next((i for i, v in enumerate(pixels) if v > maxval), None)
+    if bad is not None:
+        raise MapError(path, f"pixel {bad % w},{bad // w} is {pixels[bad]}, above maxval {maxval}")
     return w, h, maxval, pixels
 
 
@@ -105,14 +106,14 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     def get(key: str, kind, default=None):
         if key not in fields:
             if default is None:
-                raise MapError(path, f"missing key {key!r}", None)
+                raise MapError(path, f"missing key {quote(key)}", None)
             return default
         v, line = fields[key]
         ok = isinstance(v, kind) and not isinstance(v, bool)
         if kind is float and isinstance(v, int):
             v, ok = float(v), True
         if not ok or (isinstance(v, float) and not math.isfinite(v)):
-            raise MapError(path, f"{key}: expected {kind.__name__}, got {v!r}", line)
+            raise MapError(path, f"{key}: expected {kind.__name__}, got {quote(v)}", line)
         return v
 
     image = get("image", str)
@@ -123,11 +124,13 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     if not 0.0 <= occ <= 1.0:
         raise MapError(path, f"occupied_thresh must be 0..1, got {occ}", fields["occupied_thresh"][1])
     free = get("free_thresh", float, 0.196)
+    if not 0.0 <= free <= 1.0:
+        raise MapError(path, f"free_thresh must be 0..1, got {free}", fields["free_thresh"][1])
     negate = get("negate", int, 0)
     mode = get("mode", str, "trinary")
     if mode not in ("trinary", "scale", "raw"):
-        raise MapError(path, f"mode must be trinary, scale or raw, got {mode!r}", fields["mode"][1])
-    w, h, maxval, pixels = read_pgm(path.parent / image)
+        raise MapError(path, f"mode must be trinary, scale or raw, got {quote(mode)}", fields["mode"][1])
+    w, h, maxval, pixels = read_pgm(child_path(path, image, "image"))
     grid = Grid(w, h)
     for i, v in enumerate(pixels):
         if mode == "raw":

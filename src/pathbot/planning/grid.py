@@ -87,6 +87,11 @@ class Grid:
         return [(x, y) for y in range(self.height) for x in range(self.width)
                 if self.cells[self.index(x, y)] == 0]
 
+    def has_walls(self) -> bool:
+        """True if any cell is blocked (the padding border does not count)."""
+        s, w = self.stride, self.width
+        return any(0 in self.cells[(y + 1) * s + 1:(y + 1) * s + 1 + w] for y in range(self.height))
+
     def derived(self, key: str, build: Callable[[Grid], T]) -> T:
         """``build(self)``, computed once per cell content and reused while the cells stay the same."""
         cache = self._derived

@@ -27,12 +27,25 @@ def disk_offsets(radius: float) -> list[tuple[int, int]]:
     return out
 
 
+# Past this reach the offset list (quadratic in the radius) costs more than the
+# separable pass, whose cost does not depend on the radius.
+SEPARABLE_REACH = 6
+
+
 def inflate(grid: Grid, radius: float) -> Grid:
     """A copy of ``grid`` with every free cell within ``radius`` cells of a wall blocked."""
     out = grid.copy()
-    if radius <= 0:
+    if not radius > 0:  # also NaN
         return out
     w, h = grid.width, grid.height
+    if radius > math.hypot(w, h):  # every cell is that close to any wall
+        if grid.has_walls():
+            for y in range(h):
+                start = (y + 1) * grid.stride + 1
+                out.cells[start:start + w] = bytes(w)
+        return out
+    if math.ceil(radius + 0.5) > SEPARABLE_REACH:
+        return _inflate_separable(grid, out, radius)
     offsets = disk_offsets(radius)
     src = grid.cells
     stride = grid.stride
@@ -53,6 +66,67 @@ def inflate(grid: Grid, radius: float) -> Grid:
                 if 0 <= nx < w and 0 <= ny < h:
                     dst[(ny + 1) * stride + nx + 1] = 0
     return out
+
+
+def _inflate_separable(grid: Grid, out: Grid, radius: float) -> Grid:
+    """The same cells, for large radii, in two passes: the distance to the nearest wall
+    along each row, then, per column, the rows each such distance reaches."""
+    w, h, stride = grid.width, grid.height, grid.stride
+    src, dst = grid.cells, out.cells
+    r2 = radius * radius
+    inf = w + h + 2
+    # pass 1: along[y][x] = |x - x'| to the nearest wall x' in row y (inf if none)
+    along = []
+    for y in range(h):
+        row = src[(y + 1) * stride + 1:(y + 1) * stride + 1 + w]
+        d = [inf] * w
+        last = -inf
+        for x in range(w):
+            if row[x] == 0:
+                last = x
+            d[x] = x - last
+        last = inf + w
+        for x in range(w - 1, -1, -1):
+            if row[x] == 0:
+                last = x
+            if last - x < d[x]:
+                d[x] = last - x
+        along.append(d)
+    # pass 2: the wall nearest along row y' blocks rows y with f(x part) + f(y part) < r^2
+    for x in range(w):
+        cover = [0] * (h + 1)
+        for y2 in range(h):
+            g = along[y2][x]
+            if g >= inf:
+                continue
+            ex = max(0.0, g - 0.5)
+            a = ex * ex
+            if a >= r2:
+                continue
+            k = _half_span(a, r2)
+            cover[max(0, y2 - k)] += 1
+            cover[min(h, y2 + k + 1)] -= 1
+        run = 0
+        for y in range(h):
+            run += cover[y]
+            if run > 0:
+                dst[(y + 1) * stride + x + 1] = 0
+    return out
+
+
+def _half_span(a: float, r2: float) -> int:
+    """Largest k with max(0, k - 0.5)^2 + a < r2, computed as disk_offsets compares."""
+    k = max(0, math.ceil(math.sqrt(r2 - a) + 0.5) - 1)
+    while _inside(k + 1, a, r2):
+        k += 1
+    while k > 0 and not _inside(k, a, r2):
+        k -= 1
+    return k
+
+
+def _inside(k: int, a: float, r2: float) -> bool:
+    ey = max(0.0, k - 0.5)
+    return a + ey * ey < r2
 
 
 def inflated_cells(grid: Grid, radius: float | Grid) -> list[tuple[int, int]]:

@@ -1,0 +1,1 @@
+"""The bundled maps, installed with the package as ``pathbot.bundled_maps`` (pyproject.toml)."""

@@ -1,0 +1,149 @@
+"""Hostile and careless map files: each gets a one-line ``file: reason`` error and exit code 2,
+in bounded memory and time (the CLI runs under a 1 GiB address-space limit)."""
+
+from __future__ import annotations
+
+import json
+import resource
+import struct
+import subprocess
+import sys
+import time
+
+import pytest
+from conftest import ROOT
+
+LIMIT = 1024 ** 3
+
+
+def limited():
+    resource.setrlimit(resource.RLIMIT_AS, (LIMIT, LIMIT))
+
+
+def plan(*args, timeout=30):
+    t0 = time.monotonic()
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", *map(str, args)], cwd=ROOT,
+                       capture_output=True, timeout=timeout, preexec_fn=limited)
+    return p, time.monotonic() - t0
+
+
+def assert_clean_error(p, path, reason: str):
+    err = p.stderr.decode("utf-8")
+    assert p.returncode == 2, err
+    assert len(err.strip().splitlines()) == 1, err
+    assert "Traceback" not in err and "MemoryError" not in err
+    assert str(path) in err and reason in err, err
+    assert all(c.isprintable() for c in err.strip()), repr(err)
+
+
+def pathbot_map(tmp_path, grid: str, **map_keys):
+    (tmp_path / "g.txt").write_text(grid)
+    data = {"map": {"grid": "g.txt", "cell_size": 0.1, **map_keys}, "robot": {}}
+    p = tmp_path / "m.json"
+    p.write_text(json.dumps(data))
+    return p
+
+
+def test_a_declared_size_far_beyond_the_data(tmp_path):
+    p = tmp_path / "big.map"
+    p.write_text("type octile\nheight 1\nwidth 400000000\nmap\n..\n")
+    assert len(p.read_bytes()) < 60
+    r, took = plan(p, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, p, "400000000x1 is more than 25,000,000 cells")
+    p.write_text("type octile\nheight 1\nwidth 4000000\nmap\n..\n")  # under the cap
+    r, _ = plan(p, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, p, "row has 2 cells, expected 4000000")
+
+
+@pytest.mark.parametrize("radius", ["3000", "1e9"])
+def test_an_inflation_radius_beyond_the_grid_is_fast(radius):
+    r, took = plan("maps/m02.json", "--inflate", radius)
+    assert r.returncode == 1 and b"no path" in r.stdout + r.stderr, r.stderr  # all blocked
+    assert took < 20
+
+
+def test_a_robot_radius_of_a_million_metres(tmp_path):
+    p = pathbot_map(tmp_path, "#...\n....\n", start=[1, 0], goal=[3, 1])
+    data = json.loads(p.read_text())
+    data["robot"]["radius"] = 1e6
+    data["planner"] = {"inflate": True}
+    p.write_text(json.dumps(data))
+    r, took = plan(p)
+    assert r.returncode == 1 and took < 20
+
+
+def test_ros_thresholds_and_pgm_values(tmp_path):
+    (tmp_path / "m.pgm").write_text("P2\n2 1\n255\n0 300\n")
+    y = tmp_path / "m.yaml"
+    y.write_text("image: m.pgm\nresolution: 0.05\nfree_thresh: 1.5\n")
+    r, _ = plan(y, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, y, "free_thresh must be 0..1")
+    y.write_text("image: m.pgm\nresolution: 0.05\noccupied_thresh: -0.2\n")
+    r, _ = plan(y, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, y, "occupied_thresh must be 0..1")
+    y.write_text("image: m.pgm\nresolution: 0.05\n")
+    r, _ = plan(y, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, tmp_path / "m.pgm", "above maxval 255")
+
+
+def test_a_nul_byte_in_a_path(tmp_path):
+    p = tmp_path / "m.json"
+    p.write_text(json.dumps({"map": {"grid": "g\u0000.txt"}}))
+    r, _ = plan(p)
+    assert_clean_error(r, p, "NUL byte")
+    y = tmp_path / "m.yaml"
+    y.write_text('image: "a\u0000b.pgm"\nresolution: 0.05\n')
+    r, _ = plan(y, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, y, "NUL byte")
+
+
+def test_errors_never_echo_the_files_bytes(tmp_path):
+    evil = "\x1b]0;owned\x07\x1b[2J" + "A" * 5000
+    p = tmp_path / "e.map"
+    p.write_text(f"type octile\n{evil} x\n")
+    r, _ = plan(p, "--start", "0,0", "--goal", "1,0")
+    assert r.returncode == 2
+    err = r.stderr.decode()
+    assert "\x1b" not in err and "\x07" not in err and len(err) < 400, err
+    g = pathbot_map(tmp_path, "..\x1b.\n", start=[0, 0], goal=[1, 0])
+    r, _ = plan(g)
+    assert_clean_error(r, tmp_path / "g.txt", "unknown cell character")
+    (tmp_path / "ok.txt").write_text("..\n")
+    j = tmp_path / "j.json"
+    j.write_text(json.dumps({"map": {"grid": "ok.txt", "cell_size": [evil] * 1000}}))
+    r, _ = plan(j)
+    assert_clean_error(r, j, "cell_size")
+    assert len(r.stderr) < 400
+    n = tmp_path / "n.json"
+    n.write_text(json.dumps({"map": {"grid": evil[:40] + ".txt"}}))
+    r, _ = plan(n)
+    assert_clean_error(r, tmp_path, "file not found")  # names the grid file, escaped
+
+
+def test_a_huge_file_is_refused_without_reading_it_all(tmp_path):
+    p = tmp_path / "huge.map"
+    with open(p, "wb") as f:
+        f.truncate(200 * 1024 * 1024)  # sparse: no disk used
+    r, took = plan(p, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, p, "larger than 64 MiB")
+
+
+def test_an_image_declaring_a_huge_size(tmp_path):
+    png = tmp_path / "big.png"
+    ihdr = struct.pack(">II", 100000, 100000) + b"\x08\x00\x00\x00\x00"
+    png.write_bytes(b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + ihdr + b"\0" * 8)
+    r, _ = plan(png, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, png, "more than 25,000,000 cells")
+    png.write_bytes(b"\x89PNG\r\n\x1a\n" + b"garbage" * 10)
+    r, _ = plan(png, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, png, "image")
+
+
+def test_tile_size_and_deep_json(tmp_path):
+    p = pathbot_map(tmp_path, "..\n", tile_size=1e9)
+    r, _ = plan(p, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, p, "tile_size: must be at most 400")
+    d = tmp_path / "deep.json"
+    d.write_text("[" * 100000 + "]" * 100000)
+    r, _ = plan(d, "--start", "0,0", "--goal", "1,0")
+    assert_clean_error(r, d, "nested too deeply")
