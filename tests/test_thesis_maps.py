@@ -178,3 +178,24 @@ def test_the_six_thesis_maps_load_and_plan(tmp_path):
         assert p.returncode == 0 and "cost" in p.stdout, p.stderr
     shutil.copytree(SEED_MAPS, tmp_path / "maps")  # a copy: never write into ../shared
     assert isinstance(load_any(tmp_path / "maps" / "m06.json").grid, Grid)
+
+
+def test_the_simulator_edits_a_thesis_map_and_saves_it_as_one(tmp_path):
+    from gui import Driver
+
+    from pathbot.app.app import App
+    path = thesis_project(tmp_path, grid="3111111\n1111111\n1111114\n")
+    data = json.loads(path.read_text())
+    data["map"]["sizeX"] = 7
+    path.write_text(json.dumps(data))
+    app = App(str(path), save_on_close=True)
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.panel.find)
+    assert app.result.found
+    d.click(app.panel.edit)
+    d.drag(d.cell_pos(3, 0), d.cell_pos(3, 1), button=1)
+    app.close()
+    saved = json.loads(path.read_text())
+    assert saved["notes"] == "kept" and saved["pixelsPerCm"] == 5
+    assert (tmp_path / "maps/data/map09.map").read_text() == "3112111\n1112111\n1111114\n"

@@ -191,6 +191,20 @@ def cmd_compare(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_figures(args: argparse.Namespace) -> int:
+    from .app.figures import FIGURES, reproduce
+    folder = Path(args.folder)
+    missing = [n for n in ("m05.json", "m06.json") if not (folder / n).is_file()]
+    if missing:
+        print(f"error: {folder}: no {' or '.join(missing)} (the thesis's maps folder, e.g. "
+              "../shared/seed/maps)", file=sys.stderr)
+        return 2
+    for line in reproduce(folder, args.out):
+        print(line)
+    print(f"wrote {len(FIGURES)} panels, figures.png and table.md to {args.out}")
+    return 0
+
+
 def cmd_convert(args: argparse.Namespace) -> int:
     from .maps.loader import load_any, save_any
     doc = load_any(args.input)
@@ -289,6 +303,14 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("map", nargs="?", help=MAP_HELP)
     c.add_argument("--out", required=True, help="PNG to write")
     c.set_defaults(func=cmd_compare)
+
+    f = sub.add_parser("figures", help="reproduce the thesis's chapter 6 planner figures",
+                       description="Plan Figs 6.17-6.24 on the thesis's map05 and map06 with its "
+                                   "settings; write one PNG panel each, figures.png and table.md.")
+    f.add_argument("folder", nargs="?", default="../shared/seed/maps",
+                   help="the thesis's maps folder (default ../shared/seed/maps)")
+    f.add_argument("--out", default="out/figures", help="folder to write (default out/figures)")
+    f.set_defaults(func=cmd_figures)
 
     v = sub.add_parser("convert", help="convert maps between every format pathbot reads",
                        description="The input's format is read from its content. The output's "

@@ -334,8 +334,7 @@ class App(EditMixin, RobotLinkMixin):
         for which, color in (("start", C.START), ("goal", C.GOAL)):
             cell = getattr(self.doc, which)
             if cell:
-                x, y = self.view.to_screen(*cell)
-                pygame.draw.rect(self.screen, color, (x, y, math.ceil(s), math.ceil(s)))
+                self.view.mark(self.screen, cell, color)
         if len(self.robot.trail) > 1:
             pts = [self.view.to_screen(x, y) for x, y in self.robot.trail]
             pygame.draw.lines(self.screen, C.TRAIL, False, pts, max(1, int(s / 8)))

@@ -50,6 +50,12 @@ class MapView:
         self.oy += dy
         self.dirty = True
 
+    def mark(self, screen: pygame.Surface, cell: tuple[int, int], color) -> None:
+        """A start or goal marker: the cell filled in ``color``."""
+        x, y = self.to_screen(*cell)
+        s = math.ceil(self.scale)
+        pygame.draw.rect(screen, color, (x, y, s, s))
+
     def rebuild(self, grid: Grid, inflated: list, explored: list, path: list) -> None:
         """Render the map layers into the 1-pixel-per-cell palette image."""
         w, h = grid.width, grid.height
