@@ -142,6 +142,7 @@ int main(int argc, char** argv) {
     PeriodStats stats;
     uint64_t watchdog_trips = 0;
     bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
+    bot.set_battery_sensor(&world.battery);
     bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
         if (w[0] == "simTruePose") {
             if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
@@ -162,12 +163,40 @@ int main(int argc, char** argv) {
             }
             return true;
         }
+        if (w[0] == "simBattery") {
+            // set the pack's charge by its open-circuit voltage (the 4S range, 12.8..16.8 V)
+            const auto v = w.size() == 2 ? robot::parse_number(w[1]) : std::nullopt;
+            if (!v || *v < 12.0 || *v > 16.8)
+                r = robot::Reply::error("out of range: simBattery takes volts 12.0..16.8");
+            else {
+                world.battery.set_open_circuit(*v);
+                r = robot::Reply::ok();
+            }
+            return true;
+        }
+        if (w[0] == "simLeds") {
+            r = w.size() == 1 ? robot::Reply{robot::describe(bot.leds(), bot.led_pattern())}
+                              : robot::Reply::error("wrong number of arguments: simLeds takes 0");
+            return true;
+        }
+        if (w[0] == "simWifi") {
+            if (w.size() != 2 || (w[1] != "up" && w[1] != "down"))
+                r = robot::Reply::error("out of range: simWifi takes up or down");
+            else {
+                bot.set_network(false, w[1] == "up");
+                r = robot::Reply::ok();
+            }
+            return true;
+        }
         if (w[0] == "simStats") {
             const double mean = stats.count ? stats.sum / stats.count : 0.0;
             r = {"steps=" + std::to_string(stats.count) + " period_ms_mean=" + robot::fmt(mean) +
                  " period_ms_min=" + robot::fmt(stats.count ? stats.min : 0.0) +
                  " period_ms_max=" + robot::fmt(stats.max) + " time_scale=" + robot::fmt(opt.time_scale) +
-                 " watchdog_trips=" + std::to_string(watchdog_trips)};
+                 " watchdog_trips=" + std::to_string(watchdog_trips) +
+                 " battery_ocv=" + robot::fmt(world.battery.open_circuit()) +
+                 " battery_a=" + robot::fmt(world.battery.current()) +
+                 " battery_charge=" + robot::fmt(world.battery.charge())};
             if (w.size() == 2 && w[1] == "reset") stats = PeriodStats{};
             return true;
         }

@@ -12,7 +12,50 @@ constexpr double kTwoPi = 2.0 * 3.14159265358979323846;
 int lead_sign(const robot::BridgeConfig& b) { return (b.invert ? -1 : 1) * (b.reversed ? -1 : 1); }
 
 double SimMotor::volts() const {
-    return lead_ * robot::bridge_voltage(bridge(), p_.pack_v - p_.bridge_drop_v);
+    return lead_ * robot::bridge_voltage(bridge(), bridge_supply());
+}
+
+double SimMotor::bridge_supply() const {
+    return std::max(0.0, (pack_ ? pack_->terminal() : p_.pack_v) - p_.bridge_drop_v);
+}
+
+// The winding current, (|V| - back-EMF) / R, flows from the pack for the PWM's on-share.
+double SimMotor::supply_amps() const {
+    const double v = std::fabs(volts()), full = bridge_supply();
+    if (v <= 0.0 || full <= 0.0) return 0.0;
+    const double emf = std::fabs(omega_) / p_.motor_rad_per_volt;
+    return std::max(0.0, v - emf) / p_.armature_ohm * (v / full);
+}
+
+namespace {
+constexpr double kCurve[][2] = {{3.20, 0},  {3.40, 5},  {3.50, 10}, {3.60, 20}, {3.70, 35},
+                                {3.80, 50}, {3.90, 65}, {4.00, 80}, {4.10, 90}, {4.20, 100}};
+}  // namespace
+
+double cell_volts(double percent) {
+    if (percent <= 0) return kCurve[0][0];
+    for (std::size_t i = 1; i < sizeof kCurve / sizeof kCurve[0]; ++i)
+        if (percent <= kCurve[i][1])
+            return kCurve[i - 1][0] + (percent - kCurve[i - 1][1]) / (kCurve[i][1] - kCurve[i - 1][1]) *
+                                          (kCurve[i][0] - kCurve[i - 1][0]);
+    return kCurve[9][0];
+}
+
+SimBattery::SimBattery(PackParams p) : p_(p) { terminal_ = open_circuit() - p_.idle_a * p_.internal_ohm; }
+
+double SimBattery::open_circuit() const { return p_.cells * cell_volts(100.0 * soc_.load()); }
+
+void SimBattery::set_open_circuit(double v) {
+    const double cell = v / p_.cells;
+    soc_ = robot::cell_percent(cell) / 100.0;
+    terminal_ = open_circuit() - current_.load() * p_.internal_ohm;
+}
+
+void SimBattery::step(double amps, double dt) {
+    const double soc = soc_.load() - amps * dt / 3600.0 / p_.capacity_ah;
+    soc_ = std::max(0.0, soc);
+    current_ = amps;
+    terminal_ = std::max(0.0, open_circuit() - amps * p_.internal_ohm);
 }
 
 double SimMotor::advance(double dt, std::mt19937& rng) {
@@ -43,7 +86,8 @@ robot::BridgeConfig right_bridge(const robot::RobotConfig& cfg) {
 }
 
 SimWorld::SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed)
-    : left_motor(p, left_bridge(cfg), cfg.gear_ratio), right_motor(p, right_bridge(cfg), cfg.gear_ratio),
+    : left_motor(p, left_bridge(cfg), cfg.gear_ratio, &battery),
+      right_motor(p, right_bridge(cfg), cfg.gear_ratio, &battery),
       left_pulses(cfg.encoder_pulses), right_pulses(cfg.encoder_pulses), cfg_(cfg), p_(p),
       rng_(seed) {}
 
@@ -54,6 +98,7 @@ void SimWorld::advance(uint64_t dt_us) {
         const double dt = static_cast<double>(step) * 1e-6;
         const double ml = left_motor.advance(dt, rng_);
         const double mr = right_motor.advance(dt, rng_);
+        battery.step(PackParams{}.idle_a + left_motor.supply_amps() + right_motor.supply_amps(), dt);
         left_pulses.turn(ml);
         right_pulses.turn(mr);
         const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));

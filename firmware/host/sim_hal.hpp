@@ -10,6 +10,7 @@
 #include <mutex>
 #include <random>
 
+#include "robot_core/battery.hpp"
 #include "robot_core/bridge.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/hal.hpp"
@@ -19,14 +20,46 @@
 namespace sim {
 
 struct MotorParams {
-    double pack_v = 16.8;             // 4S Li-ion, full (issue: discharge is not modelled here)
+    double pack_v = 16.8;             // 4S Li-ion, full: the supply when no SimBattery is given
     double bridge_drop_v = 2.0;       // L298N: two saturated Darlington stages at load
     double motor_rad_per_volt = 80.0; // motor-shaft rad/s per volt above friction, no load
     double friction_v = 0.8;          // below this the motor does not turn
     double time_constant = 0.06;      // s, first-order response of motor and load
     double noise = 0.01;              // relative speed noise
     double slip = 0.003;              // relative slip of wheel travel on the floor
+    double armature_ohm = 3.0;        // winding resistance: current = (V - back-EMF) / R
 };
+
+// The thesis's 4S Li-ion pack: open-circuit voltage from the charge (a Li-ion cell's curve),
+// an internal resistance that makes it sag under the motors' current, and discharge by the
+// charge drawn. Stepped by the physics thread; read and set from any thread.
+struct PackParams {
+    int cells = 4;
+    double capacity_ah = 2.6;         // 18650 cells, 2600 mAh
+    double internal_ohm = 0.15;       // the pack, wiring and connectors
+    double idle_a = 0.12;             // ESP32 with Wi-Fi, regulators, LEDs
+};
+
+class SimBattery : public robot::BatterySensor {
+public:
+    explicit SimBattery(PackParams p = {});
+    double volts() override { return terminal(); }             // what the ADC would see
+    double terminal() const { return terminal_.load(); }
+    double open_circuit() const;
+    double current() const { return current_.load(); }
+    double charge() const { return soc_.load(); }              // 0..1
+    void set_open_circuit(double v);                           // simBattery V
+    void step(double amps, double dt);                         // physics thread
+
+private:
+    PackParams p_;
+    std::atomic<double> soc_{1.0};
+    std::atomic<double> current_{0.0};
+    std::atomic<double> terminal_{0.0};
+};
+
+// Open-circuit volts of one Li-ion cell at a charge of percent (the inverse of cell_percent).
+double cell_volts(double percent);
 
 // The simulated robot is wired the way its configuration says: on the thesis robot (inverted
 // PWM, nothing reversed) the wheel turns forward when OUT1 is below OUT2; each reversal or
@@ -36,8 +69,9 @@ int lead_sign(const robot::BridgeConfig& b);
 // A first-order geared DC motor driven through the L298N by the two input duties.
 class SimMotor : public robot::MotorOutput {
 public:
-    SimMotor(MotorParams p, robot::BridgeConfig bridge, double gear_ratio)
-        : p_(p), bridge_cfg_(bridge), gear_(gear_ratio), lead_(lead_sign(bridge)) {}
+    SimMotor(MotorParams p, robot::BridgeConfig bridge, double gear_ratio,
+             const SimBattery* pack = nullptr)
+        : p_(p), bridge_cfg_(bridge), gear_(gear_ratio), lead_(lead_sign(bridge)), pack_(pack) {}
     void set_duty(double duty) override { duty_.store(duty); }
     // What the L298N inputs get now (the watchdog may have zeroed it behind the core's back).
     robot::BridgeDuty bridge() const { return robot::bridge_duty(duty_.load(), bridge_cfg_); }
@@ -46,12 +80,15 @@ public:
     // Advance dt seconds; returns the motor shaft's rotation in radians over that time.
     double advance(double dt, std::mt19937& rng);
     double wheel_speed() const { return omega_ * gear_; }
+    double supply_amps() const;  // what the motor draws from the pack now
+    double bridge_supply() const;  // the L298N's output swing: the pack minus its drop
 
 private:
     MotorParams p_;
     robot::BridgeConfig bridge_cfg_;
     double gear_;
     int lead_;
+    const SimBattery* pack_;
     std::atomic<double> duty_{0.0};
     double omega_ = 0.0;  // motor shaft, rad/s (physics thread only)
 };
@@ -89,6 +126,7 @@ public:
     robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
     void set_true_pose(const robot::Pose& p) { std::lock_guard<std::mutex> l(pose_mutex_); pose_ = p; }
 
+    SimBattery battery;
     SimMotor left_motor, right_motor;
     SimPulses left_pulses, right_pulses;
     robot::SingleChannelEncoder left_encoder{left_pulses}, right_encoder{right_pulses};

@@ -15,7 +15,11 @@
 #include "robot_core/robot.hpp"
 #include "robot_core/single_channel_encoder.hpp"
 #include "robot_core/watchdog.hpp"
+#include "robot_core/version.hpp"
 #include "robot_crypto/crypto.hpp"
+#include "robot_hal_esp/battery_adc.hpp"
+#include "robot_hal_esp/mdns_advertise.hpp"
+#include "robot_hal_esp/status_strip.hpp"
 #include "robot_hal_esp/hal_esp.hpp"
 #include "robot_net/server.hpp"
 #include "sdkconfig.h"
@@ -57,6 +61,10 @@ robot::RobotConfig make_config() {
     c.max_clients = CONFIG_ROBOT_MAX_CLIENTS;
     c.idle_evict_ms = CONFIG_ROBOT_IDLE_EVICT_MS;
     c.seed_pause_ms = CONFIG_ROBOT_SEED_PAUSE_MS;
+    c.battery_cells = CONFIG_ROBOT_BATT_CELLS;
+    c.battery_low_v = CONFIG_ROBOT_BATT_LOW_MV / 1000.0;
+    c.battery_cutoff_v = CONFIG_ROBOT_BATT_CUTOFF_MV / 1000.0;
+    c.battery_samples = CONFIG_ROBOT_BATT_SAMPLES;
     return c;
 }
 
@@ -104,6 +112,11 @@ extern "C" void app_main() {
     static robot::Encoder& right_enc = make_encoder(CONFIG_ROBOT_RIGHT_ENC_A, CONFIG_ROBOT_RIGHT_ENC_B);
     static robot_esp::EspClock clock;
     static robot::Robot bot(cfg, left, right, left_enc, right_enc, clock);
+    static robot_esp::StatusStrip leds(CONFIG_ROBOT_LED_GPIO);
+    static robot_esp::BatteryAdc battery(CONFIG_ROBOT_BATT_GPIO, CONFIG_ROBOT_BATT_DIVIDER_MILLI / 1000.0);
+    bot.set_battery_sensor(&battery);
+    bot.set_network(true, false);  // booting until the first Wi-Fi result
+    leds.show(bot.leds());
     static robot::MotorWatchdog watchdog(static_cast<uint64_t>(cfg.watchdog_periods) * cfg.period_ms * 1000);
     static asio::io_context io;
 
@@ -113,7 +126,14 @@ extern "C" void app_main() {
         {CONFIG_ROBOT_WIFI_SSID3, CONFIG_ROBOT_WIFI_PASSWORD3},
     };
     robot_esp::wifi_connect(networks, 3, CONFIG_ROBOT_WIFI_CONNECT_TIMEOUT_MS, [](bool up) {
-        if (!up) asio::post(io, [] { bot.stop_all(); });  // no link, no motion
+        static bool advertised = false;
+        if (up && !advertised)
+            advertised = robot_esp::mdns_advertise(CONFIG_ROBOT_MDNS_NAME, cfg.port, robot::kFirmwareVersion,
+                                                   robot::kProtocolVersion);
+        asio::post(io, [up] {
+            bot.set_network(false, up);
+            if (!up) bot.stop_all();  // no link, no motion
+        });
     });
 
     static robot_crypto::PlatformCrypto crypto;
@@ -131,6 +151,7 @@ extern "C" void app_main() {
         asio::post(io, [] {
             if (watchdog.step_ran(clock.now_us())) bot.watchdog_tripped();
             bot.control_step();
+            leds.show(bot.leds());
         });
     }, cfg.period_ms * 1000ULL);
     // in the esp_timer task, not the io task: it works while the io task is stalled

@@ -156,15 +156,19 @@ def cmd_sim(args: argparse.Namespace) -> int:
     if map_path is None:  # the bundled default: opened from the package, never saved over
         from .maps.bundled import bundled_map
         map_path, save = str(bundled_map()), False
+    advert = None
     if args.robot_sim:
         sim, port = _start_robot_sim(args.robot_sim)
         address = ("127.0.0.1", port)
+        advert = _advertise_robot_sim(port)
     try:
         return run_app(map_path, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
                        frame_stats=args.frame_stats, save=save, robot_address=address,
                        connect=args.connect, key=_link_key(args))
     finally:
+        if advert is not None:
+            advert.close()
         if sim is not None:
             sim.terminate()
             sim.wait(5)
@@ -181,6 +185,35 @@ def _start_robot_sim(exe: str, port: int = 3333):
             return proc, int(words[1])
         proc.wait(5)
     raise OSError(f"could not start {exe}")
+
+
+def _advertise_robot_sim(port: int):
+    """Announce the started robot-sim over mDNS as the robot announces itself, so that the
+    Find button and ``pathbot robots`` list it; None (and a note) if that cannot be done."""
+    import socket
+
+    from .link import LinkError, RobotClient
+    from .link.discovery import Advertiser
+    try:
+        with RobotClient("127.0.0.1", port, timeout=2.0) as c:
+            fw, proto = c.version()
+        return Advertiser(f"robot-sim on {socket.gethostname()}", "127.0.0.1", port, fw, proto)
+    except (LinkError, OSError) as e:
+        print(f"robot-sim is not advertised over mDNS: {e}", file=sys.stderr)
+        return None
+
+
+def cmd_robots(args: argparse.Namespace) -> int:
+    from .link.discovery import browse
+    if not (args.timeout > 0 and math.isfinite(args.timeout)):
+        print("error: --timeout takes seconds > 0", file=sys.stderr)
+        return 2
+    found = browse(args.timeout)
+    for robot in found:
+        print(robot.line())
+    if not found:
+        print(f"no robots found in {args.timeout:g} s", file=sys.stderr)
+    return 0
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
@@ -303,6 +336,12 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("map", nargs="?", help=MAP_HELP)
     c.add_argument("--out", required=True, help="PNG to write")
     c.set_defaults(func=cmd_compare)
+
+    r = sub.add_parser("robots", help="list the robots on the network (mDNS)",
+                       description="Browse _pathbot._tcp over mDNS and print each robot's name, "
+                                   "address, port and versions; exit 0 even when none answer.")
+    r.add_argument("--timeout", type=float, default=3.0, help="seconds to listen (default 3)")
+    r.set_defaults(func=cmd_robots)
 
     f = sub.add_parser("figures", help="reproduce the thesis's chapter 6 planner figures",
                        description="Plan Figs 6.17-6.24 on the thesis's map05 and map06 with its "

@@ -27,6 +27,7 @@ from ..planning import (
 from ..sim import DiscRobot
 from . import colors as C
 from .editing import EditMixin
+from .finder import RobotFinder
 from .panel import Panel
 from .robot_link import RobotLinkMixin
 from .view import MapView
@@ -72,6 +73,7 @@ class App(EditMixin, RobotLinkMixin):
         self.reported_trail: list[tuple[float, float]] = []
         self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
         self.held = HeldDrive()
+        self.finder = RobotFinder(self.manager)
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
@@ -217,6 +219,9 @@ class App(EditMixin, RobotLinkMixin):
         self.robot.step(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
+        found = self.finder.update()
+        if found:
+            self.set_status(found, error=found.startswith(("no robots", "robot search failed")))
         again = self.held.due(time.monotonic())
         if again:
             self.send_drive(again)
@@ -246,6 +251,8 @@ class App(EditMixin, RobotLinkMixin):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element is self.panel.gain:
             self.on_option_changed(event.ui_element)
+        elif event.type == pygame_gui.UI_SELECTION_LIST_NEW_SELECTION:
+            self.on_robot_picked(self.finder.pick(event))
         if consumed:
             return
         if event.type in (pygame.KEYDOWN, pygame.KEYUP):
@@ -271,6 +278,7 @@ class App(EditMixin, RobotLinkMixin):
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
             p.connect: self.toggle_connect, p.send_path: self.send_path,
+            p.find_robots: lambda: self.set_status(self.finder.start()),
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"),
@@ -354,6 +362,7 @@ class App(EditMixin, RobotLinkMixin):
             pygame.draw.line(self.screen, C.REPORTED, (cx, cy),
                              (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
         self.screen.set_clip(clip)
+        self.draw_robot_lights()
         self.draw_status()
         self.manager.draw_ui(self.screen)
 

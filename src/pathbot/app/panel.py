@@ -44,12 +44,15 @@ class Panel:
         self.host, self.port, self.connect = self.address_row()
         self.key = self.entry("", "Key")
         self.key.set_text_hidden(True)  # the link key; never saved with the map
+        self.find_robots, = self.buttons("Find robots (mDNS)")
         self.send_path, self.robot_start, self.robot_stop = self.buttons(
             "Send path", "Start", "Stop")
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
             "W", "S", "A", "D", "Halt")
         self.link_state = self.label("not connected")
         self.telemetry = [self.label("") for _ in range(2)]
+        self.leds_rect = pygame.Rect(self.x, self.y + 2, self.w, 22)  # LEDs and battery, drawn
+        self.y += 26
 
     # -- layout helpers -------------------------------------------------------------------
     def section(self, title: str) -> None:

@@ -105,12 +105,48 @@ class RobotLinkMixin:
             p.telemetry[0].set_text("")
             p.telemetry[1].set_text("")
 
+    def on_robot_picked(self, robot) -> None:
+        """A robot picked from the Find list: its address goes into the host and port fields."""
+        if robot is None:
+            return
+        self.panel.host.set_text(robot.address)
+        self.panel.port.set_text(str(robot.port))
+        self.set_status(f"picked {robot.name} at {format_address(robot.address, robot.port)}: "
+                        "press Connect")
+
+    def draw_robot_lights(self) -> None:
+        """The robot's three status LEDs as it shows them, and its battery, red when low."""
+        import pygame
+        rect = self.panel.leds_rect
+        t = self.telemetry
+        leds = t.get("leds") if t else None
+        for i in range(3):
+            centre = (rect.x + 10 + 24 * i, rect.centery)
+            colour = _visible(leds[0][i]) if leds else (70, 70, 70)
+            pygame.draw.circle(self.screen, colour, centre, 8)
+            pygame.draw.circle(self.screen, (20, 20, 20), centre, 8, 1)
+        text, colour = "LEDs, battery", (150, 150, 150)
+        if t:
+            level = t["status"].get("battery_level", "unknown")
+            battery = t.get("battery")
+            text = (f"{leds[1] if leds else '?'}  "
+                    + (f"{battery[0]:.2f} V {battery[1]:.0f} %" if battery else "battery ?")
+                    + (f" {level}" if level in ("low", "cutoff") else ""))
+            colour = (235, 70, 60) if level in ("low", "cutoff") else (200, 220, 200)
+        self.screen.blit(self.font.render(text, True, colour), (rect.x + 80, rect.y + 3))
+
     def cross_track_error(self) -> float | None:
         """Largest distance (cells) of the reported trail from the path the robot was sent."""
         if len(self.sent_path) < 2 or not self.reported_trail:
             return None
         pts = [(x + 0.5, y + 0.5) for x, y in self.sent_path]
         return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
+
+
+def _visible(rgb: tuple[int, int, int]) -> tuple[int, int, int]:
+    """An LED colour as a person sees it: the robot drives them dim; scale up to full."""
+    peak = max(rgb)
+    return (40, 40, 40) if peak == 0 else tuple(min(255, round(c * 255 / peak)) for c in rgb)
 
 
 def _dist_to_polyline(p, pts) -> float:

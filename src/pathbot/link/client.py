@@ -226,6 +226,21 @@ class RobotClient:
     def status(self) -> dict[str, str]:
         return P.parse_status(self.request("getStatus"))
 
+    def battery(self) -> tuple[float, float]:
+        """The pack's smoothed voltage and its charge estimate in percent."""
+        return P.parse_floats(self.request("getBattery"), 2)
+
+    def leds(self) -> tuple[list[tuple[int, int, int]], str]:
+        """The three status LEDs' colours as (r, g, b), and the pattern's name."""
+        return P.parse_leds(self.request("getLeds"))
+
+    def version(self) -> tuple[str, str]:
+        """(firmware version, protocol version)."""
+        words = self.request("getVersion").split()
+        if len(words) != 3 or words[0] != "pathbot":
+            raise LinkError(f"getVersion: unexpected reply {P.safe_text(' '.join(words))[:60]!r}")
+        return words[1], words[2]
+
     def set_deadman(self, ms: int) -> None:
         self._ok(f"setDeadman {int(ms)}")
 

@@ -89,6 +89,18 @@ def parse_status(reply: str) -> dict[str, str]:
     return out
 
 
+def parse_leds(reply: str) -> tuple[list[tuple[int, int, int]], str]:
+    """``RRGGBB RRGGBB RRGGBB PATTERN`` to three (r, g, b) and the pattern."""
+    parts = reply.split()
+    if len(parts) != 4 or not all(len(p) == 6 for p in parts[:3]):
+        raise ValueError(f"expected three RRGGBB colours and a pattern, got {reply!r}")
+    try:
+        colours = [(int(p[0:2], 16), int(p[2:4], 16), int(p[4:6], 16)) for p in parts[:3]]
+    except ValueError:
+        raise ValueError(f"bad colour in {reply!r}") from None
+    return colours, parts[3]
+
+
 def path_commands(points: list[tuple[float, float]]) -> list[str]:
     """``path clear``, one ``path add X Y`` per waypoint (metres)."""
     return ["path clear"] + [f"path add {number(x)} {number(y)}" for x, y in points]

@@ -12,7 +12,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from .client import LinkError, RobotClient
+from .client import LinkError, RobotClient, RobotError
 
 
 @dataclass
@@ -91,6 +91,14 @@ class LinkWorker:
                 next_poll = time.monotonic() + self.poll_interval
         self._drop("closed")
 
+    @staticmethod
+    def _optional(fn: Callable[[], Any]) -> Any:
+        """A reading older firmware may not have (``error unknown command``): None then."""
+        try:
+            return fn()
+        except RobotError:
+            return None
+
     def _safely(self, job: str, arg: Any) -> None:
         """Run one job; failures become error events (and a lost link a disconnect)."""
         try:
@@ -122,4 +130,5 @@ class LinkWorker:
             left, right = c.wheel_speeds()
             x, y, th = c.pose()
             st = c.status()
-            self._emit("telemetry", rtt=rtt, left=left, right=right, x=x, y=y, theta=th, status=st)
+            self._emit("telemetry", rtt=rtt, left=left, right=right, x=x, y=y, theta=th, status=st,
+                       battery=self._optional(c.battery), leds=self._optional(c.leds))

@@ -23,8 +23,8 @@ def detect(path: Path, head: bytes) -> str:
     if image_kind(head):
         return "image"
     text = head.lstrip(b"\xef\xbb\xbf \t\r\n")
-    if text.startswith((b"{", b"[")):
-        return "json"
+    if text.startswith((b"{", b"[")) or path.suffix.lower() == ".json":
+        return "json"  # a .json file holding only "1" is broken JSON, not a 1x1 digit grid
     first = text.split(b"\n", 1)[0].strip().lower()
     if first.split(b" ", 1)[0] in (b"type", b"height", b"width"):
         return "movingai"

@@ -1,5 +1,7 @@
 #include "robot_core/robot.hpp"
 
+#include "robot_core/version.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -14,7 +16,7 @@ constexpr const char* kHelp =
     "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
     "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
-    "hello auth(HEX) help close";
+    "getBattery getLeds getVersion hello auth(HEX) help close";
 
 constexpr double kMoveYawRate = 1.5;  // rad/s for the relative turns
 
@@ -30,7 +32,8 @@ constexpr Arity kArity[] = {
     {"addTurnLeftPath", 1}, {"addTurnRightPath", 1},
     {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
-    {"setDeadman", 1}, {"help", 0}, {"close", 0},
+    {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
+    {"getVersion", 0},
 };
 
 // Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
@@ -65,7 +68,7 @@ Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Enco
       odom_(cfg.wheel_radius_m, cfg.track_width_m, cfg.ticks_per_rev()),
       drive_{cfg.wheel_radius_m, cfg.track_width_m},
       manual_speed_(std::min(cfg.default_manual_speed, cfg.max_wheel_speed)),
-      deadman_ms_(cfg.deadman_ms), last_step_us_(clock.now_us()) {
+      deadman_ms_(cfg.deadman_ms), last_step_us_(clock.now_us()), battery_(cfg) {
     FollowerParams& fp = follower_.params();
     fp.cruise = cfg.follower_speed;
     fp.waypoint_tolerance = cfg.waypoint_tolerance;
@@ -104,6 +107,9 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         return {fmt(p.x) + " " + fmt(p.y) + " " + fmt(p.theta)};
     }
     if (cmd == "getStatus") return {status()};
+    if (cmd == "getBattery") return battery_reply();
+    if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
+    if (cmd == "getLeds") return {describe(leds(), led_pattern())};
     if (cmd == "stop") {
         stop_all();
         return Reply::ok();
@@ -160,6 +166,8 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
 
 Reply Robot::manual_drive(int client, double left, double right) {
     if (mode_ != Mode::Manual) return Reply::error("wrong mode: manual drive needs setMode manual");
+    if (battery_.level() == BatteryLevel::Cutoff && (left != 0.0 || right != 0.0))
+        return Reply::error("battery cutoff: charge the pack");
     left_.set_target(left);
     right_.set_target(right);
     const bool moving = left_.target() != 0.0 || right_.target() != 0.0;
@@ -214,6 +222,8 @@ Reply Robot::queue_leg(const Leg& leg) {
 Reply Robot::path_start() {
     if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
     if (moves_.size() == 0) return Reply::error("empty path: add waypoints first");
+    if (battery_.level() == BatteryLevel::Low || battery_.level() == BatteryLevel::Cutoff)
+        return Reply::error("low battery");
     moves_.start(follower_);
     state_ = State::Driving;
     return Reply::ok();
@@ -252,7 +262,36 @@ void Robot::client_disconnected(int client) {
     }
 }
 
+Reply Robot::battery_reply() const {
+    if (!battery_.known()) return Reply::error("no battery reading");
+    return {fmt(battery_.volts()) + " " + fmt(battery_.percent())};
+}
+
+LedPattern Robot::led_pattern() const {
+    LedInputs in;
+    in.booting = booting_;
+    in.wifi = wifi_;
+    in.clients = clients_;
+    in.mode = mode_;
+    in.state = state_;
+    in.battery = battery_.level();
+    return choose_pattern(in);
+}
+
+void Robot::set_battery_sensor(BatterySensor* s) {
+    battery_sensor_ = s;
+    if (s != nullptr) battery_.sample(s->volts());
+}
+
+// At the cutoff every motion stops, to protect the pack.
+void Robot::check_battery() {
+    if (battery_sensor_ == nullptr) return;
+    battery_.sample(battery_sensor_->volts());
+    if (battery_.level() == BatteryLevel::Cutoff && state_ == State::Driving) stop_all();
+}
+
 void Robot::control_step() {
+    check_battery();
     const uint64_t now = clock_.now_us();
     double dt = static_cast<double>(now - last_step_us_) * 1e-6;
     last_step_us_ = now;
@@ -291,7 +330,9 @@ std::string Robot::status() const {
                     " left=" + fmt(left_.speed()) + " right=" + fmt(right_.speed()) +
                     " x=" + fmt(p.x) + " y=" + fmt(p.y) + " theta=" + fmt(p.theta) +
                     " clients=" + std::to_string(clients_) +
-                    " auth=" + (auth_required_ ? "on" : "off");
+                    " auth=" + (auth_required_ ? "on" : "off") +
+                    " battery=" + (battery_.known() ? fmt(battery_.volts()) : std::string("unknown")) +
+                    " battery_level=" + to_string(battery_.level());
     return s;
 }
 

@@ -60,6 +60,14 @@ struct RobotConfig {
 
     // Encoder counts per wheel turn (thesis TICKS_PER_ROTATION_LARGE = 14 / 0.02 = 700).
     double ticks_per_rev() const { return encoder_pulses / gear_ratio; }
+    // The pack: the thesis's 4S Li-ion (16.8 V full). At battery_low_v auto mode refuses
+    // to start; at battery_cutoff_v the motors stop. Readings are averaged over
+    // battery_samples control periods; a level is left only battery_hysteresis_v above it.
+    int battery_cells = 4;
+    double battery_low_v = 13.6;          // 3.4 V a cell
+    double battery_cutoff_v = 12.8;       // 3.2 V a cell
+    double battery_hysteresis_v = 0.2;
+    int battery_samples = 10;
 };
 
 }  // namespace robot

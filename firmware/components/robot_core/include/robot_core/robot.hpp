@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "robot_core/battery.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/follower.hpp"
 #include "robot_core/hal.hpp"
@@ -17,6 +18,7 @@
 #include "robot_core/moves.hpp"
 #include "robot_core/odometry.hpp"
 #include "robot_core/protocol.hpp"
+#include "robot_core/status_leds.hpp"
 #include "robot_core/wheel.hpp"
 
 namespace robot {
@@ -46,6 +48,11 @@ public:
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
     void set_clients(int n) { clients_ = n; }
     void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
+    void set_battery_sensor(BatterySensor* s);  // read now and at every step
+    void set_network(bool booting, bool wifi) { booting_ = booting, wifi_ = wifi; }  // for the LEDs
+    LedPattern led_pattern() const;
+    LedFrame leds() const { return render(led_pattern(), clock_.now_us() / 1000); }
+    const Battery& battery() const { return battery_; }
 
     Mode mode() const { return mode_; }
     State state() const { return state_; }
@@ -61,6 +68,8 @@ private:
     Reply path_command(const std::vector<std::string_view>& w);
     Reply path_add(const std::vector<std::string_view>& w);
     Reply path_start();
+    Reply battery_reply() const;
+    void check_battery();
     Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
     Reply queue_leg(const Leg& leg);
     void set_mode(Mode m);
@@ -81,6 +90,9 @@ private:
     uint64_t last_step_us_;
     int clients_ = 0;
     bool auth_required_ = false;
+    Battery battery_;
+    BatterySensor* battery_sensor_ = nullptr;
+    bool booting_ = false, wifi_ = true;
     Extension extension_;
     PoseHook pose_hook_;
 };
