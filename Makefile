@@ -70,6 +70,7 @@ bench: setup
 	$(PY) benchmarks/robot_sim_load.py --robot-sim $(ROBOT_SIM)
 	$(PY) benchmarks/wheel_step_response.py --wheel-step $(BUILD)/wheel-step
 	$(PY) benchmarks/gui_frames.py
+	$(PY) benchmarks/replanning.py
 
 fuzz: sysdeps
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)

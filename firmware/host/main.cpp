@@ -31,13 +31,16 @@ struct Options {
     int idle_evict_ms = 10000;
     std::string key_file;
     bool seed_framing = false;
+    std::string map;
+    double cell_size = 0.1;
+    double radius = 0.07;
 };
 
 [[noreturn]] void usage(int code) {
     std::fprintf(code ? stderr : stdout,
                  "usage: robot-sim [--port P] [--bind ADDR] [--time-scale N] [--seed S] [--quiet]\n"
                  "                 [--max-clients N] [--idle-evict-ms MS] [--key-file PATH]\n"
-                 "                 [--seed-framing]\n"
+                 "                 [--seed-framing] [--map FILE [--cell-size M] [--radius M]]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
@@ -47,6 +50,10 @@ struct Options {
                  "  --key-file PATH clients must authenticate with the key in PATH (one line;\n"
                  "                  docs/SECURITY.md); without it the link is open\n"
                  "  --seed-framing  serve the thesis's seed framing even with a key\n"
+                 "  --map FILE      the true world: a MovingAI .map or pathbot grid text; the\n"
+                 "                  robot, a disc, stops where it would touch a wall\n"
+                 "  --cell-size M   metres per map cell (default 0.1)\n"
+                 "  --radius M      the robot disc's radius (default 0.07)\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);
 }
@@ -69,6 +76,9 @@ Options parse(int argc, char** argv) {
             else if (a == "--idle-evict-ms") o.idle_evict_ms = std::stoi(value());
             else if (a == "--key-file") o.key_file = value();
             else if (a == "--seed-framing") o.seed_framing = true;
+            else if (a == "--map") o.map = value();
+            else if (a == "--cell-size") o.cell_size = std::stod(value());
+            else if (a == "--radius") o.radius = std::stod(value());
             else if (a == "--help" || a == "-h") usage(0);
             else usage(2);
         } catch (const std::exception&) {
@@ -76,7 +86,8 @@ Options parse(int argc, char** argv) {
         }
     }
     if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000) ||
-        o.max_clients < 1 || o.max_clients > 64 || o.idle_evict_ms < 0)
+        o.max_clients < 1 || o.max_clients > 64 || o.idle_evict_ms < 0 ||
+        !(o.cell_size > 0 && o.cell_size < 1000) || !(o.radius >= 0 && o.radius < 100))
         usage(2);
     return o;
 }
@@ -143,6 +154,16 @@ int main(int argc, char** argv) {
     uint64_t watchdog_trips = 0;
     bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
     bot.set_battery_sensor(&world.battery);
+    std::optional<sim::WorldMap> world_map;
+    if (!opt.map.empty()) {
+        try {
+            world_map.emplace(sim::WorldMap::load(opt.map, opt.cell_size));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "robot-sim: %s\n", e.what());
+            return 2;
+        }
+        world.set_world(&*world_map, opt.radius);
+    }
     bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
         if (w[0] == "simTruePose") {
             if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
@@ -171,6 +192,37 @@ int main(int argc, char** argv) {
             else {
                 world.battery.set_open_circuit(*v);
                 r = robot::Reply::ok();
+            }
+            return true;
+        }
+        if (w[0] == "simScan") {
+            // N rays over FOV degrees around the true heading, up to RANGE metres
+            double v[3];
+            const bool ok = w.size() == 4 && [&] {
+                for (int i = 0; i < 3; ++i) {
+                    auto n = robot::parse_number(w[i + 1]);
+                    if (!n) return false;
+                    v[i] = *n;
+                }
+                return true;
+            }();
+            if (!ok || v[0] < 1 || v[0] > 360 || v[0] != std::floor(v[0]) || !(v[1] > 0 && v[1] <= 360) ||
+                !(v[2] > 0 && v[2] <= 100))
+                r = robot::Reply::error("out of range: simScan takes N (1..360) FOV (0..360 deg) RANGE (0..100 m)");
+            else if (!world.world())
+                r = robot::Reply::error("no map: start robot-sim with --map FILE");
+            else {
+                const auto p = world.true_pose();
+                const int n = static_cast<int>(v[0]);
+                const double span = v[1] * 3.14159265358979323846 / 180.0;
+                std::string out;
+                for (int i = 0; i < n; ++i) {
+                    const double a = n == 1 ? p.theta
+                                   : v[1] >= 360 ? p.theta + span * i / n
+                                                 : p.theta - span / 2 + span * i / (n - 1);
+                    out += (i ? " " : "") + robot::fmt(world.world()->cast(p.x, p.y, a, v[2]));
+                }
+                r = {out};
             }
             return true;
         }
@@ -236,6 +288,8 @@ int main(int argc, char** argv) {
         const double real_ms = std::chrono::duration<double, std::milli>(now - last).count();
         last = now;
         stats.add(real_ms * opt.time_scale);
+        // one collision per contact: touches while already stopped against the wall are chatter
+        if (world.take_collisions() > 0 && bot.state() != robot::State::Blocked) bot.collided();
         if (watchdog.step_ran(world.clock.now_us())) {
             ++watchdog_trips;
             bot.watchdog_tripped();

@@ -105,7 +105,12 @@ void SimWorld::advance(uint64_t dt_us) {
         const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));
         {
             std::lock_guard<std::mutex> lock(pose_mutex_);
-            pose_ = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
+            const robot::Pose next = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
+            const bool moving = dl != 0.0 || dr != 0.0;  // standing still touches nothing new
+            const bool hits = moving && world_ != nullptr && world_->disc_hits(next.x, next.y, radius_);
+            if (hits && !touching_) ++collisions_;
+            touching_ = hits;
+            if (!hits) pose_ = next;  // against a wall the wheels slip; the body stays
         }
         clock.advance_us(step);
         dt_us -= step;

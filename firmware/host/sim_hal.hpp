@@ -16,6 +16,7 @@
 #include "robot_core/hal.hpp"
 #include "robot_core/odometry.hpp"
 #include "robot_core/single_channel_encoder.hpp"
+#include "world_map.hpp"
 
 namespace sim {
 
@@ -125,6 +126,11 @@ public:
     void advance(uint64_t dt_us);
     robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
     void set_true_pose(const robot::Pose& p) { std::lock_guard<std::mutex> l(pose_mutex_); pose_ = p; }
+    // The true world and the robot's disc: a move that would touch a wall does not happen.
+    void set_world(const WorldMap* world, double radius_m) { world_ = world; radius_ = radius_m; }
+    const WorldMap* world() const { return world_; }
+    double radius() const { return radius_; }
+    int take_collisions() { return collisions_.exchange(0); }  // new contacts since last asked
 
     SimBattery battery;
     SimMotor left_motor, right_motor;
@@ -138,6 +144,10 @@ private:
     std::mt19937 rng_;
     mutable std::mutex pose_mutex_;  // the physics thread moves the body, commands read it
     robot::Pose pose_{};
+    const WorldMap* world_ = nullptr;
+    double radius_ = 0.0;
+    bool touching_ = false;             // physics thread only
+    std::atomic<int> collisions_{0};
 };
 
 }  // namespace sim

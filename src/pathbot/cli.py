@@ -158,9 +158,10 @@ def cmd_sim(args: argparse.Namespace) -> int:
         map_path, save = str(bundled_map()), False
     advert = None
     if args.robot_sim:
-        sim, port = _start_robot_sim(args.robot_sim)
+        sim, port = _start_robot_sim(args.robot_sim, map_path=map_path)
         address = ("127.0.0.1", port)
         advert = _advertise_robot_sim(port)
+        _place_robot(port, map_path)
     try:
         return run_app(map_path, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
@@ -174,11 +175,33 @@ def cmd_sim(args: argparse.Namespace) -> int:
             sim.wait(5)
 
 
-def _start_robot_sim(exe: str, port: int = 3333):
-    """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken); (process, port)."""
+def _world_args(map_path: str) -> list[str]:
+    """robot-sim's --map for a map of any format: its grid converted to a MovingAI file."""
+    import atexit
+    import tempfile
+
+    from .maps.loader import load_any, save_any
+    doc = load_any(map_path)
+    fd, tmp = tempfile.mkstemp(prefix="pathbot-world-", suffix=".map")
+    os.close(fd)
+    atexit.register(lambda: os.path.exists(tmp) and os.unlink(tmp))
+    save_any(doc, tmp, "movingai")
+    return ["--map", tmp, "--cell-size", repr(doc.cell_size), "--radius", repr(doc.robot.radius)]
+
+
+def _start_robot_sim(exe: str, port: int = 3333, map_path: str | None = None):
+    """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken), knowing the map's
+    walls when one is given; (process, port)."""
     import subprocess
+    world = []
+    if map_path:
+        try:
+            world = _world_args(map_path)
+        except (MapError, OSError) as e:
+            print(f"robot-sim runs without walls: {e}", file=sys.stderr)
     for p in (port, 0):
-        proc = subprocess.Popen([exe, "--port", str(p), "--quiet"], stdout=subprocess.PIPE, text=True)
+        proc = subprocess.Popen([exe, "--port", str(p), "--quiet", *world], stdout=subprocess.PIPE,
+                                text=True)
         words = proc.stdout.readline().split()
         if len(words) == 2 and words[0] == "LISTENING":
             print(f"robot-sim listening on 127.0.0.1:{words[1]}")
@@ -201,6 +224,51 @@ def _advertise_robot_sim(port: int):
     except (LinkError, OSError) as e:
         print(f"robot-sim is not advertised over mDNS: {e}", file=sys.stderr)
         return None
+
+
+def cmd_explore(args: argparse.Namespace) -> int:
+    from .maps.loader import load_any
+    from .sim.explore import Explorer
+    from .sim.rangefinder import SensorSpec
+    doc = load_any(args.map)
+    start, goal = args.start or doc.start, args.goal or doc.goal
+    if start is None or goal is None:
+        print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
+        return 2
+    for name, cell in (("start", start), ("goal", goal)):
+        if not doc.grid.is_free(*cell):
+            print(f"error: the {name} {cell[0]},{cell[1]} is not a free cell of the map", file=sys.stderr)
+            return 2
+    r = doc.robot
+    sensor = SensorSpec(args.rays or r.sensor_rays, args.fov or r.sensor_fov,
+                        args.range or r.sensor_range)
+    opts = options_from_args(args, doc.options, doc.cell_size)
+    if args.robot:
+        from .link.explore import explore_on_robot
+        if opts.inflation == 0 and doc.robot.radius > 0:  # a disc robot: keep it off the walls
+            opts = PlanOptions(**{**opts.__dict__, "inflation": (doc.robot.radius + 0.005) / doc.cell_size})
+        return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
+    if not args.headless:
+        from .app.app import run_app
+        return run_app(args.map, explore=(start, goal, sensor, opts), save=False)
+    report = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size).run()
+    for line in report.lines(doc.cell_size):
+        print(line)
+    return 0 if report.reached else 1
+
+
+def _place_robot(port: int, map_path: str) -> None:
+    """Put robot-sim's robot on the map's start cell, facing +x (it starts at 0, 0)."""
+    from .link import LinkError, RobotClient
+    from .maps.loader import load_any
+    try:
+        doc = load_any(map_path)
+        if doc.start is None:
+            return
+        with RobotClient("127.0.0.1", port, timeout=2.0) as c:
+            c.set_pose((doc.start[0] + 0.5) * doc.cell_size, (doc.start[1] + 0.5) * doc.cell_size, 0.0)
+    except (LinkError, MapError, OSError):
+        pass
 
 
 def cmd_robots(args: argparse.Namespace) -> int:
@@ -336,6 +404,24 @@ def build_parser() -> argparse.ArgumentParser:
     c.add_argument("map", nargs="?", help=MAP_HELP)
     c.add_argument("--out", required=True, help="PNG to write")
     c.set_defaults(func=cmd_compare)
+
+    x = sub.add_parser("explore", help="drive into a map the robot does not know (D* Lite)",
+                       description="The robot knows only its start and goal, treats unknown "
+                                   "cells as free, senses with its range sensor as it drives and "
+                                   "re-plans with D* Lite. Prints reached, distance, replans, "
+                                   "median_replan_ms and collisions, one per line.")
+    x.add_argument("map", nargs="?", help=MAP_HELP)
+    x.add_argument("--start", type=_cell, help="start cell X,Y (default: the map's)")
+    x.add_argument("--goal", type=_cell, help="goal cell X,Y (default: the map's)")
+    x.add_argument("--headless", action="store_true", help="no window: run, print, exit")
+    x.add_argument("--rays", type=int, help="sensor rays (default: the map's robot.sensor_rays, 31)")
+    x.add_argument("--fov", type=float, help="sensor field of view, degrees (default 180)")
+    x.add_argument("--range", type=float, help="sensor reach, metres (default 1.0)")
+    x.add_argument("--robot", type=_address, help="explore with robot-sim at HOST:PORT "
+                                                 "(started with --map): its simScan senses")
+    x.add_argument("--key-file", help=KEY_HELP)
+    add_planner_options(x)
+    x.set_defaults(func=cmd_explore)
 
     r = sub.add_parser("robots", help="list the robots on the network (mDNS)",
                        description="Browse _pathbot._tcp over mDNS and print each robot's name, "

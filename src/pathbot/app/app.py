@@ -27,6 +27,7 @@ from ..planning import (
 from ..sim import DiscRobot
 from . import colors as C
 from .editing import EditMixin
+from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .panel import Panel
 from .robot_link import RobotLinkMixin
@@ -39,7 +40,7 @@ DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnL
               pygame.K_d: "turnRight"}
 
 
-class App(EditMixin, RobotLinkMixin):
+class App(EditMixin, RobotLinkMixin, ExploreMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = True, fps: int = 60,
@@ -178,6 +179,9 @@ class App(EditMixin, RobotLinkMixin):
             lab.set_text(text)
 
     def _rebuild(self) -> None:
+        if self.explorer is not None:
+            self.rebuild_explore()
+            return
         r = self.result
         explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
         path = r.path if r is not None and self.panel.show_path.get_state() else []
@@ -217,6 +221,7 @@ class App(EditMixin, RobotLinkMixin):
 
     def update(self, dt: float) -> None:
         self.robot.step(dt)
+        self.update_explore(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
         found = self.finder.update()
@@ -274,6 +279,7 @@ class App(EditMixin, RobotLinkMixin):
             p.find: self.find_path, p.clear_path: self.clear_plan,
             p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
             p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
+            p.explore: self.toggle_explore,
             p.set_start: lambda: self.begin_placing("start"),
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
@@ -343,10 +349,12 @@ class App(EditMixin, RobotLinkMixin):
             cell = getattr(self.doc, which)
             if cell:
                 self.view.mark(self.screen, cell, color)
-        if len(self.robot.trail) > 1:
+        if self.explorer is not None:
+            self.draw_explore()
+        elif len(self.robot.trail) > 1:
             pts = [self.view.to_screen(x, y) for x, y in self.robot.trail]
             pygame.draw.lines(self.screen, C.TRAIL, False, pts, max(1, int(s / 8)))
-        if self.robot.waypoints:
+        if self.robot.waypoints and self.explorer is None:
             centre = self.view.to_screen(self.robot.x, self.robot.y)
             radius = max(3.0, (self.doc.robot.radius / self.doc.cell_size or 0.4) * s)
             pygame.draw.circle(self.screen, C.ROBOT, centre, radius)
@@ -383,7 +391,7 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
             frame_stats: bool = False, save: bool = True,
             robot_address: tuple[str, int] | None = None, connect: bool = False,
-            key: bytes | None = None) -> int:
+            key: bytes | None = None, explore=None) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
@@ -397,6 +405,8 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
     try:
         if connect:
             app.toggle_connect()
+        if explore is not None:
+            app.start_explore(*explore)
         if do_plan or simulate:
             app.find_path()
         if simulate:

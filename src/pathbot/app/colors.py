@@ -17,6 +17,9 @@ GRID_LINE = (222, 222, 218)
 BACKGROUND = (40, 42, 48)
 STATUS_OK = "#d8d8d8"
 
+FAINT_WALL = (206, 206, 200)  # Explore mode: a wall of the true map not seen yet
+RAY = (250, 120, 200)
+
 # palette indices of the cached map image
-PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH]
-I_FREE, I_WALL, I_INFLATED, I_EXPLORED, I_PATH = range(5)
+PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH, FAINT_WALL]
+I_FREE, I_WALL, I_INFLATED, I_EXPLORED, I_PATH, I_FAINT = range(6)

@@ -75,11 +75,13 @@ class EditMixin:
         g = self.doc.grid
         changed = False
         for x, y in _line(a, b):
-            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal):
+            robot = self.explorer.pos if self.explorer is not None else None
+            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal, robot):
                 if g.is_free(x, y) == wall:
                     g.set_blocked(x, y, wall)
                     changed = True
         if changed:
+            self.painted_while_exploring()
             self.dirty_map = True
             self.result = None
             self.waypoints = []

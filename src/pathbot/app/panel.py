@@ -35,7 +35,8 @@ class Panel:
         self.find, self.clear_path = self.buttons("Find path", "Clear path")
         self.readout = [self.label("") for _ in range(3)]
         self.section("Simulation")
-        self.sim_start, self.sim_pause, self.sim_reset = self.buttons("Start", "Pause", "Reset")
+        self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(
+            "Start", "Pause", "Reset", "Explore")
         self.section("Edit")
         self.edit, self.set_start, self.set_goal = self.buttons("Edit: off", "Set start", "Set goal")
         self.clear_walls, self.save = self.buttons("Clear walls", "Save")

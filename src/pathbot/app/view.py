@@ -73,6 +73,23 @@ class MapView:
         self.image = img
         self.dirty = True
 
+    def rebuild_layers(self, truth: Grid, known_walls: list, trail: list, path: list) -> None:
+        """Explore mode: the true map's walls faint, the known walls solid, trail and plan."""
+        w, h = truth.width, truth.height
+        index = bytearray(w * h)
+        table = bytes.maketrans(b"\x00\x01", bytes([C.I_FAINT, C.I_FREE]))
+        cells, stride = truth.cells, truth.stride
+        for y in range(h):
+            start = (y + 1) * stride + 1
+            index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
+        for layer, value in ((trail, C.I_EXPLORED), (path, C.I_PATH), (known_walls, C.I_WALL)):
+            for x, y in layer:
+                index[y * w + x] = value
+        img = pygame.image.frombuffer(bytes(index), (w, h), "P")
+        img.set_palette(C.PALETTE)
+        self.image = img
+        self.dirty = True
+
     def draw(self, screen: pygame.Surface, grid_lines: bool = True) -> None:
         """Blit the visible part of the map image, scaled (re-scaled only after a change)."""
         screen.fill(C.BACKGROUND, self.area)

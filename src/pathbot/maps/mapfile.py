@@ -23,6 +23,9 @@ class RobotParams:
     radius: float = 0.0
     tolerance: float = 0.3
     max_speed: float = 0.5
+    sensor_rays: int = 31          # the range sensor of `pathbot explore`: rays,
+    sensor_fov: float = 180.0      # field of view in degrees,
+    sensor_range: float = 1.0      # and reach in metres
 
 
 @dataclass
@@ -156,9 +159,23 @@ def load_json_map(path: str | Path) -> MapDoc:
             raise m.err(key, f"{list(cell)} is on a wall")
     doc.robot = RobotParams(speed=r.number("speed", 2.0), radius=r.number("radius", 0.0),
                             tolerance=r.number("tolerance", 0.3),
-                            max_speed=r.number("max_speed", 0.5, positive=True))
+                            max_speed=r.number("max_speed", 0.5, positive=True),
+                            **_sensor(r))
     doc.options = _planner_options(path, text, data.get("planner", {}), doc)
     return doc
+
+
+def _sensor(r: _Fields) -> dict:
+    rays = r.number("sensor_rays", 31, positive=True)
+    fov = r.number("sensor_fov", 180.0, positive=True)
+    reach = r.number("sensor_range", 1.0, positive=True)
+    if rays != int(rays) or rays > 3600:
+        raise r.err("sensor_rays", f"must be a whole number 1..3600, got {rays:g}")
+    if fov > 360:
+        raise r.err("sensor_fov", f"must be at most 360 degrees, got {fov:g}")
+    if reach > 1e5:
+        raise r.err("sensor_range", f"must be at most 100000 m, got {reach:g}")
+    return {"sensor_rays": int(rays), "sensor_fov": fov, "sensor_range": reach}
 
 
 def _decode(data: bytes, path: Path) -> str:

@@ -58,6 +58,7 @@ const char* to_string(State s) {
         case State::Arrived: return "arrived";
         case State::Stopped: return "stopped";
         case State::Fault: return "fault";
+        case State::Blocked: return "blocked";
     }
     return "idle";
 }
@@ -253,6 +254,12 @@ void Robot::watchdog_tripped() {
     if (was_moving) state_ = State::Fault;
 }
 
+void Robot::collided() {
+    ++collisions_;
+    stop_all();
+    state_ = State::Blocked;
+}
+
 void Robot::client_disconnected(int client) {
     if (mode_ == Mode::Manual && motion_owner_ == client) {
         left_.stop();
@@ -332,7 +339,8 @@ std::string Robot::status() const {
                     " clients=" + std::to_string(clients_) +
                     " auth=" + (auth_required_ ? "on" : "off") +
                     " battery=" + (battery_.known() ? fmt(battery_.volts()) : std::string("unknown")) +
-                    " battery_level=" + to_string(battery_.level());
+                    " battery_level=" + to_string(battery_.level()) +
+                    " collisions=" + std::to_string(collisions_);
     return s;
 }
 

@@ -24,7 +24,7 @@
 namespace robot {
 
 enum class Mode { Manual, Auto };
-enum class State { Idle, Driving, Arrived, Stopped, Fault };
+enum class State { Idle, Driving, Arrived, Stopped, Fault, Blocked };
 
 const char* to_string(Mode m);
 const char* to_string(State s);
@@ -44,6 +44,7 @@ public:
     void client_disconnected(int client);
     void stop_all();                 // every motion stops, the path is dropped
     void watchdog_tripped();         // the motors were stopped behind the core's back
+    void collided();                 // robot-sim: the disc touched a wall; motion stops
     void set_extension(Extension e) { extension_ = std::move(e); }
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
     void set_clients(int n) { clients_ = n; }
@@ -90,6 +91,7 @@ private:
     uint64_t last_step_us_;
     int clients_ = 0;
     bool auth_required_ = false;
+    uint32_t collisions_ = 0;
     Battery battery_;
     BatterySensor* battery_sensor_ = nullptr;
     bool booting_ = false, wifi_ = true;

@@ -1,0 +1,89 @@
+"""The simulator's Explore mode: the disc drives a map it does not know, senses with its
+range sensor and re-plans with D* Lite. The true map is drawn faint, the known map solid,
+with the rays and the current plan; walls painted meanwhile are obstacles it must find."""
+
+from __future__ import annotations
+
+import math
+
+import pygame
+
+from ..planning import PlanOptions
+from ..sim.explore import Explorer
+from ..sim.rangefinder import SensorSpec
+from . import colors as C
+
+CELLS_PER_S = 12.0  # how fast the exploring disc moves on screen
+
+
+class ExploreMixin:
+    """Explore-mode state and actions of :class:`pathbot.app.app.App`."""
+
+    explorer: Explorer | None = None
+    _explore_carry = 0.0
+
+    def toggle_explore(self) -> None:
+        if self.explorer is not None:
+            self.stop_explore("explore stopped")
+            return
+        d = self.doc
+        if d.start is None or d.goal is None:
+            self.set_status("set a start and a goal first", error=True)
+            return
+        r = d.robot
+        self.start_explore(d.start, d.goal, SensorSpec(r.sensor_rays, r.sensor_fov, r.sensor_range),
+                           self.options())
+
+    def start_explore(self, start, goal, sensor: SensorSpec, opts: PlanOptions) -> None:
+        self.robot.running = False
+        self.explorer = Explorer(self.doc.grid, start, goal, opts, sensor, self.doc.cell_size)
+        self._explore_carry = 0.0
+        self.panel.explore.set_text("End exp.")
+        self.set_status(f"exploring: {sensor.rays} rays over {sensor.fov:g} deg, "
+                        f"{sensor.range_m:g} m; paint walls to block the way")
+        self._rebuild()
+
+    def stop_explore(self, message: str) -> None:
+        self.explorer = None
+        self.panel.explore.set_text("Explore")
+        self.set_status(message)
+        self._rebuild()
+
+    def update_explore(self, dt: float) -> None:
+        e = self.explorer
+        if e is None or e.done:
+            return
+        self._explore_carry += dt * CELLS_PER_S
+        stepped = False
+        while self._explore_carry >= 1.0 and not e.done:
+            self._explore_carry -= 1.0
+            e.step()
+            stepped = True
+        if stepped:
+            self._rebuild()
+        if e.done:
+            r = e.report
+            text = (f"explore: reached the goal, {r.driven:.1f} cells driven "
+                    f"(optimal {r.optimal:.1f}), {r.replans} re-plans, {r.collisions} collisions"
+                    if r.reached else f"explore: not reached: {r.reason}")
+            self.set_status(text, error=not r.reached)
+            self.panel.explore.set_text("Explore")
+
+    def painted_while_exploring(self) -> None:
+        if self.explorer is not None:
+            self.explorer.truth_changed()
+
+    def rebuild_explore(self) -> None:
+        e = self.explorer
+        self.view.rebuild_layers(e.truth, e.known_walls(), e.trail, e.path)
+
+    def draw_explore(self) -> None:
+        e, s = self.explorer, self.view.scale
+        cx, cy = self.view.to_screen(e.pos[0] + 0.5, e.pos[1] + 0.5)
+        for ray in e.rays:
+            end = self.view.to_screen(e.pos[0] + 0.5 + math.cos(ray.angle) * ray.distance,
+                                      e.pos[1] + 0.5 + math.sin(ray.angle) * ray.distance)
+            pygame.draw.line(self.screen, C.RAY, (cx, cy), end, 1)
+        radius = max(3.0, (self.explorer.opts.inflation or 0.4) * s)
+        pygame.draw.circle(self.screen, C.ROBOT, (cx, cy), radius)
+        pygame.draw.circle(self.screen, C.ROBOT_EDGE, (cx, cy), radius, 1)

@@ -1,0 +1,89 @@
+"""``pathbot explore --robot``: the same exploration, with robot-sim as the world. Its
+``simScan`` is the range sensor, and every move is a one-waypoint path the robot drives;
+collisions are what robot-sim counts. Scans are placed at robot-sim's true pose
+(``simTruePose``), which stands in for a localization system: odometry from the thesis's
+single-channel encoders alone drifted 15 cm (1.5 cells) over m02's one-cell legs, enough to
+put seen walls into free cells."""
+
+from __future__ import annotations
+
+import math
+import sys
+import time
+
+from ..planning import Cell, Grid, PlanOptions
+from ..sim.explore import Explorer
+from ..sim.rangefinder import SensorSpec, cast
+from .client import LinkError, RobotClient
+from .protocol import format_address
+
+
+class RobotExplorer(Explorer):
+    """An Explorer whose sensing and driving go over the link."""
+
+    def __init__(self, client: RobotClient, grid: Grid, start: Cell, goal: Cell,
+                 options: PlanOptions, sensor: SensorSpec, cell_size: float) -> None:
+        self.client = client
+        self.free_grid = Grid(grid.width, grid.height)  # for tracing rays; walls are from scans
+        super().__init__(grid, start, goal, options, sensor, cell_size)
+
+    def _scan(self, rays: int, fov: float) -> list[tuple[Cell, bool]]:
+        x, y, theta = self.client.true_pose()
+        px, py = x / self.cell_size, y / self.cell_size
+        words = self.client.request(f"simScan {rays} {fov:g} {self.sensor.range_m:g}").split()
+        spec = SensorSpec(rays, fov, self.sensor.range_m)
+        seen, walls = [], []
+        for angle, word in zip(spec.angles(theta), words):
+            d = float(word) / self.cell_size
+            ray = cast(self.free_grid, px, py, angle, d)
+            seen += ray.seen
+            if d < self.sensor.range_m / self.cell_size - 1e-6:
+                inside = d + 0.5  # half a cell past the hit: inside the wall despite drift
+                hx, hy = math.floor(px + math.cos(angle) * inside), math.floor(py + math.sin(angle) * inside)
+                if self.truth.in_bounds(hx, hy):
+                    walls.append((hx, hy))
+        wall_set = set(walls)
+        return self.observe([c for c in seen if c not in wall_set], walls)
+
+    def sense(self) -> list[tuple[Cell, bool]]:
+        return self._scan(self.sensor.rays, self.sensor.fov)
+
+    def _look_at(self, cell: Cell) -> list[tuple[Cell, bool]]:
+        return self._scan(360, 360.0)  # no turning needed: a full circle covers the cell
+
+    def _learn(self, cells):  # only the scans decide what is a wall here
+        return self.observe(list(cells), [])
+
+    def _move(self, nxt: Cell) -> None:
+        c, cs = self.client, self.cell_size
+        c.path_clear()
+        c.path_add((nxt[0] + 0.5) * cs, (nxt[1] + 0.5) * cs)
+        c.path_start()
+        end = time.monotonic() + 30
+        while time.monotonic() < end:
+            state = c.status().get("state")
+            if state != "driving":
+                break
+            time.sleep(0.02)
+        super()._move(nxt)
+        self.report.collisions = int(c.status().get("collisions", "0"))
+
+
+def explore_on_robot(doc, start: Cell, goal: Cell, opts: PlanOptions, sensor: SensorSpec,
+                     address: tuple[str, int], key: bytes | None) -> int:
+    """Run the exploration against robot-sim; print the report lines; exit status."""
+    host, port = address
+    try:
+        with RobotClient(host, port, timeout=5.0, key=key) as c:
+            c.set_mode("auto")
+            c.set_pose((start[0] + 0.5) * doc.cell_size, (start[1] + 0.5) * doc.cell_size, 0.0)
+            base = int(c.status().get("collisions", "0"))
+            e = RobotExplorer(c, doc.grid, start, goal, opts, sensor, doc.cell_size)
+            report = e.run()
+            report.collisions = int(c.status().get("collisions", "0")) - base
+    except LinkError as e:
+        print(f"error: {format_address(host, port)}: {e}", file=sys.stderr)
+        return 2
+    for line in report.lines(doc.cell_size):
+        print(line)
+    return 0 if report.reached else 1

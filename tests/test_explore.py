@@ -1,0 +1,158 @@
+"""Exploring the unknown: the range sensor, `pathbot explore` on the bundled maps, the
+Explore mode with a painted obstacle, and robot-sim's walls, scans and an end-to-end run."""
+
+from __future__ import annotations
+
+import math
+import random
+import subprocess
+import sys
+import time
+
+import pytest
+from conftest import ROOT, RobotSim
+from test_robot_sim import Line, status, wait_until
+
+from pathbot.planning import Grid
+from pathbot.sim.rangefinder import SensorSpec, cast
+
+
+def run_cli(*args, timeout=120):
+    return subprocess.run([sys.executable, "-m", "pathbot.cli", *map(str, args)], cwd=ROOT,
+                          capture_output=True, text=True, timeout=timeout)
+
+
+def report(text: str) -> dict[str, str]:
+    return dict(line.split(" ", 1) for line in text.splitlines() if " " in line)
+
+
+def test_rays_stop_at_the_first_wall_exactly():
+    rng = random.Random(3)
+    for _ in range(300):
+        g = Grid(12, 12)
+        for _ in range(30):
+            g.set_blocked(rng.randrange(12), rng.randrange(12))
+        x, y = rng.uniform(0.1, 11.9), rng.uniform(0.1, 11.9)
+        if not g.is_free(math.floor(x), math.floor(y)):
+            continue
+        a = rng.uniform(-math.pi, math.pi)
+        ray = cast(g, x, y, a, 30.0)
+        # brute force: walk the ray in tiny steps
+        t, hit = 0.0, None
+        while t < 30.0:
+            cx, cy = math.floor(x + math.cos(a) * t), math.floor(y + math.sin(a) * t)
+            if not g.in_bounds(cx, cy):
+                break
+            if not g.is_free(cx, cy):
+                hit = (cx, cy)
+                break
+            t += 1e-4
+        assert ray.hit == hit
+        if hit:
+            assert abs(ray.distance - t) < 2e-4
+    with pytest.raises(ValueError):
+        SensorSpec(rays=0)
+
+
+@pytest.mark.parametrize("name", ["m02", "warehouse", "campus256"])
+def test_explore_reaches_the_goal_on_the_bundled_maps(name):
+    p = run_cli("explore", f"maps/{name}.json", "--headless")
+    r = report(p.stdout)
+    assert p.returncode == 0, p.stdout + p.stderr
+    assert r["reached"] == "yes" and r["collisions"] == "0" and int(r["replans"]) > 0
+    assert "optimal" in r["distance"] and float(r["median_replan_ms"]) > 0
+
+
+def test_explore_with_inflation_and_a_narrow_sensor():
+    p = run_cli("explore", "maps/m02.json", "--headless", "--inflate", "0.7", "--rays", "9",
+                "--fov", "60", "--range", "0.5")
+    r = report(p.stdout)
+    assert r["reached"] == "yes" and r["collisions"] == "0", p.stdout
+
+
+def test_explore_says_unreachable_with_the_reason(tmp_path):
+    (tmp_path / "g.txt").write_text("........\n........\n.....###\n.....#..\n.....#..\n")
+    (tmp_path / "m.json").write_text('{"map": {"grid": "g.txt", "start": [0, 0], "goal": [7, 4]}}')
+    p = run_cli("explore", tmp_path / "m.json", "--headless")
+    r = report(p.stdout)
+    assert p.returncode == 1 and r["reached"] == "no" and "unreachable" in r["reason"]
+    assert r["collisions"] == "0"
+    p = run_cli("explore", "maps/m02.json", "--headless", "--goal", "0,0")
+    assert p.returncode == 2 and "not a free cell" in p.stderr
+
+
+def test_explore_mode_goes_around_a_wall_painted_in_front_of_it():
+    from gui import Driver
+
+    from pathbot.app.app import App
+    app = App("maps/m02.json", save_on_close=False)
+    try:
+        d = Driver(app)
+        d.frames(2)
+        d.click(app.panel.explore)
+        e = app.explorer
+        assert e is not None and "exploring" in app.status
+        end = time.monotonic() + 20
+        while len(e.trail) < 8 and time.monotonic() < end:
+            d.frames(1, dt=1 / 30)
+        ahead = e.path[4] if len(e.path) > 4 else e.path[-1]
+        replans = e.report.replans
+        d.click(app.panel.edit)
+        x, y = ahead
+        d.drag(d.cell_pos(x - 2, y), d.cell_pos(x + 2, y))  # a wall across its way
+        assert not app.doc.grid.is_free(x, y)
+        while not e.done and time.monotonic() < end + 30:
+            d.frames(1, dt=1 / 30)
+        assert e.report.reached and e.report.collisions == 0
+        assert e.report.replans > replans and (x, y) in e.known_walls()
+        assert "reached the goal" in app.status
+    finally:
+        app.close()
+
+
+@pytest.fixture
+def walled_sim(tmp_path):
+    world = tmp_path / "w.map"
+    world.write_text("type octile\nheight 5\nwidth 10\nmap\n" + "..........\n" * 2 +
+                     ".......@..\n" + "..........\n" * 2)
+    sim = RobotSim(time_scale=10.0, extra=("--map", str(world), "--cell-size", "0.1",
+                                           "--radius", "0.07"))
+    yield sim
+    sim.stop()
+
+
+def test_robot_sim_stops_at_a_wall_and_counts_it(walled_sim):
+    c = Line(walled_sim.port)
+    assert c.ask("setPose 0.25 0.25 0") == "ok"
+    assert status(c)["collisions"] == "0"
+    assert c.ask("setDeadman 0") == "ok" and c.ask("setSpeed 6 6") == "ok"
+    assert wait_until(lambda: status(c)["state"] == "blocked", 10)
+    x, y, _ = (float(v) for v in c.ask("simTruePose").split())
+    assert x < 0.7 - 0.07 + 0.01 and status(c)["collisions"] == "1"  # it stopped at the wall
+    dist = [float(v) for v in c.ask("simScan 3 90 2").split()]
+    assert len(dist) == 3 and abs(dist[1] - (0.7 - x)) < 0.01  # straight ahead: the wall
+    assert c.ask("simScan 0 90 2").startswith("error out of range")
+
+
+def test_robot_sim_without_a_map_has_no_walls(robot_sim):
+    c = Line(robot_sim.port)
+    assert c.ask("simScan 3 90 2").startswith("error no map")
+    assert status(c)["collisions"] == "0"
+
+
+def test_explore_end_to_end_against_robot_sim(tmp_path):
+    world = tmp_path / "m02.map"
+    assert run_cli("convert", "maps/m02.json", world).returncode == 0
+    sim = RobotSim(time_scale=10.0, extra=("--map", str(world), "--cell-size", "0.1",
+                                           "--radius", "0.07"))
+    try:
+        p = run_cli("explore", "maps/m02.json", "--robot", sim.address, timeout=240)
+        r = report(p.stdout)
+        assert p.returncode == 0, p.stdout + p.stderr
+        assert r["reached"] == "yes" and r["collisions"] == "0"
+        c = Line(sim.port)
+        assert status(c)["collisions"] == "0"
+        x, y, _ = (float(v) for v in c.ask("simTruePose").split())
+        assert math.hypot(x - 3.15, y - 1.75) < 0.1  # at the goal cell (31, 17)
+    finally:
+        sim.stop()
