@@ -20,7 +20,9 @@ from .inflate import disk_offsets, inflate
 from .result import PlanOptions
 
 INF = math.inf
-EPS = 1e-9  # keys are sums of floats in different orders: equal keys may differ by rounding
+# Keys are integers in units of 1e-9: sums of the same float terms in a different order
+# differ in the last bits, and such keys must tie in the heap, not order by that noise.
+Q = 1e9
 
 
 class DStarLite:
@@ -36,6 +38,9 @@ class DStarLite:
         self.moves = bytearray(neighbourhood(g.cells, g.stride).translate(self.table))
         self.offs = [dx + dy * g.stride for dx, dy in DIRECTIONS]
         self.cost = [1.0] * 4 + [SQRT2] * 4
+        # per legal-move byte, its moves as (index offset, step cost): no bit tests in loops
+        self.steps = [tuple((self.offs[b], self.cost[b]) for b in range(8) if m >> b & 1)
+                      for m in range(256)]
         self.col = [i % g.stride - 1 for i in range(n)]
         self.row = [i // g.stride - 1 for i in range(n)]
         self.g = [INF] * n
@@ -60,32 +65,33 @@ class DStarLite:
         dx = [abs(x - sx) for x in range(g.width)]
         dy = [abs(y - sy) for y in range(g.height)]
         k, d1, d2 = o.weight, o.d1, o.d2
+        col, row = self.col, self.row
         if name == "zero":
             self.h = lambda i: 0.0
         elif name == "euclidean":
-            x2, y2 = [v * v for v in dx], [v * v for v in dy]
-            col, row = self.col, self.row
-            self.h = lambda i: k * math.sqrt(x2[col[i]] + y2[row[i]])
-        else:
-            col, row = self.col, self.row
+            x2, y2, sqrt = [v * v for v in dx], [v * v for v in dy], math.sqrt
+            self.h = lambda i: k * sqrt(x2[col[i]] + y2[row[i]])
+        elif name == "manhattan":
+            kx, ky = [k * v for v in dx], [k * v for v in dy]
+            self.h = lambda i: kx[col[i]] + ky[row[i]]
+        elif name == "chebyshev":
+            kx, ky = [k * v for v in dx], [k * v for v in dy]
+            self.h = lambda i: max(kx[col[i]], ky[row[i]])
+        else:  # octile: D1 * (a + b) + (D2 - 2 D1) * min(a, b), scaled by K
+            a_, b_ = k * d1, k * (d2 - 2.0 * d1)
 
-            def h(i, name=name):
+            def h(i):
                 a, b = dx[col[i]], dy[row[i]]
-                if name == "manhattan":
-                    return k * (a + b)
-                if name == "chebyshev":
-                    return k * max(a, b)
-                return k * (d1 * (a + b) + (d2 - 2.0 * d1) * min(a, b))
+                return a_ * (a + b) + b_ * (a if a < b else b)
             self.h = h
 
     # -- the open list ------------------------------------------------------------------------
     def _calc_key(self, s: int) -> tuple[float, float]:
-        """[min(g, rhs) + h + km; min(g, rhs)], rounded to 1e-9 so that sums equal but for
-        the order of their terms order the same in the heap."""
+        """[min(g, rhs) + h + km; min(g, rhs)] in units of 1e-9 (Q)."""
         m = min(self.g[s], self.rhs[s])
         if m == INF:
             return (INF, INF)
-        return (round(m + self.h(s) + self.km, 9), round(m, 9))
+        return (int((m + self.h(s) + self.km) * Q + 0.5), int(m * Q + 0.5))
 
     def _push(self, s: int) -> None:
         k = self._calc_key(s)
@@ -114,20 +120,20 @@ class DStarLite:
             return 0.0
         if not self.grid.cells[s]:
             return INF
-        m, g, offs, cost = self.moves[s], self.g, self.offs, self.cost
+        g = self.g
         best = INF
-        for bit in range(8):
-            if m >> bit & 1:
-                v = cost[bit] + g[s + offs[bit]]
-                if v < best:
-                    best = v
+        for off, c in self.steps[self.moves[s]]:
+            v = c + g[s + off]
+            if v < best:
+                best = v
         return best
 
     def compute(self) -> None:
         """ComputeShortestPath: expand until the robot's cell is consistent. The key and
         UpdateVertex are written out inline: this loop is where re-planning spends its time."""
-        g, rhs, offs, cost, moves = self.g, self.rhs, self.offs, self.cost, self.moves
+        g, rhs, steps, moves = self.g, self.rhs, self.steps, self.moves
         cells, key, heap, h, km = self.grid.cells, self.key, self.heap, self.h, self.km
+        best_rhs = self._best_rhs
         start, goal = self.start, self.goal
         expanded = 0
 
@@ -135,7 +141,7 @@ class DStarLite:
             gs, rs = g[s], rhs[s]
             if gs != rs:
                 m = gs if gs < rs else rs
-                k = (round(m + h(s) + km, 9), round(m, 9)) if m != INF else (INF, INF)
+                k = (int((m + h(s) + km) * Q + 0.5), int(m * Q + 0.5)) if m != INF else (INF, INF)
                 key[s] = k
                 heappush(heap, (k[0], k[1], s))
             else:
@@ -148,14 +154,14 @@ class DStarLite:
                 continue
             gs, rs = g[start], rhs[start]
             ms = gs if gs < rs else rs
-            s1 = round(ms + h(start) + km, 9) if ms != INF else INF
-            s2 = round(ms, 9) if ms != INF else INF
-            before = k1 < s1 - EPS or (k1 <= s1 + EPS and k2 < s2 - EPS)
+            s1 = int((ms + h(start) + km) * Q + 0.5) if ms != INF else INF
+            s2 = int(ms * Q + 0.5) if ms != INF else INF
+            before = k1 < s1 or (k1 == s1 and k2 < s2)
             if not before and rs <= gs:
                 break
             gu, ru = g[u], rhs[u]
             mu = gu if gu < ru else ru
-            new = (round(mu + h(u) + km, 9), round(mu, 9)) if mu != INF else (INF, INF)
+            new = (int((mu + h(u) + km) * Q + 0.5), int(mu * Q + 0.5)) if mu != INF else (INF, INF)
             if (k1, k2) < new:
                 key[u] = new
                 heappush(heap, (new[0], new[1], u))
@@ -163,26 +169,23 @@ class DStarLite:
             heappop(heap)
             key[u] = None
             expanded += 1
-            m = moves[u]
             if gu > ru:
                 g[u] = ru
-                for bit in range(8):
-                    if m >> bit & 1:
-                        s = u + offs[bit]
-                        v = cost[bit] + ru
-                        if s != goal and cells[s] and v < rhs[s]:
-                            rhs[s] = v
-                            touch(s)
+                for off, c in steps[moves[u]]:
+                    s = u + off
+                    v = c + ru
+                    if v < rhs[s] and s != goal and cells[s]:
+                        rhs[s] = v
+                        touch(s)
             else:
                 g[u] = INF
-                for bit in range(8):
-                    if m >> bit & 1:
-                        s = u + offs[bit]
-                        if s != goal and rhs[s] == cost[bit] + gu:
-                            rhs[s] = self._best_rhs(s)
-                            touch(s)
+                for off, c in steps[moves[u]]:
+                    s = u + off
+                    if rhs[s] == c + gu and s != goal:
+                        rhs[s] = best_rhs(s)
+                        touch(s)
                 if u != goal:
-                    rhs[u] = self._best_rhs(u)
+                    rhs[u] = best_rhs(u)
                 touch(u)
         self.expanded += expanded
 
@@ -274,15 +277,14 @@ class DStarLite:
 
     def path(self) -> list[Cell]:
         """Greedy descent of g + c from the robot to the goal."""
-        g, offs, cost, moves = self.g, self.offs, self.cost, self.moves
+        g, steps, moves = self.g, self.steps, self.moves
         s, out, seen = self.start, [self.start], {self.start}
         while s != self.goal:
-            m, best, nxt = moves[s], INF, None
-            for bit in range(8):
-                if m >> bit & 1:
-                    v = cost[bit] + g[s + offs[bit]]
-                    if v < best:
-                        best, nxt = v, s + offs[bit]
+            best, nxt = INF, None
+            for off, c in steps[moves[s]]:
+                v = c + g[s + off]
+                if v < best:
+                    best, nxt = v, s + off
             if nxt is None or nxt in seen or best == INF:
                 return []
             s = nxt
