@@ -71,12 +71,17 @@ class Driver:
             self.frames()
         self.key(pygame.K_RETURN)
 
-    def key(self, key: int, up: bool = True) -> None:
-        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=key, mod=0, unicode="",
+    def key(self, key: int, up: bool = True, mod: int = 0) -> None:
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=key, mod=mod, unicode="",
                                              scancode=0))
         self.frames()
         if up:
             self.key_up(key)
+
+    def quit(self) -> None:
+        """The window's close button."""
+        pygame.event.post(pygame.event.Event(pygame.QUIT))
+        self.frames(2)
 
     def key_up(self, key: int) -> None:
         pygame.event.post(pygame.event.Event(pygame.KEYUP, key=key, mod=0, unicode="", scancode=0))

@@ -96,7 +96,7 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     wait_frames(d, lambda: False, 0.5)
     fast_sim.stop()
     assert wait_frames(d, lambda: not app.link.connected, 5)
-    assert app.running and app.status_error
+    assert app.running and app.status_error, app.status
     assert "lost" in app.status or "closed" in app.status or "robot" in app.status
     assert app.panel.connect.text == "Connect"
     d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash

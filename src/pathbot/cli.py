@@ -152,10 +152,10 @@ def cmd_sim(args: argparse.Namespace) -> int:
     signal.signal(signal.SIGTERM, on_term)
     sim = None
     address = args.robot
-    map_path, save = args.map, not args.no_save
+    map_path, untitled = args.map, False
     if map_path is None:  # the bundled default: opened from the package, never saved over
         from .maps.bundled import bundled_map
-        map_path, save = str(bundled_map()), False
+        map_path, untitled = str(bundled_map()), True
     advert = None
     if args.robot_sim:
         sim, port = _start_robot_sim(args.robot_sim, map_path=map_path)
@@ -165,7 +165,8 @@ def cmd_sim(args: argparse.Namespace) -> int:
     try:
         return run_app(map_path, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
-                       frame_stats=args.frame_stats, save=save, robot_address=address,
+                       frame_stats=args.frame_stats, autosave=args.autosave and not args.no_save,
+                       ask=not args.no_save, untitled=untitled, robot_address=address,
                        connect=args.connect, key=_link_key(args))
     finally:
         if advert is not None:
@@ -215,14 +216,14 @@ def _advertise_robot_sim(port: int):
     Find button and ``pathbot robots`` list it; None (and a note) if that cannot be done."""
     import socket
 
-    from .link import LinkError, RobotClient
+    from .link import RobotClient
     from .link.discovery import Advertiser
     try:
         with RobotClient("127.0.0.1", port, timeout=2.0) as c:
             fw, proto = c.version()
         return Advertiser(f"robot-sim on {socket.gethostname()}", "127.0.0.1", port, fw, proto)
-    except (LinkError, OSError) as e:
-        print(f"robot-sim is not advertised over mDNS: {e}", file=sys.stderr)
+    except Exception as e:  # no network, no multicast, a zeroconf error: the sim still runs
+        print(f"robot-sim is not advertised over mDNS: {type(e).__name__}: {e}", file=sys.stderr)
         return None
 
 
@@ -250,7 +251,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
         return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
     if not args.headless:
         from .app.app import run_app
-        return run_app(args.map, explore=(start, goal, sensor, opts), save=False)
+        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False)
     report = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size).run()
     for line in report.lines(doc.cell_size):
         print(line)
@@ -390,7 +391,10 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--frames", type=int, help="run this many frames, then quit")
     s.add_argument("--screenshot", help="save the last frame to this PNG")
     s.add_argument("--frame-stats", action="store_true", help="print frame-time median and p95")
-    s.add_argument("--no-save", action="store_true", help="do not save the map on close")
+    s.add_argument("--no-save", action="store_true",
+                   help="never save on close, and do not ask (edits are discarded)")
+    s.add_argument("--autosave", action="store_true",
+                   help="save the edited map on close without asking (the old behaviour)")
     s.add_argument("--robot", type=_address, help="robot address for the Connect button, HOST:PORT")
     s.add_argument("--robot-sim", help="start this robot-sim binary first (its address fills the "
                                       "robot panel)")

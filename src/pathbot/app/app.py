@@ -29,8 +29,10 @@ from . import colors as C
 from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
+from .history import History
 from .panel import Panel
 from .robot_link import RobotLinkMixin
+from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
 
 SIZE = (1280, 800)
@@ -40,11 +42,12 @@ DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnL
               pygame.K_d: "turnRight"}
 
 
-class App(EditMixin, RobotLinkMixin, ExploreMixin):
+class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
-    def __init__(self, map_path: str | None, save_on_close: bool = True, fps: int = 60,
-                 robot_address: tuple[str, int] | None = None, key: bytes | None = None) -> None:
+    def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
+                 robot_address: tuple[str, int] | None = None, key: bytes | None = None,
+                 ask_on_close: bool = True) -> None:
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
@@ -56,7 +59,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
         self.font = pygame.font.Font(None, 22)
         self.status = ""
         self.status_error = False
-        self.save_on_close = save_on_close
+        self.save_on_close = save_on_close  # --autosave: save on close without asking
+        self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
+        self.history = History()
         self.running = True
         self.frame_times: list[float] = []
         self.result: PlanResult | None = None
@@ -101,23 +106,48 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
         self.robot.tolerance = d.robot.tolerance
         self.clear_plan()
         self.view.fit(d.grid)
-        title = f"pathbot — {d.path.name if d.path else 'new map'}"
-        pygame.display.set_caption(title)
+        self._title = ""
 
-    def save(self) -> bool:
-        """Save the map where it came from (atomically); False if it has no file yet."""
-        if self.doc.path is None:
-            self.set_status("this map has no file to save to (it was not loaded)", error=True)
+    def save(self, path: Path | None = None) -> bool:
+        """Save the map where it came from, or to ``path`` (Save as); False on failure,
+        with the reason in the status line (the edits stay)."""
+        target = path or self.doc.path
+        if target is None:
+            self.set_status("this map has no file yet: use Save as", error=True)
             return False
         self.doc.options = self.options()
         try:
-            save_any(self.doc, self.doc.path)
+            save_any(self.doc, target)
         except (OSError, MapError) as e:
             self.set_status(f"save failed: {e}", error=True)
             return False
+        self.doc.path = Path(target)
         self.dirty_map = False
-        self.set_status(f"saved {self.doc.path}")
+        self.set_status(f"saved {target}")
         return True
+
+    def undo(self) -> None:
+        if self.history.undo(self.doc):
+            self._after_history("undone")
+        else:
+            self.set_status("nothing to undo")
+
+    def redo(self) -> None:
+        if self.history.redo(self.doc):
+            self._after_history("redone")
+        else:
+            self.set_status("nothing to redo")
+
+    def _after_history(self, what: str) -> None:
+        self.dirty_map = True
+        if self.doc.grid.width * self.doc.grid.height != self.view_cells():
+            self.view.fit(self.doc.grid)
+        self.clear_plan()
+        self.set_status(what)
+
+    def view_cells(self) -> int:
+        img = self.view.image
+        return img.get_width() * img.get_height() if img is not None else 0
 
     # -- planning ---------------------------------------------------------------------------
     def options(self) -> PlanOptions:
@@ -208,6 +238,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
             self.handle(event)
         self.manager.update(dt)
         self.update(dt)
+        self.update_title()
         self.draw()
         pygame.display.flip()
         self.frame_times.append(time.perf_counter() - t0)
@@ -231,25 +262,35 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
         if again:
             self.send_drive(again)
 
-    def close(self) -> None:
-        """Save (unless disabled), stop the robot link and leave pygame."""
+    def close(self) -> bool:
+        """Save if --autosave (never otherwise), stop the robot link and leave pygame; False
+        if an autosave failed (the status and stderr say why)."""
+        ok = True
         edited = self.dirty_map or self.options() != self.doc.options
         if self.save_on_close and self.doc.path is not None and edited:
-            self.save()
+            ok = self.save()
+            if not ok:
+                print(f"error: {self.status}", file=sys.stderr)
         if self.link.connected:
             self.link.call("stop", lambda c: c.stop())
             time.sleep(0.05)
         self.link.close()
         pygame.quit()
+        return ok
 
     # -- events -----------------------------------------------------------------------------
     def handle(self, event: pygame.event.Event) -> None:
         if event.type == pygame.QUIT:
-            self.running = False
+            self.request_close()
             return
         consumed = self.manager.process_events(event)
         if event.type == pygame_gui.UI_BUTTON_PRESSED:
-            self.on_button(event.ui_element)
+            if not self.on_prompt_button(event.ui_element):
+                self.on_button(event.ui_element)
+        elif event.type == FILE_PICKED:
+            self.on_file_picked(event.text)
+        elif event.type == pygame_gui.UI_WINDOW_CLOSE:
+            self.on_window_closed(event.ui_element)
         elif event.type in (pygame_gui.UI_CHECK_BOX_CHECKED, pygame_gui.UI_CHECK_BOX_UNCHECKED):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
@@ -283,6 +324,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
             p.set_start: lambda: self.begin_placing("start"),
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
+            p.save_as: lambda: self.open_file_dialog("save as"),
+            p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
             p.find_robots: lambda: self.set_status(self.finder.start()),
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
@@ -299,6 +342,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
         return any(isinstance(e, pygame_gui.elements.UITextEntryLine) for e in focus)
 
     def on_key(self, event: pygame.event.Event) -> None:
+        if event.type == pygame.KEYDOWN and event.mod & pygame.KMOD_CTRL:
+            self.on_shortcut(event)
+            return
         if self.typing():
             return
         if event.key in DRIVE_KEYS:
@@ -313,6 +359,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
                 self.toggle_edit()
             elif event.key == pygame.K_ESCAPE:
                 self.placing = None
+
+    def on_shortcut(self, event: pygame.event.Event) -> None:
+        """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
+        shift = event.mod & pygame.KMOD_SHIFT
+        actions = {pygame.K_s: (lambda: self.open_file_dialog("save as")) if shift else self.save,
+                   pygame.K_o: lambda: self.open_file_dialog("open"),
+                   pygame.K_z: self.redo if shift else self.undo, pygame.K_y: self.redo}
+        if event.key in actions:
+            actions[event.key]()
 
     # -- simulation -------------------------------------------------------------------------
     def start_simulation(self) -> None:
@@ -389,15 +444,18 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin):
 
 def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
-            frame_stats: bool = False, save: bool = True,
+            frame_stats: bool = False, autosave: bool = False, ask: bool = True,
             robot_address: tuple[str, int] | None = None, connect: bool = False,
-            key: bytes | None = None, explore=None) -> int:
+            key: bytes | None = None, explore=None, untitled: bool = False) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     try:
-        app = App(map_path, save_on_close=save, robot_address=robot_address, key=key)
+        app = App(map_path, save_on_close=autosave, robot_address=robot_address, key=key,
+                  ask_on_close=ask)
+        if untitled:  # the bundled map: a copy to edit, saved only with Save as
+            app.doc.path = None
     except pygame.error as e:
         print(f"error: cannot open a window ({e}); without a display use --headless "
               "or run under xvfb-run", file=sys.stderr)
@@ -407,8 +465,8 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             app.toggle_connect()
         if explore is not None:
             app.start_explore(*explore)
-        if do_plan or simulate:
-            app.find_path()
+        if app.doc.start is not None and app.doc.goal is not None and explore is None:
+            app.find_path()  # plan at start-up
         if simulate:
             app.start_simulation()
         if headless and frames is None:
@@ -427,5 +485,5 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
                   f"{app.robot.x:.2f},{app.robot.y:.2f} cells")
         print(f"status: {app.status}")
     finally:
-        app.close()
-    return 0
+        saved = app.close()
+    return 0 if saved else 1

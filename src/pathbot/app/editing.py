@@ -24,13 +24,17 @@ class EditMixin:
             if event.button == 2 or (event.button == 1 and not self.edit_mode and not self.placing):
                 self.dragging = "pan"
             elif event.button == 1 and self.placing:
+                self.history.record(self.doc)
                 self.place_marker(self.placing, cell)
                 self.placing = None
             elif event.button == 1 and cell == self.doc.start:
+                self.history.record(self.doc)
                 self.dragging = "start"
             elif event.button == 1 and cell == self.doc.goal:
+                self.history.record(self.doc)
                 self.dragging = "goal"
             elif event.button in (1, 3) and self.edit_mode:
+                self.history.record(self.doc)  # one stroke, one undo
                 self.dragging = "paint" if event.button == 1 else "erase"
                 self.last_cell = cell
                 self.paint(cell, cell, self.dragging == "paint")
@@ -100,6 +104,7 @@ class EditMixin:
         self.set_status(f"click the map to place the {which}")
 
     def clear_walls(self) -> None:
+        self.history.record(self.doc)
         self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
         self.dirty_map = True
         self.clear_plan()
@@ -113,6 +118,7 @@ class EditMixin:
         except ValueError:
             self.set_status("new map size must be two whole numbers from 2 to 2048", error=True)
             return
+        self.history.record(self.doc)
         self.doc.grid = Grid(w, h)
         self.doc.start, self.doc.goal = (0, 0), (w - 1, h - 1)
         self.dirty_map = True

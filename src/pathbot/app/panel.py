@@ -39,7 +39,8 @@ class Panel:
             "Start", "Pause", "Reset", "Explore")
         self.section("Edit")
         self.edit, self.set_start, self.set_goal = self.buttons("Edit: off", "Set start", "Set goal")
-        self.clear_walls, self.save = self.buttons("Clear walls", "Save")
+        self.clear_walls, self.save, self.save_as, self.open = self.buttons(
+            "Clear walls", "Save", "Save as", "Open")
         self.new_w, self.new_h, self.new_map = self.new_map_row()
         self.section("Robot")
         self.host, self.port, self.connect = self.address_row()

@@ -1,0 +1,144 @@
+"""The editor never loses or overwrites work: the unsaved mark, undo and redo, the close
+question, Save as, and a failed save that keeps the window open. Real events throughout."""
+
+from __future__ import annotations
+
+import shutil
+
+import pygame
+import pytest
+from conftest import ROOT
+from gui import Driver
+
+CTRL, SHIFT = pygame.KMOD_CTRL, pygame.KMOD_SHIFT
+
+
+@pytest.fixture
+def m02(tmp_path):
+    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
+    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
+    return tmp_path / "m02.json"
+
+
+@pytest.fixture
+def app(m02):
+    from pathbot.app.app import App
+    a = App(str(m02))
+    yield a
+    if a.running is not None:
+        a.close()
+
+
+def stroke(d: Driver, app, a, b):
+    if not app.edit_mode:
+        d.click(app.panel.edit)
+    d.drag(d.cell_pos(*a), d.cell_pos(*b))
+
+
+def test_the_title_marks_unsaved_edits_and_ctrl_s_saves(app, m02):
+    d = Driver(app)
+    d.frames(2)
+    assert pygame.display.get_caption()[0] == "pathbot — m02.json"
+    before = (m02.parent / "m02.txt").read_text()
+    stroke(d, app, (12, 3), (14, 3))
+    assert pygame.display.get_caption()[0].endswith("m02.json *")
+    assert (m02.parent / "m02.txt").read_text() == before  # nothing saved by itself
+    d.key(pygame.K_s, mod=CTRL)
+    assert pygame.display.get_caption()[0] == "pathbot — m02.json"
+    assert (m02.parent / "m02.txt").read_text() != before and "saved" in app.status
+
+
+def test_undo_and_redo_cover_strokes_markers_clear_and_new(app):
+    d = Driver(app)
+    d.frames(2)
+    g0 = app.doc.grid.copy()
+    stroke(d, app, (12, 3), (16, 3))
+    assert not app.doc.grid.is_free(14, 3)
+    d.key(pygame.K_z, mod=CTRL)
+    assert app.doc.grid == g0
+    d.key(pygame.K_y, mod=CTRL)
+    assert not app.doc.grid.is_free(14, 3)
+    d.key(pygame.K_z, mod=CTRL)
+    d.key(pygame.K_z, mod=CTRL | SHIFT)  # redo, the other way
+    assert not app.doc.grid.is_free(14, 3)
+    d.click(app.panel.set_start)
+    d.click_at(d.cell_pos(2, 30))
+    assert app.doc.start == (2, 30)
+    d.click(app.panel.clear_walls)
+    assert not app.doc.grid.blocked_cells()
+    d.click(app.panel.new_map)
+    assert (app.doc.grid.width, app.doc.grid.height) == (35, 35) and app.doc.goal == (34, 34)
+    d.key(pygame.K_z, mod=CTRL)  # New undone: the cleared map
+    assert app.doc.grid.width == 35 and not app.doc.grid.blocked_cells()
+    d.key(pygame.K_z, mod=CTRL)  # Clear walls undone
+    assert app.doc.start == (2, 30) and not app.doc.grid.is_free(14, 3)
+    d.key(pygame.K_z, mod=CTRL)
+    assert app.doc.start != (2, 30)
+
+
+def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(app, m02):
+    d = Driver(app)
+    d.frames(2)
+    before = m02.read_text(), (m02.parent / "m02.txt").read_text()
+    d.click(app.panel.new_map)  # the one click that used to overwrite the map on close
+    d.quit()
+    assert app.running and app.prompt is not None
+    buttons = {v: k for k, v in app.prompt_buttons.items()}
+    d.click(buttons["Cancel"])
+    assert app.running and app.prompt is None and "cancelled" in app.status
+    d.quit()
+    buttons = {v: k for k, v in app.prompt_buttons.items()}
+    d.click(buttons["Discard"])
+    assert not app.running
+    app.close()
+    app.running = None
+    assert (m02.read_text(), (m02.parent / "m02.txt").read_text()) == before
+
+
+def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(app, m02):
+    d = Driver(app)
+    d.frames(2)
+    stroke(d, app, (12, 3), (14, 3))
+    blocker = m02.parent / ".m02.txt.pending" / "x"
+    blocker.mkdir(parents=True)  # the grid cannot be written
+    d.quit()
+    d.click({v: k for k, v in app.prompt_buttons.items()}["Save"])
+    assert app.running and "save failed" in app.status and app.status_error
+    assert not app.doc.grid.is_free(13, 3)  # the edits are still there
+    blocker.rmdir()
+    blocker.parent.rmdir()
+    d.quit()
+    d.click({v: k for k, v in app.prompt_buttons.items()}["Save"])
+    assert not app.running
+    from pathbot.maps.loader import load_any
+    assert not load_any(m02).grid.is_free(13, 3)
+
+
+def test_save_as_through_the_file_dialog(app, m02):
+    d = Driver(app)
+    d.frames(2)
+    stroke(d, app, (12, 3), (14, 3))
+    d.click(app.panel.save_as)
+    dialog = app.file_dialog
+    assert dialog is not None
+    target = m02.parent / "copy.json"
+    d.type_into(dialog.file_path_text_line, str(target))
+    d.click(dialog.ok_button)
+    d.frames(3)
+    assert target.exists() and (m02.parent / "copy.txt").exists()
+    assert pygame.display.get_caption()[0] == "pathbot — copy.json"
+    assert app.doc.path == target
+
+
+def test_no_save_and_autosave_flags(m02, tmp_path):
+    import subprocess
+    import sys
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "sim", str(m02), "--headless",
+                        "--frames", "2", "--autosave"], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0
+    (m02.parent / ".m02.txt.pending" / "x").mkdir(parents=True)
+    from pathbot.app.app import App
+    a = App(str(m02), save_on_close=True)
+    a.doc.grid.set_blocked(12, 3)
+    a.dirty_map = True
+    assert a.close() is False  # an autosave that fails says so (exit code 1 from run_app)
