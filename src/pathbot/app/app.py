@@ -30,6 +30,7 @@ from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .history import History
+from .legend import draw_legend
 from .panel import Panel
 from .robot_link import RobotLinkMixin
 from .saving import FILE_PICKED, SavingMixin
@@ -57,11 +58,14 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         self.manager = pygame_gui.UIManager(SIZE)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
         self.font = pygame.font.Font(None, 22)
+        self.small_font = pygame.font.Font(None, 18)
         self.status = ""
         self.status_error = False
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self.history = History()
+        self.show_legend = True
+        self.was_simulating = False
         self.running = True
         self.frame_times: list[float] = []
         self.result: PlanResult | None = None
@@ -252,6 +256,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
 
     def update(self, dt: float) -> None:
         self.robot.step(dt)
+        if self.was_simulating and self.robot.arrived:
+            self.set_status(f"arrived: {self.robot.distance:.1f} cells driven")
+        self.was_simulating = self.robot.running
         self.update_explore(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
@@ -357,8 +364,13 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
                 self.find_path()
             elif event.key == pygame.K_e:
                 self.toggle_edit()
-            elif event.key == pygame.K_ESCAPE:
+            elif event.key == pygame.K_ESCAPE:  # the emergency stop
                 self.placing = None
+                self.emergency_stop()
+            elif event.key == pygame.K_l:
+                self.show_legend = not self.show_legend
+            elif event.key == pygame.K_f:
+                self.view.fit(self.doc.grid)
 
     def on_shortcut(self, event: pygame.event.Event) -> None:
         """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
@@ -400,10 +412,6 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             pygame.draw.lines(self.screen, C.WAYPOINT, False, pts, max(1, int(s / 6)))
             for p in pts:
                 pygame.draw.circle(self.screen, C.WAYPOINT, p, max(2, s / 5))
-        for which, color in (("start", C.START), ("goal", C.GOAL)):
-            cell = getattr(self.doc, which)
-            if cell:
-                self.view.mark(self.screen, cell, color)
         if self.explorer is not None:
             self.draw_explore()
         elif len(self.robot.trail) > 1:
@@ -414,7 +422,14 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             radius = max(3.0, (self.doc.robot.radius / self.doc.cell_size or 0.4) * s)
             pygame.draw.circle(self.screen, C.ROBOT, centre, radius)
             pygame.draw.circle(self.screen, C.ROBOT_EDGE, centre, radius, 1)
-        if self.telemetry:
+            heading = self.robot.heading()
+            tip = (centre[0] + radius * math.cos(heading), centre[1] + radius * math.sin(heading))
+            pygame.draw.line(self.screen, C.ROBOT_EDGE, centre, tip, 2)
+        for which, color in (("start", C.START), ("goal", C.GOAL)):  # above the disc
+            cell = getattr(self.doc, which)
+            if cell:
+                self.view.mark(self.screen, cell, color)
+        if self.telemetry and self.pose_reported():
             if len(self.reported_trail) > 1:
                 pts = [self.view.to_screen(x, y) for x, y in self.reported_trail]
                 pygame.draw.lines(self.screen, C.REPORTED_TRAIL, False, pts, max(1, int(s / 8)))
@@ -424,6 +439,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             pygame.draw.circle(self.screen, C.REPORTED, (cx, cy), r, 2)
             pygame.draw.line(self.screen, C.REPORTED, (cx, cy),
                              (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
+        if self.show_legend:
+            draw_legend(self.screen, self.small_font, self.view.area)
         self.screen.set_clip(clip)
         self.draw_robot_lights()
         self.draw_status()

@@ -53,8 +53,8 @@ class EditMixin:
             was = self.dragging
             self.dragging = None
             self.last_cell = None
-            if was in ("paint", "erase", "start", "goal") and self.result is not None:
-                self.find_path()
+            if was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
+                self.find_path()  # after every stroke: the old path never lingers
 
     def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
         g = self.doc.grid
@@ -68,11 +68,13 @@ class EditMixin:
             return
         setattr(self.doc, which, cell)
         self.dirty_map = True
-        self.set_status(f"{which} at {cell[0]},{cell[1]}")
-        if self.result is not None and not quiet:
-            self.find_path()
+        if self.doc.start and self.doc.goal:
+            self.find_path()  # live, also while the marker is dragged
+            if not self.result.found:
+                return
         else:
             self.robot.load([self.doc.start] if self.doc.start else [])
+        self.set_status(f"{which} at {cell[0]},{cell[1]}")
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
         """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""

@@ -105,6 +105,22 @@ class RobotLinkMixin:
             p.telemetry[0].set_text("")
             p.telemetry[1].set_text("")
 
+    def emergency_stop(self) -> None:
+        """Esc: ``stop`` to the robot at once (every motion, any mode), and the disc halts."""
+        self.robot.running = False
+        self.held.cmd = None
+        if self.link.connected:
+            self.link.call("stop", lambda c: c.stop())
+            self.set_status("EMERGENCY STOP sent to the robot", error=True)
+        else:
+            self.set_status("stopped (no robot connected)")
+
+    def pose_reported(self) -> bool:
+        """The robot's pose is drawn once it means something: after a path was sent, or
+        once it reports a pose other than the origin it starts at."""
+        t = self.telemetry
+        return bool(self.sent_path) or (t.get("x", 0.0), t.get("y", 0.0)) != (0.0, 0.0)
+
     def on_robot_picked(self, robot) -> None:
         """A robot picked from the Find list: its address goes into the host and port fields."""
         if robot is None:

@@ -50,11 +50,15 @@ class MapView:
         self.oy += dy
         self.dirty = True
 
+    MARK_MIN = 9  # pixels: a marker stays visible when a cell is a speck
+
     def mark(self, screen: pygame.Surface, cell: tuple[int, int], color) -> None:
-        """A start or goal marker: the cell filled in ``color``."""
-        x, y = self.to_screen(*cell)
-        s = math.ceil(self.scale)
-        pygame.draw.rect(screen, color, (x, y, s, s))
+        """A start or goal marker: the cell filled in ``color``, at least MARK_MIN wide."""
+        x, y = self.to_screen(cell[0] + 0.5, cell[1] + 0.5)
+        s = max(self.MARK_MIN, math.ceil(self.scale))
+        pygame.draw.rect(screen, color, (round(x - s / 2), round(y - s / 2), s, s))
+        if s > self.scale:
+            pygame.draw.rect(screen, (20, 20, 20), (round(x - s / 2), round(y - s / 2), s, s), 1)
 
     def rebuild(self, grid: Grid, inflated: list, explored: list, path: list) -> None:
         """Render the map layers into the 1-pixel-per-cell palette image."""

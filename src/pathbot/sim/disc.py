@@ -38,6 +38,17 @@ class DiscRobot:
         self.distance = 0.0
         self._carry = 0.0
 
+    def heading(self) -> float:
+        """Radians, from +x towards +y: towards the waypoint being driven to (or the last)."""
+        if not self.waypoints:
+            return 0.0
+        i = min(self.index, len(self.waypoints) - 1)
+        tx, ty = self.waypoints[i]
+        if (tx, ty) == (self.x, self.y) and i > 0:
+            (px, py), (tx, ty) = self.waypoints[i - 1], self.waypoints[i]
+            return math.atan2(ty - py, tx - px)
+        return math.atan2(ty - self.y, tx - self.x)
+
     @property
     def arrived(self) -> bool:
         return bool(self.waypoints) and self.index >= len(self.waypoints)

@@ -1,0 +1,36 @@
+"""The map's legend: every colour and marker the simulator draws, in one corner box."""
+
+from __future__ import annotations
+
+import pygame
+
+from . import colors as C
+
+ENTRIES = [
+    ("free", C.FREE, "cell"), ("wall", C.WALL, "cell"), ("inflated", C.INFLATED, "cell"),
+    ("explored", C.EXPLORED, "cell"), ("path", C.PATH, "cell"), ("start", C.START, "cell"),
+    ("goal", C.GOAL, "cell"), ("waypoints", C.WAYPOINT, "line"), ("disc", C.ROBOT, "disc"),
+    ("disc trail", C.TRAIL, "line"), ("robot (reported)", C.REPORTED, "ring"),
+    ("robot trail", C.REPORTED_TRAIL, "line"), ("unseen wall", C.FAINT_WALL, "cell"),
+    ("sensor rays", C.RAY, "line"),
+]
+
+
+def draw_legend(screen: pygame.Surface, font: pygame.font.Font, area: pygame.Rect) -> None:
+    """Two columns in the view's bottom-left corner, on a translucent backing."""
+    rows = (len(ENTRIES) + 1) // 2
+    w, h = 300, 8 + 17 * rows
+    box = pygame.Surface((w, h), pygame.SRCALPHA)
+    box.fill((30, 30, 36, 200))
+    for i, (name, colour, kind) in enumerate(ENTRIES):
+        x, y = 8 + (i // rows) * 150, 6 + (i % rows) * 17
+        if kind == "cell":
+            pygame.draw.rect(box, colour, (x, y + 2, 11, 11))
+        elif kind == "line":
+            pygame.draw.line(box, colour, (x, y + 8), (x + 11, y + 8), 3)
+        elif kind == "disc":
+            pygame.draw.circle(box, colour, (x + 6, y + 8), 6)
+        else:
+            pygame.draw.circle(box, colour, (x + 6, y + 8), 6, 2)
+        box.blit(font.render(name, True, (225, 225, 225)), (x + 17, y))
+    screen.blit(box, (area.x + 6, area.bottom - h - 6))

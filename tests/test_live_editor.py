@@ -1,0 +1,102 @@
+"""Live and clear: re-planning after every stroke and while a marker is dragged, the status
+line's states, the legend, marker sizes, the reported pose, and Esc as the emergency stop."""
+
+from __future__ import annotations
+
+import time
+
+import pygame
+from gui import Driver
+from test_app_link import connect, wait_frames
+from test_robot_sim import Line, status
+
+from pathbot.app import colors as C
+from pathbot.app.app import App
+
+
+def make(path="maps/m02.json") -> tuple[App, Driver]:
+    app = App(path, save_on_close=False, ask_on_close=False)
+    d = Driver(app)
+    d.frames(2)
+    app.find_path()
+    return app, d
+
+
+def test_a_stroke_replans_when_it_ends_and_the_old_path_never_lingers():
+    app, d = make()
+    try:
+        old = list(app.result.path)
+        x, y = old[len(old) // 2]
+        d.click(app.panel.edit)
+        d.press(d.cell_pos(x - 1, y - 1))
+        d.move(d.cell_pos(x + 1, y + 1), buttons=(1, 0, 0))
+        assert app.result is None  # mid-stroke: no stale path on screen
+        d.release(d.cell_pos(x + 1, y + 1))
+        assert app.result is not None and app.result.found
+        assert (x, y) not in app.result.path and "path found" in app.status
+    finally:
+        app.close()
+
+
+def test_dragging_a_marker_replans_live():
+    app, d = make()
+    try:
+        gx, gy = app.doc.goal
+        target = next((gx - k, gy) for k in range(3, 12) if app.doc.grid.is_free(gx - k, gy))
+        d.click(app.panel.edit)
+        d.press(d.cell_pos(gx, gy))
+        d.move(d.cell_pos(*target), buttons=(1, 0, 0))
+        assert app.doc.goal == target
+        assert app.result.found and app.result.path[-1] == target  # before the release
+        d.release(d.cell_pos(*target))
+    finally:
+        app.close()
+
+
+def test_simulating_turns_into_arrived():
+    app, d = make()
+    try:
+        d.click(app.panel.sim_start)
+        assert app.status == "simulating"
+        end = time.monotonic() + 30
+        while not app.robot.arrived and time.monotonic() < end:
+            d.frames(1, dt=0.25)
+        d.frames(1)
+        assert app.status.startswith("arrived")
+    finally:
+        app.close()
+
+
+def test_legend_markers_and_l_toggles_the_legend():
+    app, d = make("maps/campus256.json")
+    try:
+        d.frames(2)
+        area = app.view.area
+        assert app.show_legend
+        corner = app.screen.get_at((area.x + 20, area.bottom - 20))[:3]
+        d.key(pygame.K_l)
+        assert not app.show_legend
+        d.frames(1)
+        assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] != corner
+        # campus256 cells are ~3 px here: the start marker stays at least 9 px wide
+        assert app.view.scale < 4
+        sx, sy = app.view.to_screen(app.doc.start[0] + 0.5, app.doc.start[1] + 0.5)
+        assert app.screen.get_at((round(sx) + 2, round(sy)))[:3] == C.START  # a 3 px cell ends at +1.5
+    finally:
+        app.close()
+
+
+def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
+    app, d = make()
+    try:
+        connect(d, app, robot_sim)
+        assert not app.pose_reported()  # the robot has not been placed: nothing drawn
+        d.key(pygame.K_w, up=False)  # hold W: drive
+        c = Line(robot_sim.port)
+        assert wait_frames(d, lambda: status(c)["state"] == "driving", 3)
+        d.key(pygame.K_ESCAPE)
+        assert wait_frames(d, lambda: status(c)["state"] == "stopped", 3)
+        assert "EMERGENCY STOP" in app.status
+        d.key_up(pygame.K_w)
+    finally:
+        app.close()
