@@ -158,3 +158,33 @@ def test_the_key_field_unlocks_a_keyed_robot(app, tmp_path):
         assert app.panel.key.is_text_hidden  # typed as dots
     finally:
         sim.stop()
+
+
+def test_drive_tool_connects_from_its_fields(robot_sim):
+    import sys
+    from pathlib import Path
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tools"))
+    import drive
+    from gui import Driver
+    w = drive.DriveWindow("127.0.0.1", 1)  # nothing listens there
+    try:
+        end = time.monotonic() + 5
+        while time.monotonic() < end and "refused" not in w.state.text:
+            w.frame()
+        assert "refused" in w.state.text or "error" in w.state.text
+
+        class Shim:  # the gui Driver drives any object with frame(dt)
+            def __init__(self, win):
+                self.win = win
+
+            def frame(self, dt=None):
+                self.win.frame()
+        d = Driver(Shim(w))
+        d.type_into(w.port, str(robot_sim.port))
+        d.click(w.connect_button)
+        end = time.monotonic() + 5
+        while time.monotonic() < end and "rtt" not in w.state.text:
+            w.frame()
+        assert "connected" in w.state.text
+    finally:
+        w.close()

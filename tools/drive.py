@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """The seed's small manual-control window: W/A/S/D or buttons, a speed slider, live wheel speeds.
 
-Usage: drive.py [HOST[:PORT]] [--key-file PATH]. Holding a key repeats its command every 150 ms (the robot's
-deadman stops it 500 ms after the last one); releasing it sends noMovment.
+Usage: drive.py [HOST[:PORT]] [--key-file PATH]. As in the thesis's manual window, the host
+and port fields and the Connect button at the top connect to another robot at any time.
+Holding a key repeats its command every 150 ms (the robot's deadman stops it 500 ms after
+the last one); releasing it sends noMovment.
 """
 
 from __future__ import annotations
@@ -19,12 +21,12 @@ KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
 
 
 class DriveWindow:
-    """A 420x300 window; ``frame()`` runs one loop iteration (tests call it)."""
+    """A 420x340 window; ``frame()`` runs one loop iteration (tests call it)."""
 
     def __init__(self, host: str, port: int, key: bytes | None = None) -> None:
         import pygame
         import pygame_gui
-        from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel
+        from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel, UITextEntryLine
 
         from pathbot.link import HeldDrive, LinkWorker
         from pathbot.link.protocol import format_address
@@ -32,27 +34,47 @@ class DriveWindow:
         pygame.font.init()
         pygame.display.set_caption(f"pathbot drive — {format_address(host, port)}")
         self.pg, self.gui = pygame, pygame_gui
-        self.screen = pygame.display.set_mode((420, 300))
-        self.manager = pygame_gui.UIManager((420, 300))
+        self.screen = pygame.display.set_mode((420, 340))
+        self.manager = pygame_gui.UIManager((420, 340))
         self.clock = pygame.time.Clock()
         R = pygame.Rect
         m = self.manager
+        self.host = UITextEntryLine(R(10, 8, 200, 30), m)
+        self.port = UITextEntryLine(R(216, 8, 80, 30), m)
+        self.connect_button = UIButton(R(302, 8, 108, 30), "Connect", m)
+        self.host.set_text(host)
+        self.port.set_text(str(port))
+        self.key = key
+        top = 44
         self.buttons = {
-            "forward": UIButton(R(160, 20, 100, 40), "W forward", m),
-            "turnLeft": UIButton(R(50, 70, 100, 40), "A left", m),
-            "noMovment": UIButton(R(160, 70, 100, 40), "stop", m),
-            "turnRight": UIButton(R(270, 70, 100, 40), "D right", m),
-            "backwards": UIButton(R(160, 120, 100, 40), "S back", m),
+            "forward": UIButton(R(160, top + 10, 100, 40), "W forward", m),
+            "turnLeft": UIButton(R(50, top + 60, 100, 40), "A left", m),
+            "noMovment": UIButton(R(160, top + 60, 100, 40), "stop", m),
+            "turnRight": UIButton(R(270, top + 60, 100, 40), "D right", m),
+            "backwards": UIButton(R(160, top + 110, 100, 40), "S back", m),
         }
-        self.slider = UIHorizontalSlider(R(50, 180, 320, 26), 6.0, (0.0, 15.0), m)
-        self.speed_label = UILabel(R(50, 206, 320, 20), "speed 6.0 rad/s", m)
-        self.state = UILabel(R(10, 236, 400, 20), "connecting…", m)
-        self.wheels = UILabel(R(10, 260, 400, 20), "", m)
+        self.slider = UIHorizontalSlider(R(50, top + 170, 320, 26), 6.0, (0.0, 15.0), m)
+        self.speed_label = UILabel(R(50, top + 196, 320, 20), "speed 6.0 rad/s", m)
+        self.state = UILabel(R(10, top + 226, 400, 20), "connecting…", m)
+        self.wheels = UILabel(R(10, top + 250, 400, 20), "", m)
         self.link = LinkWorker(poll_interval=0.25)
         self.link.connect(host, port, key)
         self.held = HeldDrive()
         self.running = True
         self.last_speed = 6.0
+
+    def reconnect(self) -> None:
+        """The Connect button: the address in the fields, now."""
+        from pathbot.link.protocol import format_address
+        host = self.host.get_text().strip().strip("[]") or "127.0.0.1"
+        text = self.port.get_text().strip()
+        if not text.isdigit() or not 0 < int(text) < 65536:
+            self.state.set_text("error: the port is a whole number 1..65535")
+            return
+        port = int(text)
+        self.state.set_text(f"connecting to {format_address(host, port)}…")
+        self.pg.display.set_caption(f"pathbot drive — {format_address(host, port)}")
+        self.link.connect(host, port, self.key)
 
     def send(self, cmd: str) -> None:
         self.held.sent(time.monotonic())
@@ -65,9 +87,12 @@ class DriveWindow:
             if e.type == pg.QUIT:
                 self.running = False
             self.manager.process_events(e)
-            if e.type == gui.UI_BUTTON_PRESSED:
-                cmd = next(k for k, b in self.buttons.items() if b is e.ui_element)
-                self.send(cmd)
+            if e.type == gui.UI_BUTTON_PRESSED and e.ui_element is self.connect_button:
+                self.reconnect()
+            elif e.type == gui.UI_BUTTON_PRESSED:
+                cmd = next((k for k, b in self.buttons.items() if b is e.ui_element), None)
+                if cmd:
+                    self.send(cmd)
             elif e.type == gui.UI_HORIZONTAL_SLIDER_MOVED:
                 v = round(float(self.slider.get_current_value()), 1)
                 self.speed_label.set_text(f"speed {v:.1f} rad/s")
