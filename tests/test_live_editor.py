@@ -100,3 +100,27 @@ def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
         d.key_up(pygame.K_w)
     finally:
         app.close()
+
+
+def test_teleop_speed_slider_big_stop_lit_keys_and_link_colour(robot_sim):
+    app, d = make()
+    try:
+        assert app.link_colour() == (120, 120, 120)
+        connect(d, app, robot_sim)
+        assert app.link_colour() == (80, 200, 90)
+        c = Line(robot_sim.port)
+        slider = app.panel.speed
+        knob = slider.sliding_button.rect.center
+        d.drag(knob, (slider.rect.right - 40, knob[1]))  # towards the fast end
+        assert wait_frames(d, lambda: float(status(c)["speed"]) > 8, 3), app.status
+        d.key(pygame.K_w, up=False)
+        d.frames(2)
+        assert app.panel.fwd.is_selected and not app.panel.back.is_selected
+        assert wait_frames(d, lambda: status(c)["state"] == "driving", 3)
+        d.click(app.panel.estop)  # the big red STOP
+        assert wait_frames(d, lambda: status(c)["state"] == "stopped", 3)
+        d.key_up(pygame.K_w)
+        d.frames(2)
+        assert not app.panel.fwd.is_selected
+    finally:
+        app.close()

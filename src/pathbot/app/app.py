@@ -37,6 +37,10 @@ from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
 
 SIZE = (1280, 800)
+THEME = {  # the emergency stop is big and red
+    "#estop": {"colours": {"normal_bg": "#b3261e", "hovered_bg": "#d93025", "active_bg": "#7f1d1d",
+                           "normal_text": "#ffffff", "hovered_text": "#ffffff"}},
+}
 PANEL_W = 330
 STATUS_H = 26
 DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
@@ -56,6 +60,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         self.clock = pygame.time.Clock()
         self.fps = fps
         self.manager = pygame_gui.UIManager(SIZE)
+        self.manager.get_theme().load_theme(THEME)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
         self.font = pygame.font.Font(None, 22)
         self.small_font = pygame.font.Font(None, 18)
@@ -268,6 +273,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         again = self.held.due(time.monotonic())
         if again:
             self.send_drive(again)
+        self.light_drive_buttons()
 
     def close(self) -> bool:
         """Save if --autosave (never otherwise), stop the robot link and leave pygame; False
@@ -304,6 +310,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element is self.panel.gain:
             self.on_option_changed(event.ui_element)
+        elif (event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED
+              and event.ui_element is self.panel.speed):
+            self.set_manual_speed(float(self.panel.speed.get_current_value()))
         elif event.type == pygame_gui.UI_SELECTION_LIST_NEW_SELECTION:
             self.on_robot_picked(self.finder.pick(event))
         if consumed:
@@ -337,7 +346,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             p.find_robots: lambda: self.set_status(self.finder.start()),
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
-            p.halt: lambda: self.send_drive("noMovment"),
+            p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
             p.fwd: lambda: self.send_drive("forward"), p.back: lambda: self.send_drive("backwards"),
             p.left: lambda: self.send_drive("turnLeft"), p.right: lambda: self.send_drive("turnRight"),
         }

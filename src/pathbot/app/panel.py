@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import pygame
 import pygame_gui
-from pygame_gui.elements import UIButton, UICheckBox, UIDropDownMenu, UILabel, UITextEntryLine
+from pygame_gui.elements import (
+    UIButton,
+    UICheckBox,
+    UIDropDownMenu,
+    UIHorizontalSlider,
+    UILabel,
+    UITextEntryLine,
+)
 
 from ..planning import PlanOptions
 
@@ -55,6 +62,7 @@ class Panel:
         self.telemetry = [self.label("") for _ in range(2)]
         self.leds_rect = pygame.Rect(self.x, self.y + 2, self.w, 22)  # LEDs and battery, drawn
         self.y += 26
+        self.speed, self.estop = self.teleop_row()
 
     # -- layout helpers -------------------------------------------------------------------
     def section(self, title: str) -> None:
@@ -106,6 +114,15 @@ class Panel:
         b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), "New", self.m)
         self.y += 32
         return w, h, b
+
+    def teleop_row(self) -> tuple[UIHorizontalSlider, UIButton]:
+        """Manual speed (setWheelRadialSpeed, rad/s) and the big red STOP (also Esc)."""
+        slider = UIHorizontalSlider(pygame.Rect(self.x, self.y + 2, self.w - 128, 26), 6.0,
+                                    (0.5, 15.0), self.m)
+        stop = UIButton(pygame.Rect(self.x + self.w - 122, self.y, 122, 30), "STOP", self.m,
+                        object_id="#estop")
+        self.y += 32
+        return slider, stop
 
     def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
         host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 194, 28), self.m)

@@ -64,12 +64,17 @@ class RobotLinkMixin:
     def on_link_event(self, ev) -> None:
         p = self.panel
         if ev.kind == "connected":
+            self.link_lost = False
+            speed = getattr(self, "manual_speed", None)
+            if speed is not None:
+                self.link.call("speed", lambda c: c.set_wheel_speed(speed))
             where = format_address(ev.data["host"], ev.data["port"])
             self.link_state = f"connected {where}"
             p.connect.set_text("Disconnect")
             self.set_status(f"connected to {where}")
         elif ev.kind == "disconnected":
             self.link_state = "not connected"
+            self.link_lost = "user" not in ev.data.get("reason", "")
             p.connect.set_text("Connect")
             self.telemetry = {}
             self.held.cmd = None
@@ -115,6 +120,24 @@ class RobotLinkMixin:
         else:
             self.set_status("stopped (no robot connected)")
 
+    def set_manual_speed(self, rad_s: float) -> None:
+        """The speed slider: the robot's manual drive speed (setWheelRadialSpeed)."""
+        v = round(rad_s, 1)
+        if self.link.connected:
+            self.link.call("speed", lambda c: c.set_wheel_speed(v))
+        self.set_status(f"manual speed {v:.1f} rad/s" + ("" if self.link.connected else
+                                                            " (sent when connected)"))
+        self.manual_speed = v
+
+    def light_drive_buttons(self) -> None:
+        """The on-screen W/A/S/D buttons look pressed while their key is held."""
+        p = self.panel
+        for cmd, button in (("forward", p.fwd), ("backwards", p.back), ("turnLeft", p.left),
+                            ("turnRight", p.right)):
+            held = self.held.cmd == cmd
+            if held != button.is_selected:
+                button.select() if held else button.unselect()
+
     def pose_reported(self) -> bool:
         """The robot's pose is drawn once it means something: after a path was sent, or
         once it reports a pose other than the origin it starts at."""
@@ -130,9 +153,21 @@ class RobotLinkMixin:
         self.set_status(f"picked {robot.name} at {format_address(robot.address, robot.port)}: "
                         "press Connect")
 
+    def link_colour(self) -> tuple[int, int, int]:
+        """Green connected, amber connecting, red lost, grey not connected."""
+        state = self.link_state
+        if state.startswith("connected"):
+            return (80, 200, 90)
+        if state.startswith("connecting"):
+            return (230, 170, 40)
+        return (220, 70, 60) if getattr(self, "link_lost", False) else (120, 120, 120)
+
     def draw_robot_lights(self) -> None:
-        """The robot's three status LEDs as it shows them, and its battery, red when low."""
+        """The link state's colour, the robot's three status LEDs as it shows them, and its
+        battery, red when low."""
         import pygame
+        lab = self.panel.link_state.rect
+        pygame.draw.circle(self.screen, self.link_colour(), (lab.x + 8, lab.centery), 6)
         rect = self.panel.leds_rect
         t = self.telemetry
         leds = t.get("leds") if t else None
