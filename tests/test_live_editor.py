@@ -124,3 +124,27 @@ def test_teleop_speed_slider_big_stop_lit_keys_and_link_colour(robot_sim):
         assert not app.panel.fwd.is_selected
     finally:
         app.close()
+
+
+def test_the_window_resizes_and_the_panel_scrolls():
+    app, d = make()
+    try:
+        pygame.event.post(pygame.event.Event(pygame.VIDEORESIZE, size=(1000, 620), w=1000, h=620))
+        d.frames(3)
+        assert app.size == (1000, 620) and app.screen.get_size() == (1000, 620)
+        assert app.view.area.w == 1000 - 330 and app.view.area.h == 620 - 26
+        assert app.panel.c.vert_scroll_bar is not None  # the panel is taller than the window
+        assert app.panel.estop.rect.top > 620  # out of sight until scrolled
+        for _ in range(30):
+            pygame.mouse.set_pos((app.panel.rect.centerx, 300))
+            pygame.event.post(pygame.event.Event(pygame.MOUSEWHEEL, x=0, y=-3, flipped=False,
+                                                 precise_x=0.0, precise_y=-3.0))
+            d.frames(1)
+        assert app.panel.estop.rect.bottom <= 620
+        d.click(app.panel.estop)
+        assert "stopped" in app.status
+        pygame.event.post(pygame.event.Event(pygame.VIDEORESIZE, size=(500, 300), w=500, h=300))
+        d.frames(2)
+        assert app.size == (960, 600)  # the minimum
+    finally:
+        app.close()

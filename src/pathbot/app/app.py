@@ -37,6 +37,7 @@ from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
 
 SIZE = (1280, 800)
+MIN_SIZE = (960, 600)  # fits a 1366x768 laptop screen with room for the title bar
 THEME = {  # the emergency stop is big and red
     "#estop": {"colours": {"normal_bg": "#b3261e", "hovered_bg": "#d93025", "active_bg": "#7f1d1d",
                            "normal_text": "#ffffff", "hovered_text": "#ffffff"}},
@@ -56,7 +57,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
-        self.screen = pygame.display.set_mode(SIZE)
+        self.size = SIZE
+        self.screen = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
         self.clock = pygame.time.Clock()
         self.fps = fps
         self.manager = pygame_gui.UIManager(SIZE)
@@ -134,6 +136,18 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         self.dirty_map = False
         self.set_status(f"saved {target}")
         return True
+
+    def resize(self, w: int, h: int) -> None:
+        """The window was resized: map view, panel and status line follow (not below MIN_SIZE)."""
+        w, h = max(MIN_SIZE[0], w), max(MIN_SIZE[1], h)
+        if (w, h) == self.size:
+            return
+        self.size = (w, h)
+        self.screen = pygame.display.set_mode(self.size, pygame.RESIZABLE)
+        self.manager.set_window_resolution(self.size)
+        self.view.area = pygame.Rect(0, 0, w - PANEL_W, h - STATUS_H)
+        self.view.fit(self.doc.grid)
+        self.panel.resize(pygame.Rect(w - PANEL_W, 0, PANEL_W, h))
 
     def undo(self) -> None:
         if self.history.undo(self.doc):
@@ -296,6 +310,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         if event.type == pygame.QUIT:
             self.request_close()
             return
+        if event.type == pygame.VIDEORESIZE:
+            self.resize(event.w, event.h)
         consumed = self.manager.process_events(event)
         if event.type == pygame_gui.UI_BUTTON_PRESSED:
             if not self.on_prompt_button(event.ui_element):
@@ -456,7 +472,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         self.manager.draw_ui(self.screen)
 
     def draw_status(self) -> None:
-        rect = pygame.Rect(0, SIZE[1] - STATUS_H, SIZE[0] - PANEL_W, STATUS_H)
+        rect = pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
         self.screen.fill((28, 28, 32), rect)
         color = (255, 120, 110) if self.status_error else (216, 216, 216)
         mode = "edit" if self.edit_mode else "view"

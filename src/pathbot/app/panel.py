@@ -10,6 +10,7 @@ from pygame_gui.elements import (
     UIDropDownMenu,
     UIHorizontalSlider,
     UILabel,
+    UIScrollingContainer,
     UITextEntryLine,
 )
 
@@ -26,9 +27,11 @@ class Panel:
     def __init__(self, manager: pygame_gui.UIManager, rect: pygame.Rect, opts: PlanOptions) -> None:
         self.m = manager
         self.rect = rect
-        self.x = rect.x + 10
-        self.w = rect.w - 20
-        self.y = rect.y + 8
+        # one scrolling column: when the window is shorter than the panel, it scrolls
+        self.c = UIScrollingContainer(rect, manager, allow_scroll_x=False)
+        self.x = 10
+        self.w = rect.w - 34  # room for the scroll bar
+        self.y = 8
         self.section("Planner")
         self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "Algorithm")
         self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "Heuristic")
@@ -60,30 +63,43 @@ class Panel:
             "W", "S", "A", "D", "Halt")
         self.link_state = self.label("not connected")
         self.telemetry = [self.label("") for _ in range(2)]
-        self.leds_rect = pygame.Rect(self.x, self.y + 2, self.w, 22)  # LEDs and battery, drawn
+        self.leds_anchor = UILabel(pygame.Rect(self.x, self.y + 2, self.w, 22), "", self.m,
+                                   container=self.c)  # the LEDs and battery are drawn over it
         self.y += 26
         self.speed, self.estop = self.teleop_row()
+        self.c.set_scrollable_area_dimensions((rect.w - 24, self.y + 8))
+
+    @property
+    def leds_rect(self) -> pygame.Rect:
+        return self.leds_anchor.rect
+
+    def resize(self, rect: pygame.Rect) -> None:
+        """The window changed size: the column moves and keeps its content, scrolling."""
+        self.rect = rect
+        self.c.set_relative_position(rect.topleft)
+        self.c.set_dimensions(rect.size)
 
     # -- layout helpers -------------------------------------------------------------------
     def section(self, title: str) -> None:
         self.y += 4
-        UILabel(pygame.Rect(self.x, self.y, self.w, 22), f"— {title} —", self.m)
+        UILabel(pygame.Rect(self.x, self.y, self.w, 22), f"— {title} —", self.m, container=self.c)
         self.y += 24
 
     def label(self, text: str) -> UILabel:
-        lab = UILabel(pygame.Rect(self.x, self.y, self.w, 20), text, self.m)
+        lab = UILabel(pygame.Rect(self.x, self.y, self.w, 20), text, self.m, container=self.c)
         self.y += 20
         return lab
 
     def dropdown(self, options: list[str], start: str, caption: str) -> UIDropDownMenu:
-        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m)
-        d = UIDropDownMenu(options, start, pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m)
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m, container=self.c)
+        d = UIDropDownMenu(options, start, pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m,
+                           container=self.c)
         self.y += 32
         return d
 
     def entry(self, text: str, caption: str) -> UITextEntryLine:
-        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m)
-        e = UITextEntryLine(pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m)
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m, container=self.c)
+        e = UITextEntryLine(pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m, container=self.c)
         e.set_text(text)
         self.y += 32
         return e
@@ -93,41 +109,42 @@ class Panel:
         col = self.w // len(items)
         for i, (text, on) in enumerate(items):
             out.append(UICheckBox(pygame.Rect(self.x + i * col, self.y + 3, 18, 18), text, self.m,
-                                  initial_state=on))
+                                  container=self.c, initial_state=on))
         self.y += 26
         return out
 
     def buttons(self, *texts: str) -> list[UIButton]:
         col = self.w // len(texts)
-        out = [UIButton(pygame.Rect(self.x + i * col, self.y, col - 4, 28), t, self.m)
+        out = [UIButton(pygame.Rect(self.x + i * col, self.y, col - 4, 28), t, self.m, container=self.c)
                for i, t in enumerate(texts)]
         self.y += 32
         return out
 
     def new_map_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
         q = (self.w - 8) // 4
-        UILabel(pygame.Rect(self.x, self.y, q, 28), "New W×H", self.m)
-        w = UITextEntryLine(pygame.Rect(self.x + q, self.y, q - 4, 28), self.m)
-        h = UITextEntryLine(pygame.Rect(self.x + 2 * q, self.y, q - 4, 28), self.m)
+        UILabel(pygame.Rect(self.x, self.y, q, 28), "New W×H", self.m, container=self.c)
+        w = UITextEntryLine(pygame.Rect(self.x + q, self.y, q - 4, 28), self.m, container=self.c)
+        h = UITextEntryLine(pygame.Rect(self.x + 2 * q, self.y, q - 4, 28), self.m, container=self.c)
         w.set_text("35")
         h.set_text("35")
-        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), "New", self.m)
+        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), "New", self.m, container=self.c)
         self.y += 32
         return w, h, b
 
     def teleop_row(self) -> tuple[UIHorizontalSlider, UIButton]:
         """Manual speed (setWheelRadialSpeed, rad/s) and the big red STOP (also Esc)."""
         slider = UIHorizontalSlider(pygame.Rect(self.x, self.y + 2, self.w - 128, 26), 6.0,
-                                    (0.5, 15.0), self.m)
-        stop = UIButton(pygame.Rect(self.x + self.w - 122, self.y, 122, 30), "STOP", self.m,
+                                    (0.5, 15.0), self.m, container=self.c)
+        stop = UIButton(pygame.Rect(self.x + self.w - 122, self.y, 122, 30), "STOP", self.m, container=self.c,
                         object_id="#estop")
         self.y += 32
         return slider, stop
 
     def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
-        host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 194, 28), self.m)
-        port = UITextEntryLine(pygame.Rect(self.x + self.w - 190, self.y, 70, 28), self.m)
-        button = UIButton(pygame.Rect(self.x + self.w - 116, self.y, 116, 28), "Connect", self.m)
+        host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 194, 28), self.m, container=self.c)
+        port = UITextEntryLine(pygame.Rect(self.x + self.w - 190, self.y, 70, 28), self.m, container=self.c)
+        button = UIButton(pygame.Rect(self.x + self.w - 116, self.y, 116, 28), "Connect", self.m,
+                          container=self.c)
         host.set_text("127.0.0.1")
         port.set_text("3333")
         self.y += 32

@@ -166,6 +166,12 @@ class RobotLinkMixin:
         """The link state's colour, the robot's three status LEDs as it shows them, and its
         battery, red when low."""
         import pygame
+        clip = self.screen.get_clip()
+        self.screen.set_clip(self.panel.c.rect)  # the panel may be scrolled
+        self._draw_lights(pygame)
+        self.screen.set_clip(clip)
+
+    def _draw_lights(self, pygame) -> None:
         lab = self.panel.link_state.rect
         pygame.draw.circle(self.screen, self.link_colour(), (lab.x + 8, lab.centery), 6)
         rect = self.panel.leds_rect
