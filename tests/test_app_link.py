@@ -97,8 +97,9 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     d.click(app.panel.robot_start)
     wait_frames(d, lambda: False, 0.5)
     fast_sim.stop()
-    assert wait_frames(d, lambda: not app.link.connected, 5)
-    assert app.running and app.status_error, app.status
+    # the worker drops the link on its thread; its events reach the window on a later frame
+    assert wait_frames(d, lambda: not app.link.connected and app.status_error, 5), app.status
+    assert app.running
     assert "lost" in app.status or "closed" in app.status or "robot" in app.status
     assert app.panel.connect.text == "Connect"
     d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash
