@@ -148,3 +148,21 @@ def test_the_window_resizes_and_the_panel_scrolls():
         assert app.size == (960, 600)  # the minimum
     finally:
         app.close()
+
+
+def test_octile_costs_time_scale_and_the_line_cost_readout():
+    app, d = make()
+    try:
+        assert app.options().d2 == 2 ** 0.5  # the default, exactly
+        base = app.result.expanded
+        d.type_into(app.panel.d2, "1.0")  # an under-estimate: more expansions, same cost
+        assert app.options().d2 == 1.0 and app.result.expanded > base
+        d.click(app.panel.shortcut)
+        assert ", line " in app.panel.readout[0].text
+        d.choose(app.panel.time_scale, "8x")
+        assert app.panel.time_scale_value() == 8.0 and "8x" in app.status
+        d.click(app.panel.sim_start)
+        d.frames(10, dt=0.1)  # 1 s of frames is 8 s of disc time
+        assert app.robot.distance > 5
+    finally:
+        app.close()

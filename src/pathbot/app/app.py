@@ -183,10 +183,30 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         if not (math.isfinite(k) and k >= 0):
             self.option_warning = f"gain K must be a number >= 0, not {p.gain.get_text()!r}: using 1"
             k = 1.0
+        d1, d2 = self._octile_costs()
         radius = self.doc.robot.radius / self.doc.cell_size if p.inflate.get_state() else 0.0
         return PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
                            diagonal=p.diagonal.get_state(),
-                           corner_correction=p.correction.get_state(), inflation=radius)
+                           corner_correction=p.correction.get_state(), inflation=radius,
+                           d1=d1, d2=d2)
+
+    def _octile_costs(self) -> tuple[float, float]:
+        """The panel's D1 and D2 (the octile heuristic's straight and diagonal costs)."""
+        out = []
+        for entry, default in ((self.panel.d1, self.doc.options.d1), (self.panel.d2, self.doc.options.d2)):
+            text = entry.get_text().strip()
+            if text == f"{default:.6g}":  # as shown: the exact value (D2 = sqrt 2 by default)
+                out.append(default)
+                continue
+            try:
+                v = float(text)
+            except ValueError:
+                v = -1.0
+            if not (math.isfinite(v) and v >= 0):
+                self.option_warning = f"D1 and D2 must be numbers >= 0, not {entry.get_text()!r}"
+                v = default
+            out.append(v)
+        return out[0], out[1]
 
     def find_path(self) -> PlanResult | None:
         d = self.doc
@@ -223,7 +243,11 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         r = self.result
         lines = ["", "", ""]
         if r is not None and r.found:
-            lines = [f"cost {r.cost:.3f} cells = {r.cost * self.doc.cell_size:.3f} m",
+            line = ""
+            if self.panel.shortcut.get_state() and len(self.waypoints) > 1:
+                drive = sum(math.dist(a, b) for a, b in zip(self.waypoints, self.waypoints[1:]))
+                line = f", line {drive:.2f}"
+            lines = [f"cost {r.cost:.3f} cells = {r.cost * self.doc.cell_size:.3f} m{line}",
                      f"{r.expanded} expanded, {r.elapsed_s * 1000:.2f} ms ({r.algorithm})",
                      "admissible: optimal" if r.admissible else "not admissible: may be longer"]
         elif r is not None:
@@ -274,7 +298,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
         return statistics.median(ts) * 1000, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000
 
     def update(self, dt: float) -> None:
-        self.robot.step(dt)
+        self.robot.step(dt * self.panel.time_scale_value())
         if self.was_simulating and self.robot.arrived:
             self.set_status(f"arrived: {self.robot.distance:.1f} cells driven")
         self.was_simulating = self.robot.running
@@ -324,7 +348,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
             self.on_option_changed(event.ui_element)
-        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element is self.panel.gain:
+        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in (
+                self.panel.gain, self.panel.d1, self.panel.d2):
             self.on_option_changed(event.ui_element)
         elif (event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED
               and event.ui_element is self.panel.speed):
@@ -341,6 +366,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
 
     def on_option_changed(self, element) -> None:
         p = self.panel
+        if element is p.time_scale:
+            self.set_status(f"simulated time runs at {p.time_scale_value():g}x")
+            return
         if element in (p.show_path, p.show_explored):
             self._rebuild()
         elif self.result is not None:

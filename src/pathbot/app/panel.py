@@ -17,6 +17,7 @@ from pygame_gui.elements import (
 from ..planning import PlanOptions
 
 ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps"}
+TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc's clock
 HEURISTICS = {"Euclidean": "euclidean", "Manhattan": "manhattan", "Octile": "octile",
               "Chebyshev": "chebyshev"}
 
@@ -35,7 +36,8 @@ class Panel:
         self.section("Planner")
         self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "Algorithm")
         self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "Heuristic")
-        self.gain = self.entry(f"{opts.weight:g}", "Gain K")
+        self.gain, self.d1, self.d2 = self.entries(("Gain K", f"{opts.weight:g}"),
+                                                   ("D1", f"{opts.d1:.6g}"), ("D2", f"{opts.d2:.6g}"))
         self.diagonal, self.correction = self.checks(("Diagonal moves", opts.diagonal),
                                                      ("Corner correction", opts.corner_correction))
         self.inflate, self.shortcut = self.checks(("Robot inflation", opts.inflation > 0),
@@ -46,7 +48,10 @@ class Panel:
         self.readout = [self.label("") for _ in range(3)]
         self.section("Simulation")
         self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(
-            "Start", "Pause", "Reset", "Explore")
+            "Start", "Pause", "Reset", "Explore", reserve=62)
+        self.time_scale = UIDropDownMenu(list(TIME_SCALES), "1x",
+                                         pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
+                                         self.m, container=self.c)  # the disc's time scale
         self.section("Edit")
         self.edit, self.set_start, self.set_goal = self.buttons("Edit: off", "Set start", "Set goal")
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
@@ -104,6 +109,23 @@ class Panel:
         self.y += 32
         return e
 
+    def entries(self, *items: tuple[str, str]) -> list[UITextEntryLine]:
+        """Captioned entries side by side on one row (Gain K, D1, D2)."""
+        col = self.w // len(items)
+        out = []
+        for i, (caption, text) in enumerate(items):
+            cap = 52 if i == 0 else 24
+            UILabel(pygame.Rect(self.x + i * col, self.y, cap, 28), caption, self.m, container=self.c)
+            e = UITextEntryLine(pygame.Rect(self.x + i * col + cap + 2, self.y, col - cap - 6, 28),
+                                self.m, container=self.c)
+            e.set_text(text)
+            out.append(e)
+        self.y += 32
+        return out
+
+    def time_scale_value(self) -> float:
+        return TIME_SCALES[_selected(self.time_scale)]
+
     def checks(self, *items: tuple[str, bool]) -> list[UICheckBox]:
         out = []
         col = self.w // len(items)
@@ -113,8 +135,8 @@ class Panel:
         self.y += 26
         return out
 
-    def buttons(self, *texts: str) -> list[UIButton]:
-        col = self.w // len(texts)
+    def buttons(self, *texts: str, reserve: int = 0) -> list[UIButton]:
+        col = (self.w - reserve) // len(texts)
         out = [UIButton(pygame.Rect(self.x + i * col, self.y, col - 4, 28), t, self.m, container=self.c)
                for i, t in enumerate(texts)]
         self.y += 32
