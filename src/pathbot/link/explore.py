@@ -1,9 +1,10 @@
 """``pathbot explore --robot``: the same exploration, with robot-sim as the world. Its
 ``simScan`` is the range sensor, and every move is a one-waypoint path the robot drives;
 collisions are what robot-sim counts. Scans are placed at robot-sim's true pose
-(``simTruePose``), which stands in for a localization system: odometry from the thesis's
-single-channel encoders alone drifted 15 cm (1.5 cells) over m02's one-cell legs, enough to
-put seen walls into free cells."""
+(``simTruePose``), which stands in for a localization system, and the odometry is set to it
+before each leg: odometry from the thesis's single-channel encoders alone drifted 15 cm (1.5
+cells) over m02's one-cell legs, enough to put seen walls into free cells and, under load,
+to graze walls (8 contacts seen in one run before the correction)."""
 
 from __future__ import annotations
 
@@ -56,6 +57,7 @@ class RobotExplorer(Explorer):
 
     def _move(self, nxt: Cell) -> None:
         c, cs = self.client, self.cell_size
+        c.set_pose(*c.true_pose())  # the stand-in localization corrects the odometry each leg
         c.path_clear()
         c.path_add((nxt[0] + 0.5) * cs, (nxt[1] + 0.5) * cs)
         c.path_start()
