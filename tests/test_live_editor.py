@@ -166,3 +166,35 @@ def test_octile_costs_time_scale_and_the_line_cost_readout():
         assert app.robot.distance > 5
     finally:
         app.close()
+
+
+def test_the_search_animates_with_pause_step_and_speed():
+    from pathbot.app import colors as C
+    from pathbot.app.animation import SPEEDS
+    app, d = make("maps/campus256.json")
+    try:
+        d.click(app.panel.animate)
+        d.click(app.panel.find)
+        total = len(app.result.explored)
+        assert app.animating and app.anim_index < total / 10  # it has just begun
+        d.frames(3, dt=0.05)
+        assert 0 < app.anim_index < total
+        d.key(pygame.K_p)
+        shown = app.anim_index
+        d.frames(3, dt=0.05)
+        assert app.anim_index == shown and "paused" in app.status
+        d.key(pygame.K_n)
+        assert app.anim_index == shown + 1
+        x, y = app.result.explored[shown]
+        assert app.view.index[y * app.view.index_w + x] == C.I_EXPLORED
+        before = app.anim_speed
+        d.key(pygame.K_RIGHTBRACKET)
+        assert app.anim_speed == before + 1
+        d.key(pygame.K_p)  # resume
+        while app.animating:
+            d.frames(1, dt=0.5)
+        px, py = app.result.path[len(app.result.path) // 2]
+        assert app.view.index[py * app.view.index_w + px] == C.I_PATH  # the path, at the end
+        assert "search done" in app.status and SPEEDS[app.anim_speed] > 0
+    finally:
+        app.close()

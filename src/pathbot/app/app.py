@@ -26,6 +26,7 @@ from ..planning import (
 )
 from ..sim import DiscRobot
 from . import colors as C
+from .animation import AnimationMixin
 from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
@@ -48,7 +49,7 @@ DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnL
               pygame.K_d: "turnRight"}
 
 
-class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
+class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -208,12 +209,16 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             out.append(v)
         return out[0], out[1]
 
-    def find_path(self) -> PlanResult | None:
+    def find_path(self, preview: bool = False) -> PlanResult | None:
+        """Plan with the panel's options; ``preview`` (a marker being dragged) plans with JPS,
+        which finds an equally short path several times faster, so the drag stays smooth."""
         d = self.doc
         if d.start is None or d.goal is None:
             self.set_status("set a start and a goal first", error=True)
             return None
         opts = self.options()
+        if preview and opts.diagonal and opts.corner_correction:
+            opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
         self.result = plan(d.grid, d.start, d.goal, opts)
         work = self.result.grid
         self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
@@ -228,7 +233,11 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             self.set_status(self.option_warning, error=True)
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
-        self._rebuild()
+        if getattr(self, "animate", False) and self.dragging is None:
+            self.start_animation()  # a drag re-plans live: no replay until it ends
+        else:
+            self.animating = False
+            self._rebuild()
         return self.result
 
     def clear_plan(self) -> None:
@@ -299,6 +308,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
 
     def update(self, dt: float) -> None:
         self.robot.step(dt * self.panel.time_scale_value())
+        self.update_animation(dt)
         if self.was_simulating and self.robot.arrived:
             self.set_status(f"arrived: {self.robot.distance:.1f} cells driven")
         self.was_simulating = self.robot.running
@@ -377,7 +387,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
     def on_button(self, b) -> None:
         p = self.panel
         actions = {
-            p.find: self.find_path, p.clear_path: self.clear_plan,
+            p.find: self.find_path, p.clear_path: self.clear_plan, p.animate: self.toggle_animation,
             p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
             p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
             p.explore: self.toggle_explore,
@@ -412,6 +422,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
             send = self.held.press(cmd) if event.type == pygame.KEYDOWN else self.held.release(cmd)
             if send:
                 self.send_drive(send)
+        elif event.type == pygame.KEYDOWN and self.animation_key(event.unicode or pygame.key.name(event.key)):
+            return
         elif event.type == pygame.KEYDOWN:
             if event.key == pygame.K_SPACE:
                 self.find_path()

@@ -69,7 +69,7 @@ class EditMixin:
         setattr(self.doc, which, cell)
         self.dirty_map = True
         if self.doc.start and self.doc.goal:
-            self.find_path()  # live, also while the marker is dragged
+            self.find_path(preview=self.dragging in ("start", "goal"))  # live while dragged
             if not self.result.found:
                 return
         else:

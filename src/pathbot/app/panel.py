@@ -44,7 +44,8 @@ class Panel:
                                                   ("Shortcut", False))
         self.show_path, self.show_explored = self.checks(("Show path", True),
                                                          ("Show explored", True))
-        self.find, self.clear_path = self.buttons("Find path", "Clear path")
+        self.find, self.clear_path, self.animate = self.buttons("Find path", "Clear path",
+                                                                "Animate: off")
         self.readout = [self.label("") for _ in range(3)]
         self.section("Simulation")
         self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(

@@ -72,7 +72,18 @@ class MapView:
         for layer, value in ((inflated, C.I_INFLATED), (explored, C.I_EXPLORED), (path, C.I_PATH)):
             for x, y in layer:
                 index[y * w + x] = value
-        img = pygame.image.frombuffer(bytes(index), (w, h), "P")
+        self.index, self.index_w = index, w
+        self._image_from_index(w, h)
+
+    def paint(self, cells: list, value: int) -> None:
+        """Colour a few more cells of the last rebuild (the animated search, frame by frame)."""
+        index, w = self.index, self.index_w
+        for x, y in cells:
+            index[y * w + x] = value
+        self._image_from_index(w, len(index) // w)
+
+    def _image_from_index(self, w: int, h: int) -> None:
+        img = pygame.image.frombuffer(bytes(self.index), (w, h), "P")
         img.set_palette(C.PALETTE)
         self.image = img
         self.dirty = True
