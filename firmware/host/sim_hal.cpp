@@ -27,23 +27,9 @@ double SimMotor::supply_amps() const {
     return std::max(0.0, v - emf) / p_.armature_ohm * (v / full);
 }
 
-namespace {
-constexpr double kCurve[][2] = {{3.20, 0},  {3.40, 5},  {3.50, 10}, {3.60, 20}, {3.70, 35},
-                                {3.80, 50}, {3.90, 65}, {4.00, 80}, {4.10, 90}, {4.20, 100}};
-}  // namespace
-
-double cell_volts(double percent) {
-    if (percent <= 0) return kCurve[0][0];
-    for (std::size_t i = 1; i < sizeof kCurve / sizeof kCurve[0]; ++i)
-        if (percent <= kCurve[i][1])
-            return kCurve[i - 1][0] + (percent - kCurve[i - 1][1]) / (kCurve[i][1] - kCurve[i - 1][1]) *
-                                          (kCurve[i][0] - kCurve[i - 1][0]);
-    return kCurve[9][0];
-}
-
 SimBattery::SimBattery(PackParams p) : p_(p) { terminal_ = open_circuit() - p_.idle_a * p_.internal_ohm; }
 
-double SimBattery::open_circuit() const { return p_.cells * cell_volts(100.0 * soc_.load()); }
+double SimBattery::open_circuit() const { return p_.cells * robot::cell_volts(100.0 * soc_.load()); }
 
 void SimBattery::set_open_circuit(double v) {
     const double cell = v / p_.cells;

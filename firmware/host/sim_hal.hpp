@@ -59,8 +59,6 @@ private:
     std::atomic<double> terminal_{0.0};
 };
 
-// Open-circuit volts of one Li-ion cell at a charge of percent (the inverse of cell_percent).
-double cell_volts(double percent);
 
 // The simulated robot is wired the way its configuration says: on the thesis robot (inverted
 // PWM, nothing reversed) the wheel turns forward when OUT1 is below OUT2; each reversal or

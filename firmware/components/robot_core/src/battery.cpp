@@ -13,6 +13,15 @@ constexpr std::size_t kPoints = sizeof kCurve / sizeof kCurve[0];
 
 }  // namespace
 
+double cell_volts(double percent) {
+    if (!(percent > kCurve[0][1])) return kCurve[0][0];
+    for (std::size_t i = 1; i < kPoints; ++i)
+        if (percent <= kCurve[i][1])
+            return kCurve[i - 1][0] + (percent - kCurve[i - 1][1]) / (kCurve[i][1] - kCurve[i - 1][1]) *
+                                          (kCurve[i][0] - kCurve[i - 1][0]);
+    return kCurve[kPoints - 1][0];
+}
+
 const char* to_string(BatteryLevel l) {
     switch (l) {
         case BatteryLevel::Ok: return "ok";

@@ -19,8 +19,10 @@ public:
     virtual double volts() = 0;  // a non-finite or negative reading is ignored
 };
 
-// Charge in percent of one Li-ion cell at rest, from its voltage (piecewise linear).
+// Charge in percent of one Li-ion cell at rest, from its voltage (piecewise linear), and
+// the inverse: the resting voltage at a charge (robot-sim's pack).
 double cell_percent(double cell_volts);
+double cell_volts(double percent);
 
 class Battery {
 public:
