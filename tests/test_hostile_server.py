@@ -58,6 +58,18 @@ def test_console_takes_crlf_line_ends(robot_sim):
     assert p.returncode == 0 and p.stdout.decode().splitlines() == ["[server] pong"] * 2
 
 
+def send_to(srv: FakeServer, timeout: float):
+    """``pathbot send m02 --timeout`` against a fake server; (process, seconds it took)."""
+    try:
+        t0 = time.monotonic()
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "send", "maps/m02.json",
+                            "--robot", srv.address, "--timeout", str(timeout)], cwd=ROOT,
+                           capture_output=True, text=True, timeout=60)
+        return p, time.monotonic() - t0
+    finally:
+        srv.close()
+
+
 def test_pathbot_send_timeout_bounds_everything():
     """A server that answers every line, slowly: 1.5 s each. The old client waited per
     request (about 20 s for m02's upload); --timeout 3 must end it after about 3 s."""
@@ -66,30 +78,14 @@ def test_pathbot_send_timeout_bounds_everything():
             if stopped.wait(1.5):
                 return
             conn.sendall(b"ok\n")
-    srv = FakeServer(handler)
-    try:
-        t0 = time.monotonic()
-        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "send", "maps/m02.json",
-                            "--robot", srv.address, "--timeout", "3"], cwd=ROOT,
-                           capture_output=True, text=True, timeout=60)
-        elapsed = time.monotonic() - t0
-    finally:
-        srv.close()
+    p, elapsed = send_to(FakeServer(handler), 3)
     assert p.returncode == 2 and "Traceback" not in p.stderr
     assert elapsed < 6, elapsed  # 3 s plus interpreter start-up, not 20
     assert "time" in p.stderr
 
 
 def test_pathbot_send_timeout_bounds_a_silent_server():
-    srv = FakeServer(lambda conn, stopped: stopped.wait(30))
-    try:
-        t0 = time.monotonic()
-        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "send", "maps/m02.json",
-                            "--robot", srv.address, "--timeout", "2"], cwd=ROOT,
-                           capture_output=True, text=True, timeout=60)
-        elapsed = time.monotonic() - t0
-    finally:
-        srv.close()
+    p, elapsed = send_to(FakeServer(lambda conn, stopped: stopped.wait(30)), 2)
     assert p.returncode == 2 and elapsed < 5
 
 

@@ -158,10 +158,12 @@ def cmd_sim(args: argparse.Namespace) -> int:
         map_path, untitled = str(bundled_map()), True
     advert = None
     if args.robot_sim:
-        sim, port = _start_robot_sim(args.robot_sim, map_path=map_path)
+        world = _world_doc(map_path)
+        sim, port = _start_robot_sim(args.robot_sim, world=world)
         address = ("127.0.0.1", port)
         advert = _advertise_robot_sim(port)
-        _place_robot(port, map_path)
+        if world is not None:
+            _place_robot(port, world)
     try:
         return run_app(map_path, headless=args.headless, do_plan=args.plan, simulate=args.simulate,
                        frames=args.frames, screenshot=args.screenshot,
@@ -176,13 +178,22 @@ def cmd_sim(args: argparse.Namespace) -> int:
             sim.wait(5)
 
 
-def _world_args(map_path: str) -> list[str]:
+def _world_doc(map_path: str):
+    """The map robot-sim is to know, read once for the launcher; None (and a note) if not."""
+    from .maps.loader import load_any
+    try:
+        return load_any(map_path)
+    except MapError as e:
+        print(f"robot-sim runs without walls: {e}", file=sys.stderr)
+        return None
+
+
+def _world_args(doc) -> list[str]:
     """robot-sim's --map for a map of any format: its grid converted to a MovingAI file."""
     import atexit
     import tempfile
 
-    from .maps.loader import load_any, save_any
-    doc = load_any(map_path)
+    from .maps.loader import save_any
     fd, tmp = tempfile.mkstemp(prefix="pathbot-world-", suffix=".map")
     os.close(fd)
     atexit.register(lambda: os.path.exists(tmp) and os.unlink(tmp))
@@ -190,18 +201,18 @@ def _world_args(map_path: str) -> list[str]:
     return ["--map", tmp, "--cell-size", repr(doc.cell_size), "--radius", repr(doc.robot.radius)]
 
 
-def _start_robot_sim(exe: str, port: int = 3333, map_path: str | None = None):
-    """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken), knowing the map's
-    walls when one is given; (process, port)."""
+def _start_robot_sim(exe: str, port: int = 3333, world=None):
+    """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken), knowing the walls
+    of the map ``world`` when one is given; (process, port)."""
     import subprocess
-    world = []
-    if map_path:
+    extra = []
+    if world is not None:
         try:
-            world = _world_args(map_path)
+            extra = _world_args(world)
         except (MapError, OSError) as e:
             print(f"robot-sim runs without walls: {e}", file=sys.stderr)
     for p in (port, 0):
-        proc = subprocess.Popen([exe, "--port", str(p), "--quiet", *world], stdout=subprocess.PIPE,
+        proc = subprocess.Popen([exe, "--port", str(p), "--quiet", *extra], stdout=subprocess.PIPE,
                                 text=True)
         words = proc.stdout.readline().split()
         if len(words) == 2 and words[0] == "LISTENING":
@@ -258,17 +269,15 @@ def cmd_explore(args: argparse.Namespace) -> int:
     return 0 if report.reached else 1
 
 
-def _place_robot(port: int, map_path: str) -> None:
+def _place_robot(port: int, doc) -> None:
     """Put robot-sim's robot on the map's start cell, facing +x (it starts at 0, 0)."""
     from .link import LinkError, RobotClient
-    from .maps.loader import load_any
+    if doc.start is None:
+        return
     try:
-        doc = load_any(map_path)
-        if doc.start is None:
-            return
         with RobotClient("127.0.0.1", port, timeout=2.0) as c:
             c.set_pose((doc.start[0] + 0.5) * doc.cell_size, (doc.start[1] + 0.5) * doc.cell_size, 0.0)
-    except (LinkError, MapError, OSError):
+    except (LinkError, OSError):
         pass
 
 

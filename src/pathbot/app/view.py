@@ -62,14 +62,25 @@ class MapView:
 
     def rebuild(self, grid: Grid, inflated: list, explored: list, path: list) -> None:
         """Render the map layers into the 1-pixel-per-cell palette image."""
+        self._compose(grid, C.I_WALL, ((inflated, C.I_INFLATED), (explored, C.I_EXPLORED),
+                                       (path, C.I_PATH)))
+
+    def rebuild_layers(self, truth: Grid, known_walls: list, trail: list, path: list) -> None:
+        """Explore mode: the true map's walls faint, the known walls solid, trail and plan."""
+        self._compose(truth, C.I_FAINT, ((trail, C.I_EXPLORED), (path, C.I_PATH),
+                                         (known_walls, C.I_WALL)))
+
+    def _compose(self, grid: Grid, wall: int, layers) -> None:
+        """The grid's cells as palette indices (walls as ``wall``), then each (cells, index)
+        layer in order on top."""
         w, h = grid.width, grid.height
         index = bytearray(w * h)
-        table = bytes.maketrans(b"\x00\x01", bytes([C.I_WALL, C.I_FREE]))
+        table = bytes.maketrans(b"\x00\x01", bytes([wall, C.I_FREE]))
         cells, stride = grid.cells, grid.stride
         for y in range(h):
             start = (y + 1) * stride + 1
             index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
-        for layer, value in ((inflated, C.I_INFLATED), (explored, C.I_EXPLORED), (path, C.I_PATH)):
+        for layer, value in layers:
             for x, y in layer:
                 index[y * w + x] = value
         self.index, self.index_w = index, w
@@ -84,23 +95,6 @@ class MapView:
 
     def _image_from_index(self, w: int, h: int) -> None:
         img = pygame.image.frombuffer(bytes(self.index), (w, h), "P")
-        img.set_palette(C.PALETTE)
-        self.image = img
-        self.dirty = True
-
-    def rebuild_layers(self, truth: Grid, known_walls: list, trail: list, path: list) -> None:
-        """Explore mode: the true map's walls faint, the known walls solid, trail and plan."""
-        w, h = truth.width, truth.height
-        index = bytearray(w * h)
-        table = bytes.maketrans(b"\x00\x01", bytes([C.I_FAINT, C.I_FREE]))
-        cells, stride = truth.cells, truth.stride
-        for y in range(h):
-            start = (y + 1) * stride + 1
-            index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
-        for layer, value in ((trail, C.I_EXPLORED), (path, C.I_PATH), (known_walls, C.I_WALL)):
-            for x, y in layer:
-                index[y * w + x] = value
-        img = pygame.image.frombuffer(bytes(index), (w, h), "P")
         img.set_palette(C.PALETTE)
         self.image = img
         self.dirty = True

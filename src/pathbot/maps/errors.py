@@ -59,11 +59,26 @@ def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
 
 def read_text(path: str | Path, encoding: str = "utf-8") -> str:
     """The text of a map file; any failure (missing, a folder, undecodable) is a MapError."""
-    data = read_bytes(path)
+    return decode(read_bytes(path), path, encoding)
+
+
+def decode(data: bytes, path: str | Path, encoding: str = "utf-8") -> str:
+    """Bytes read from ``path`` as text, or a MapError saying where decoding failed."""
     try:
         return data.decode(encoding)
     except UnicodeDecodeError as e:
         raise MapError(path, f"not {encoding.upper()} text (byte {e.start})") from None
+
+
+def parse_json(path: str | Path, text: str):
+    """JSON from a map file's text; bad or too deeply nested JSON is a MapError."""
+    import json
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as e:
+        raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
+    except RecursionError:
+        raise MapError(path, "bad JSON: nested too deeply") from None
 
 
 def check_size(path: str | Path, width: int, height: int, line: int | None = None) -> None:

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 from .digits import format_digits, looks_like_digits, parse_digits
-from .errors import MapError, read_bytes
+from .errors import MapError, decode, parse_json, read_bytes
 from .image import image_bytes, image_kind, load_image
 from .mapfile import MapDoc, load_json_map, parse_grid_text, save_json_map
 from .movingai import format_map, parse_map
@@ -54,7 +53,7 @@ def load_any(path: str | Path) -> MapDoc:
         return MapDoc(grid=load_image(path), path=path, source="image")
     if kind in ("ros", "pgm"):
         return _load_ros(path, kind)
-    text = _text(path, data)
+    text = decode(data, path)
     if kind == "movingai":
         return MapDoc(grid=parse_map(text.splitlines(), path), path=path, source="movingai")
     if kind == "digits":
@@ -63,25 +62,13 @@ def load_any(path: str | Path) -> MapDoc:
     return MapDoc(grid=parse_grid_text(text, path), path=path, source="grid")
 
 
-def _text(path: Path, data: bytes) -> str:
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
-
-
 def _load_json(path: Path, data: bytes) -> MapDoc:
     from .thesis import is_thesis_json, load_thesis_map
-    text = _text(path, data)
-    try:
-        parsed = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
-    except RecursionError:
-        raise MapError(path, "bad JSON: nested too deeply") from None
+    text = decode(data, path)
+    parsed = parse_json(path, text)  # once: both JSON readers take it
     if is_thesis_json(parsed):
         return load_thesis_map(path, text, parsed)
-    return load_json_map(path)
+    return load_json_map(path, text, parsed)
 
 
 def _load_ros(path: Path, kind: str) -> MapDoc:

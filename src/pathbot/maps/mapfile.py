@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from ..planning import Grid, PlanOptions
-from .errors import MapError, check_size, child_path, quote, read_text, real_parent
+from .errors import MapError, check_size, child_path, decode, parse_json, quote, read_text, real_parent
 from .safe_save import read_companion, save_with_companions, sha256
 
 WALL, FREE = "#", "."
@@ -128,16 +128,13 @@ def parse_grid_text(text: str, path: str | Path) -> Grid:
     return grid
 
 
-def load_json_map(path: str | Path) -> MapDoc:
-    """Read a project map (JSON + grid text); every problem is a MapError."""
+def load_json_map(path: str | Path, text: str | None = None, data: object = None) -> MapDoc:
+    """Read a project map (JSON + grid text); every problem is a MapError. ``text`` and
+    ``data``: the file's text and JSON when the caller has already read them."""
     path = Path(path)
-    text = read_text(path)
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as e:
-        raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
-    except RecursionError:
-        raise MapError(path, "bad JSON: nested too deeply") from None
+    if text is None:
+        text = read_text(path)
+        data = parse_json(path, text)
     if not isinstance(data, dict):
         raise MapError(path, "top level must be an object with 'map' and 'robot'", 1)
     if "map" not in data:
@@ -146,7 +143,7 @@ def load_json_map(path: str | Path) -> MapDoc:
     r = _Fields(path, text, "robot", data.get("robot", {}))
     grid_name = m.string("grid")
     grid_path = child_path(path, grid_name, "map.grid")
-    grid = parse_grid_text(_decode(read_companion(grid_path, m.obj.get("grid_sha256")), grid_path),
+    grid = parse_grid_text(decode(read_companion(grid_path, m.obj.get("grid_sha256")), grid_path),
                            grid_path)
     doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
                  tile_size=_tile_size(m),
@@ -176,13 +173,6 @@ def _sensor(r: _Fields) -> dict:
     if reach > 1e5:
         raise r.err("sensor_range", f"must be at most 100000 m, got {reach:g}")
     return {"sensor_rays": int(rays), "sensor_fov": fov, "sensor_range": reach}
-
-
-def _decode(data: bytes, path: Path) -> str:
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as e:
-        raise MapError(path, f"not UTF-8 text (byte {e.start})") from None
 
 
 def _tile_size(m: _Fields) -> int:

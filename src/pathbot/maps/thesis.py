@@ -12,8 +12,8 @@ from typing import Any
 
 from ..planning import PlanOptions
 from .digits import format_digits, parse_digits
-from .errors import MapError, child_path, quote, real_parent
-from .mapfile import MapDoc, RobotParams, _decode, _Fields, _line_of
+from .errors import MapError, child_path, decode, quote, real_parent
+from .mapfile import MapDoc, RobotParams, _Fields, _line_of
 from .safe_save import read_companion, save_with_companions, sha256
 
 CHECKSUM_KEY = "pathbotGridSha256"  # map section: the grid a pathbot save wrote (safe_save)
@@ -92,7 +92,7 @@ def _thesis_grid(path: Path, text: str, m: _Fields):
                                  f"{', '.join(str(c.parent) for c in candidates[:2])})",
                            _line_of(text, "txtFile"))
         data = read_companion(grid_path, m.obj.get(CHECKSUM_KEY))
-        grid, start, goal = parse_digits(_decode(data, grid_path), grid_path)
+        grid, start, goal = parse_digits(decode(data, grid_path), grid_path)
         return grid, start, goal, grid_path, "digits"
     if "bmpFile" in m.obj:
         from .image import load_image
