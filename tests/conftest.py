@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
+os.environ["LC_ALL"] = "C.UTF-8"  # the window's language follows the locale: tests read English
 MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
 
 
@@ -17,7 +19,6 @@ def movingai_dir() -> Path:
     return MOVINGAI
 
 
-import os  # noqa: E402
 import subprocess  # noqa: E402
 
 

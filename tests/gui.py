@@ -8,6 +8,12 @@ os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
 
 import pygame  # noqa: E402
+from pygame_gui.core.utility import translate  # noqa: E402
+
+
+def shown(element) -> str:
+    """The text a pygame_gui element shows: its key translated, with its values filled in."""
+    return translate(element.text, **(getattr(element, "text_kwargs", None) or {}))
 
 
 class Driver:
@@ -45,7 +51,7 @@ class Driver:
     def choose(self, dropdown, option: str) -> None:
         self.click(dropdown.current_state.selected_option_button)
         items = dropdown.current_state.options_selection_list.item_list
-        target = next(i for i in items if i["text"] == option)
+        target = next(i for i in items if option in (i["text"], translate(i["text"])))
         self.click(target["button_element"])
         self.frames(3)  # the list closes and reports its selection over the next frames
 

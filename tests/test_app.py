@@ -6,7 +6,7 @@ import shutil
 from pathlib import Path
 
 import pytest
-from gui import Driver
+from gui import Driver, shown
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -32,7 +32,7 @@ def test_find_path_and_every_option_changes_the_result(app):
     d.frames(2)
     d.click(app.panel.find)
     assert app.result is not None and app.result.cost == pytest.approx(50.799, abs=1e-3)
-    assert "cost 50.799" in app.panel.readout[0].text
+    assert "cost 50.799" in shown(app.panel.readout[0])
     costs = {"base": app.result.cost}
     d.click(app.panel.correction)  # corner cutting allowed
     costs["no correction"] = app.result.cost
@@ -47,7 +47,7 @@ def test_find_path_and_every_option_changes_the_result(app):
     d.type_into(app.panel.gain, "10")
     assert app.options().weight == 10.0
     assert app.result.cost == pytest.approx(51.627, abs=1e-3)
-    assert "not admissible" in app.panel.readout[2].text
+    assert "not admissible" in shown(app.panel.readout[2])
     d.type_into(app.panel.gain, "1")
     d.choose(app.panel.algorithm, "JPS")
     assert app.result.algorithm == "jps" and app.result.cost == pytest.approx(50.799, abs=1e-3)

@@ -7,7 +7,7 @@ import time
 
 import pygame
 import pytest
-from gui import Driver
+from gui import Driver, shown
 
 from pathbot.link import RobotClient
 
@@ -34,7 +34,7 @@ def connect(d: Driver, app, sim) -> None:
     d.type_into(app.panel.port, str(sim.port))
     d.click(app.panel.connect)
     assert wait_frames(d, lambda: app.telemetry, 5), app.status
-    assert "connected" in app.panel.link_state.text and "rtt" in app.panel.link_state.text
+    assert "connected" in shown(app.panel.link_state) and "rtt" in shown(app.panel.link_state)
 
 
 @pytest.fixture
@@ -64,7 +64,7 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
     # within 6 cm of the planned path: the follower turns for the next waypoint 4 cm before
     # a corner (waypoint_tolerance), and the odometry trail is sampled at 4 Hz (5.03 cm seen)
     assert err is not None and err * 0.1 < 0.06
-    assert "xte" in app.panel.telemetry[1].text
+    assert "xte" in shown(app.panel.telemetry[1])
 
 
 def test_w_key_drives_and_release_stops(app, robot_sim):
@@ -101,7 +101,7 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     assert wait_frames(d, lambda: not app.link.connected and app.status_error, 5), app.status
     assert app.running
     assert "lost" in app.status or "closed" in app.status or "robot" in app.status
-    assert app.panel.connect.text == "Connect"
+    assert shown(app.panel.connect) == "Connect"
     d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash
     assert wait_frames(d, lambda: "refused" in app.status, 5), app.status
 

@@ -6,7 +6,7 @@ from __future__ import annotations
 import time
 
 import pygame
-from gui import Driver
+from gui import Driver, shown
 from test_app_link import connect, wait_frames
 from test_robot_sim import Line, status
 
@@ -158,7 +158,7 @@ def test_octile_costs_time_scale_and_the_line_cost_readout():
         d.type_into(app.panel.d2, "1.0")  # an under-estimate: more expansions, same cost
         assert app.options().d2 == 1.0 and app.result.expanded > base
         d.click(app.panel.shortcut)
-        assert ", line " in app.panel.readout[0].text
+        assert ", line " in shown(app.panel.readout[0])
         d.choose(app.panel.time_scale, "8x")
         assert app.panel.time_scale_value() == 8.0 and "8x" in app.status
         d.click(app.panel.sim_start)

@@ -169,7 +169,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
                        frames=args.frames, screenshot=args.screenshot,
                        frame_stats=args.frame_stats, autosave=args.autosave and not args.no_save,
                        ask=not args.no_save, untitled=untitled, robot_address=address,
-                       connect=args.connect, key=_link_key(args))
+                       connect=args.connect, key=_link_key(args), lang=args.lang)
     finally:
         if advert is not None:
             advert.close()
@@ -409,6 +409,9 @@ def build_parser() -> argparse.ArgumentParser:
                                       "robot panel)")
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.add_argument("--key-file", help=KEY_HELP)
+    s.add_argument("--lang", choices=("en", "pl"),
+                   help="the window's language: English or Polish (default: from the locale, "
+                        "LC_ALL / LC_MESSAGES / LANG, else English)")
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",

@@ -5,6 +5,7 @@ the search ends. Keys: P pause or resume, N one step, [ and ] slower and faster.
 from __future__ import annotations
 
 from . import colors as C
+from .lang import ui
 
 SPEEDS = (25, 100, 400, 1600, 6400, 25600)  # cells a second
 
@@ -20,7 +21,7 @@ class AnimationMixin:
 
     def toggle_animation(self) -> None:
         self.animate = not getattr(self, "animate", False)
-        self.panel.animate.set_text("Animate: on" if self.animate else "Animate: off")
+        self.panel.animate.set_text(ui("panel.animate_on" if self.animate else "panel.animate_off"))
         if self.animate and self.result is not None:
             self.start_animation()
         elif not self.animate:
@@ -30,8 +31,7 @@ class AnimationMixin:
         """Play the last result's explored order from the start."""
         self.animating, self.anim_paused, self.anim_index, self.anim_carry = True, False, 0, 0.0
         self.view.rebuild(self.doc.grid, self.inflated, [], [])
-        self.set_status(f"animating the search: {SPEEDS[self.anim_speed]} cells/s "
-                        "(P pause, N step, [ ] speed)")
+        self.set_status("anim_start", speed=SPEEDS[self.anim_speed])
 
     def stop_animation(self) -> None:
         if self.animating:
@@ -56,8 +56,8 @@ class AnimationMixin:
         if nxt >= len(explored):
             self.animating = False
             self._rebuild()  # the whole result, path included
-            self.set_status(f"search done: {len(explored)} cells expanded"
-                            + (", path found" if self.result.found else ", no path"))
+            self.set_status("anim_done_path" if self.result.found else "anim_done_none",
+                            n=len(explored))
 
     def animation_key(self, key: str) -> bool:
         """P, N, [ and ] while animating; True if handled."""
@@ -65,14 +65,13 @@ class AnimationMixin:
             return False
         if key == "p":
             self.anim_paused = not self.anim_paused
-            self.set_status("animation paused (N steps, P resumes)" if self.anim_paused
-                            else "animation playing")
+            self.set_status("anim_paused" if self.anim_paused else "anim_playing")
         elif key == "n":
             self.anim_paused = True
             self._advance(1)
         elif key in "[]":
             self.anim_speed = max(0, min(len(SPEEDS) - 1, self.anim_speed + (1 if key == "]" else -1)))
-            self.set_status(f"animation speed {SPEEDS[self.anim_speed]} cells/s")
+            self.set_status("anim_speed", speed=SPEEDS[self.anim_speed])
         else:
             return False
         return True

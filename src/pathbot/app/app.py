@@ -7,6 +7,7 @@ import os
 import statistics
 import sys
 import time
+from collections import deque
 from pathlib import Path
 
 import pygame
@@ -31,8 +32,9 @@ from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .history import History
+from .lang import DIRECTORY, choose, tr, ui
 from .legend import draw_legend
-from .panel import Panel
+from .panel import TURN_SPEED, Panel
 from .robot_link import RobotLinkMixin
 from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
@@ -54,7 +56,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
                  robot_address: tuple[str, int] | None = None, key: bytes | None = None,
-                 ask_on_close: bool = True) -> None:
+                 ask_on_close: bool = True, lang: str | None = None) -> None:
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
@@ -62,13 +64,17 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.screen = pygame.display.set_mode(SIZE, pygame.RESIZABLE)
         self.clock = pygame.time.Clock()
         self.fps = fps
-        self.manager = pygame_gui.UIManager(SIZE)
+        self.lang = choose(lang)
+        self.manager = pygame_gui.UIManager(SIZE, starting_language=self.lang,
+                                            translation_directory_paths=_translation_paths())
         self.manager.get_theme().load_theme(THEME)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
         self.font = pygame.font.Font(None, 22)
         self.small_font = pygame.font.Font(None, 18)
-        self.status = ""
+        self.status_key: tuple[str, dict] = ("", {})  # a status.* key and its values
         self.status_error = False
+        self.status_log: deque[str] = deque(maxlen=64)  # the keys shown, newest last
+        self.robot_seen: tuple[str, str] | None = None  # the robot's last mode and state
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self.history = History()
@@ -84,13 +90,14 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.dragging: str | None = None    # "start", "goal", "paint", "erase" or "pan"
         self.last_cell: tuple[int, int] | None = None
         self.dirty_map = False
-        self.option_warning = ""
+        self.option_warning: tuple[str, dict] | None = None
         self.link = LinkWorker()
-        self.link_state = "not connected"
+        self.link_state = "not connected"  # or connecting, connected, lost
         self.telemetry: dict = {}
         self.reported_trail: list[tuple[float, float]] = []
         self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
         self.held = HeldDrive()
+        self.turn_speed = TURN_SPEED[0]  # rad/s of the wheels in an A/D turn
         self.finder = RobotFinder(self.manager)
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
@@ -108,7 +115,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             try:
                 return load_any(path)
             except MapError as e:
-                self.set_status(f"could not load map: {e}", error=True)
+                self.set_status("load_failed", error=True, why=e)
         return MapDoc(grid=Grid(35, 35), start=(1, 1), goal=(33, 33))  # no path: never saved over
 
     def _apply_doc(self) -> None:
@@ -125,17 +132,17 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         with the reason in the status line (the edits stay)."""
         target = path or self.doc.path
         if target is None:
-            self.set_status("this map has no file yet: use Save as", error=True)
+            self.set_status("no_file", error=True)
             return False
         self.doc.options = self.options()
         try:
             save_any(self.doc, target)
         except (OSError, MapError) as e:
-            self.set_status(f"save failed: {e}", error=True)
+            self.set_status("save_failed", error=True, why=e)
             return False
         self.doc.path = Path(target)
         self.dirty_map = False
-        self.set_status(f"saved {target}")
+        self.set_status("saved", path=target)
         return True
 
     def resize(self, w: int, h: int) -> None:
@@ -154,13 +161,13 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         if self.history.undo(self.doc):
             self._after_history("undone")
         else:
-            self.set_status("nothing to undo")
+            self.set_status("nothing_to_undo")
 
     def redo(self) -> None:
         if self.history.redo(self.doc):
             self._after_history("redone")
         else:
-            self.set_status("nothing to redo")
+            self.set_status("nothing_to_redo")
 
     def _after_history(self, what: str) -> None:
         self.dirty_map = True
@@ -180,9 +187,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             k = float(p.gain.get_text())
         except ValueError:
             k = -1.0
-        self.option_warning = ""
+        self.option_warning = None
         if not (math.isfinite(k) and k >= 0):
-            self.option_warning = f"gain K must be a number >= 0, not {p.gain.get_text()!r}: using 1"
+            self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
             k = 1.0
         d1, d2 = self._octile_costs()
         radius = self.doc.robot.radius / self.doc.cell_size if p.inflate.get_state() else 0.0
@@ -204,7 +211,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             except ValueError:
                 v = -1.0
             if not (math.isfinite(v) and v >= 0):
-                self.option_warning = f"D1 and D2 must be numbers >= 0, not {entry.get_text()!r}"
+                self.option_warning = ("bad_octile", {"text": repr(entry.get_text())})
                 v = default
             out.append(v)
         return out[0], out[1]
@@ -214,9 +221,11 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         which finds an equally short path several times faster, so the drag stays smooth."""
         d = self.doc
         if d.start is None or d.goal is None:
-            self.set_status("set a start and a goal first", error=True)
+            self.set_status("need_markers", error=True)
             return None
         opts = self.options()
+        if not preview:
+            self.show_planning()
         if preview and opts.diagonal and opts.corner_correction:
             opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
         self.result = plan(d.grid, d.start, d.goal, opts)
@@ -224,13 +233,13 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
         if self.result.found:
             self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
-            self.set_status(f"path found: {len(self.waypoints)} waypoints"
-                            + (f" ({self.result.note})" if self.result.note else ""))
+            self.set_status("path_found", n=len(self.waypoints),
+                            note=f" ({self.result.note})" if self.result.note else "")
         else:
             self.waypoints = []
-            self.set_status(f"no path: {self.result.reason.value}", error=True)
+            self.set_status("no_path", error=True, reason=reason_text(self.result.reason))
         if self.option_warning:
-            self.set_status(self.option_warning, error=True)
+            self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
         if getattr(self, "animate", False) and self.dragging is None:
@@ -250,19 +259,24 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def _update_readout(self) -> None:
         r = self.result
-        lines = ["", "", ""]
+        lines: list = [None, None, None]
         if r is not None and r.found:
             line = ""
             if self.panel.shortcut.get_state() and len(self.waypoints) > 1:
                 drive = sum(math.dist(a, b) for a, b in zip(self.waypoints, self.waypoints[1:]))
-                line = f", line {drive:.2f}"
-            lines = [f"cost {r.cost:.3f} cells = {r.cost * self.doc.cell_size:.3f} m{line}",
-                     f"{r.expanded} expanded, {r.elapsed_s * 1000:.2f} ms ({r.algorithm})",
-                     "admissible: optimal" if r.admissible else "not admissible: may be longer"]
+                line = tr("readout.line", length=f"{drive:.2f}")
+            lines = [("readout.cost", {"cells": f"{r.cost:.3f}", "line": line,
+                                       "metres": f"{r.cost * self.doc.cell_size:.3f}"}),
+                     ("readout.work", {"n": r.expanded, "ms": f"{r.elapsed_s * 1000:.2f}",
+                                       "algorithm": r.algorithm}),
+                     ("readout.optimal" if r.admissible else "readout.not_optimal", {})]
         elif r is not None:
-            lines = ["no path:", r.reason.value, f"{r.expanded} expanded"]
+            lines = [("readout.no_path", {}), ("reason." + r.reason.name.lower(), {}),
+                     ("readout.expanded", {"n": r.expanded})]
         for lab, text in zip(self.panel.readout, lines):
-            lab.set_text(text)
+            name, values = text if text else ("", {})
+            lab.set_text(ui(name) if name else "",
+                         text_kwargs={k: str(v) for k, v in values.items()})
 
     def _rebuild(self) -> None:
         if self.explorer is not None:
@@ -274,9 +288,23 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.view.rebuild(self.doc.grid, self.inflated, explored, path)
 
     # -- status -----------------------------------------------------------------------------
-    def set_status(self, text: str, error: bool = False) -> None:
-        self.status = text
+    def set_status(self, name: str, /, error: bool = False, **values: object) -> None:
+        """Show the message ``status.<name>`` (translated when drawn), until the next one."""
+        self.status_key = (name, values)
         self.status_error = error
+        self.status_log.append(name)
+
+    @property
+    def status(self) -> str:
+        """The status line's message in the window's language."""
+        name, values = self.status_key
+        return tr("status." + name, **values) if name else ""
+
+    def show_planning(self) -> None:
+        """"planning…" on screen at once: the plan that follows may take a while on a big map."""
+        self.set_status("planning")
+        if pygame.display.get_surface() is not None:
+            pygame.display.update(self.draw_status())
 
     # -- the loop -----------------------------------------------------------------------------
     def run(self, frames: int | None = None) -> None:
@@ -310,14 +338,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.robot.step(dt * self.panel.time_scale_value())
         self.update_animation(dt)
         if self.was_simulating and self.robot.arrived:
-            self.set_status(f"arrived: {self.robot.distance:.1f} cells driven")
+            self.set_status("arrived", cells=f"{self.robot.distance:.1f}")
         self.was_simulating = self.robot.running
         self.update_explore(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
         found = self.finder.update()
         if found:
-            self.set_status(found, error=found.startswith(("no robots", "robot search failed")))
+            name, values = found
+            self.set_status(name, error=name in ("none_found", "search_failed"), **values)
         again = self.held.due(time.monotonic())
         if again:
             self.send_drive(again)
@@ -361,9 +390,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in (
                 self.panel.gain, self.panel.d1, self.panel.d2):
             self.on_option_changed(event.ui_element)
-        elif (event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED
-              and event.ui_element is self.panel.speed):
-            self.set_manual_speed(float(self.panel.speed.get_current_value()))
+        elif event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED:
+            self.on_slider(event.ui_element)
         elif event.type == pygame_gui.UI_SELECTION_LIST_NEW_SELECTION:
             self.on_robot_picked(self.finder.pick(event))
         if consumed:
@@ -374,10 +402,16 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
                             pygame.MOUSEWHEEL):
             self.on_mouse(event)
 
+    def on_slider(self, slider) -> None:
+        if slider is self.panel.speed:
+            self.set_manual_speed(self.panel.show_value(slider))
+        elif slider is self.panel.turn:
+            self.set_turn_speed(self.panel.show_value(slider))
+
     def on_option_changed(self, element) -> None:
         p = self.panel
         if element is p.time_scale:
-            self.set_status(f"simulated time runs at {p.time_scale_value():g}x")
+            self.set_status("time_scale", scale=f"{p.time_scale_value():g}")
             return
         if element in (p.show_path, p.show_explored):
             self._rebuild()
@@ -397,7 +431,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             p.save_as: lambda: self.open_file_dialog("save as"),
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
-            p.find_robots: lambda: self.set_status(self.finder.start()),
+            p.find_robots: lambda: self.set_status(*self.finder.start()),
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
@@ -463,7 +497,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def reset_simulation(self) -> None:
         self.robot.load(self.waypoints or ([self.doc.start] if self.doc.start else []))
-        self.set_status("simulation reset")
+        self.set_status("sim_reset")
 
     # -- drawing ------------------------------------------------------------------------------
     def draw(self) -> None:
@@ -511,14 +545,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.draw_status()
         self.manager.draw_ui(self.screen)
 
-    def draw_status(self) -> None:
+    def draw_status(self) -> pygame.Rect:
         rect = pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
         self.screen.fill((28, 28, 32), rect)
         color = (255, 120, 110) if self.status_error else (216, 216, 216)
-        mode = "edit" if self.edit_mode else "view"
-        text = f"[{mode}] {self.status}"
+        mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
+        text = f"[{tr('mode.' + mode)}] {self.status}"
         img = self.font.render(text[:150], True, color)
         self.screen.blit(img, (8, rect.y + 5))
+        return rect
 
     def screenshot(self, path: str) -> None:
         pygame.image.save(self.screen, path)
@@ -528,14 +563,15 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             simulate: bool = False, frames: int | None = None, screenshot: str | None = None,
             frame_stats: bool = False, autosave: bool = False, ask: bool = True,
             robot_address: tuple[str, int] | None = None, connect: bool = False,
-            key: bytes | None = None, explore=None, untitled: bool = False) -> int:
+            key: bytes | None = None, explore=None, untitled: bool = False,
+            lang: str | None = None) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     try:
         app = App(map_path, save_on_close=autosave, robot_address=robot_address, key=key,
-                  ask_on_close=ask)
+                  ask_on_close=ask, lang=lang)
         if untitled:  # the bundled map: a copy to edit, saved only with Save as
             app.doc.path = None
     except pygame.error as e:
@@ -569,3 +605,15 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
     finally:
         saved = app.close()
     return 0 if saved else 1
+
+
+def reason_text(reason) -> str:
+    """Why there is no path, in the window's language."""
+    return tr("reason." + reason.name.lower())
+
+
+def _translation_paths() -> list[str]:
+    """Our translations for pygame_gui, once (every UIManager appends its paths to i18n's)."""
+    import i18n
+    path = str(DIRECTORY)
+    return [] if path in i18n.load_path else [path]

@@ -5,10 +5,13 @@ from __future__ import annotations
 import pygame
 
 from ..planning import Grid
+from .lang import tr, ui
 
 
 class EditMixin:
     """Mouse handling and map edits of :class:`pathbot.app.app.App`."""
+
+    refused_drop = False  # a marker was let go over a wall: the status says so after the re-plan
 
     # -- mouse: editing, markers, zoom and pan ----------------------------------------------
     def on_mouse(self, event: pygame.event.Event) -> None:
@@ -21,18 +24,15 @@ class EditMixin:
             if not self.view.area.collidepoint(event.pos):
                 return
             cell = self.view.to_cell(event.pos)
-            if event.button == 2 or (event.button == 1 and not self.edit_mode and not self.placing):
-                self.dragging = "pan"
-            elif event.button == 1 and self.placing:
+            if event.button == 1 and self.placing:
                 self.history.record(self.doc)
                 self.place_marker(self.placing, cell)
                 self.placing = None
-            elif event.button == 1 and cell == self.doc.start:
-                self.history.record(self.doc)
-                self.dragging = "start"
-            elif event.button == 1 and cell == self.doc.goal:
-                self.history.record(self.doc)
-                self.dragging = "goal"
+            elif event.button == 1 and cell in (self.doc.start, self.doc.goal):
+                self.history.record(self.doc)  # the markers drag in any mode
+                self.dragging = "start" if cell == self.doc.start else "goal"
+            elif event.button == 2 or (event.button == 1 and not self.edit_mode):
+                self.dragging = "pan"
             elif event.button in (1, 3) and self.edit_mode:
                 self.history.record(self.doc)  # one stroke, one undo
                 self.dragging = "paint" if event.button == 1 else "erase"
@@ -53,18 +53,24 @@ class EditMixin:
             was = self.dragging
             self.dragging = None
             self.last_cell = None
+            if was in ("start", "goal"):
+                self.check_drop(was, self.view.to_cell(event.pos))
             if was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
+                keep = self.status_key if getattr(self, "refused_drop", False) else None
                 self.find_path()  # after every stroke: the old path never lingers
+                if keep is not None:
+                    self.set_status(keep[0], error=True, **keep[1])
+            self.refused_drop = False
 
     def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
         g = self.doc.grid
         if not g.in_bounds(*cell):
             if not quiet:
-                self.set_status(f"{which} must be on the map", error=True)
+                self.set_status("off_map", error=True, which=tr("marker." + which))
             return
         if not g.is_free(*cell):
             if not quiet:
-                self.set_status(f"{which} cannot be on a wall", error=True)
+                self.set_status("on_wall", error=True, which=tr("marker." + which))
             return
         setattr(self.doc, which, cell)
         self.dirty_map = True
@@ -74,7 +80,16 @@ class EditMixin:
                 return
         else:
             self.robot.load([self.doc.start] if self.doc.start else [])
-        self.set_status(f"{which} at {cell[0]},{cell[1]}")
+        self.set_status("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])
+
+    def check_drop(self, which: str, cell: tuple[int, int]) -> None:
+        """A marker let go over a wall stays on the last free cell it passed; say so."""
+        at = getattr(self.doc, which)
+        g = self.doc.grid
+        if cell != at and g.in_bounds(*cell) and not g.is_free(*cell):
+            self.set_status("dropped_on_wall", error=True, which=tr("marker." + which),
+                            x=at[0], y=at[1])
+            self.refused_drop = True
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
         """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""
@@ -97,20 +112,19 @@ class EditMixin:
 
     def toggle_edit(self) -> None:
         self.edit_mode = not self.edit_mode
-        self.panel.edit.set_text("Edit: on" if self.edit_mode else "Edit: off")
-        self.set_status("edit: left-drag paints walls, right-drag erases, drag the markers"
-                        if self.edit_mode else "view: drag to pan, wheel to zoom")
+        self.panel.edit.set_text(ui("panel.edit_on" if self.edit_mode else "panel.edit_off"))
+        self.set_status("edit_help" if self.edit_mode else "view_help")
 
     def begin_placing(self, which: str) -> None:
         self.placing = which
-        self.set_status(f"click the map to place the {which}")
+        self.set_status("click_to_place", which=tr("marker." + which))
 
     def clear_walls(self) -> None:
         self.history.record(self.doc)
         self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
         self.dirty_map = True
         self.clear_plan()
-        self.set_status("walls cleared")
+        self.set_status("walls_cleared")
 
     def new_map(self) -> None:
         try:
@@ -118,7 +132,7 @@ class EditMixin:
             if not (2 <= w <= 2048 and 2 <= h <= 2048):
                 raise ValueError
         except ValueError:
-            self.set_status("new map size must be two whole numbers from 2 to 2048", error=True)
+            self.set_status("bad_new_size", error=True)
             return
         self.history.record(self.doc)
         self.doc.grid = Grid(w, h)
@@ -126,7 +140,7 @@ class EditMixin:
         self.dirty_map = True
         self.clear_plan()
         self.view.fit(self.doc.grid)
-        self.set_status(f"new {w}x{h} map")
+        self.set_status("new_map", w=w, h=h)
 
 
 def _line(a: tuple[int, int], b: tuple[int, int]):

@@ -12,6 +12,7 @@ from ..planning import PlanOptions
 from ..sim.explore import Explorer
 from ..sim.rangefinder import SensorSpec
 from . import colors as C
+from .lang import ui
 
 CELLS_PER_S = 12.0  # how fast the exploring disc moves on screen
 
@@ -24,11 +25,11 @@ class ExploreMixin:
 
     def toggle_explore(self) -> None:
         if self.explorer is not None:
-            self.stop_explore("explore stopped")
+            self.stop_explore("explore_stopped")
             return
         d = self.doc
         if d.start is None or d.goal is None:
-            self.set_status("set a start and a goal first", error=True)
+            self.set_status("need_markers", error=True)
             return
         r = d.robot
         self.start_explore(d.start, d.goal, SensorSpec(r.sensor_rays, r.sensor_fov, r.sensor_range),
@@ -38,14 +39,14 @@ class ExploreMixin:
         self.robot.running = False
         self.explorer = Explorer(self.doc.grid, start, goal, opts, sensor, self.doc.cell_size)
         self._explore_carry = 0.0
-        self.panel.explore.set_text("End exp.")
-        self.set_status(f"exploring: {sensor.rays} rays over {sensor.fov:g} deg, "
-                        f"{sensor.range_m:g} m; paint walls to block the way")
+        self.panel.explore.set_text(ui("panel.end_explore"))
+        self.set_status("exploring", rays=sensor.rays, fov=f"{sensor.fov:g}", range=f"{sensor.range_m:g}")
         self._rebuild()
 
     def stop_explore(self, message: str) -> None:
+        """Leave Explore mode, with ``message`` (a status key) in the status line."""
         self.explorer = None
-        self.panel.explore.set_text("Explore")
+        self.panel.explore.set_text(ui("panel.explore"))
         self.set_status(message)
         self._rebuild()
 
@@ -63,11 +64,12 @@ class ExploreMixin:
             self._rebuild()
         if e.done:
             r = e.report
-            text = (f"explore: reached the goal, {r.driven:.1f} cells driven "
-                    f"(optimal {r.optimal:.1f}), {r.replans} re-plans, {r.collisions} collisions"
-                    if r.reached else f"explore: not reached: {r.reason}")
-            self.set_status(text, error=not r.reached)
-            self.panel.explore.set_text("Explore")
+            if r.reached:
+                self.set_status("explore_reached", driven=f"{r.driven:.1f}", optimal=f"{r.optimal:.1f}",
+                                replans=r.replans, collisions=r.collisions)
+            else:
+                self.set_status("explore_failed", error=True, reason=r.reason)
+            self.panel.explore.set_text(ui("panel.explore"))
 
     def painted_while_exploring(self) -> None:
         if self.explorer is not None:

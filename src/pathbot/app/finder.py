@@ -10,12 +10,14 @@ import pygame_gui
 from pygame_gui.elements import UISelectionList, UIWindow
 
 from ..link.discovery import FoundRobot, browse
+from .lang import ui
 
 BROWSE_SECONDS = 2.0
 
 
 class RobotFinder:
-    """One search at a time; ``update()`` each frame returns a status message when one ends."""
+    """One search at a time; ``update()`` each frame returns a status message (a key and its
+    values) when one ends."""
 
     def __init__(self, manager: pygame_gui.UIManager, browse_fn=browse) -> None:
         self.manager = manager
@@ -30,13 +32,13 @@ class RobotFinder:
     def searching(self) -> bool:
         return self.thread is not None and self.thread.is_alive()
 
-    def start(self) -> str:
+    def start(self) -> tuple[str, dict]:
         if self.searching:
-            return "still searching for robots…"
+            return "still_searching", {}
         self.found, self.error = None, None
         self.thread = threading.Thread(target=self._run, name="pathbot-find", daemon=True)
         self.thread.start()
-        return f"searching for robots ({BROWSE_SECONDS:g} s)…"
+        return "searching", {"seconds": f"{BROWSE_SECONDS:g}"}
 
     def _run(self) -> None:
         try:
@@ -45,24 +47,24 @@ class RobotFinder:
             self.error = f"{type(e).__name__}: {e}"
             self.found = []
 
-    def update(self) -> str | None:
+    def update(self) -> tuple[str, dict] | None:
         """A status line once a search has ended (and the pick window opened), else None."""
         if self.thread is None or self.searching:
             return None
         self.thread = None
         if self.error:
-            return f"robot search failed: {self.error}"
+            return "search_failed", {"why": self.error}
         if not self.found:
-            return "no robots found (is the robot on this network? try its IP address)"
+            return "none_found", {}
         self._open_window()
-        return f"found {len(self.found)} robot(s): pick one"
+        return "found", {"n": len(self.found)}
 
     def _open_window(self) -> None:
         if self.window is not None:
             self.window.kill()
         rect = pygame.Rect(0, 0, 460, 60 + 26 * min(8, len(self.found)))
         rect.center = (self.manager.window_resolution[0] // 2, self.manager.window_resolution[1] // 3)
-        self.window = UIWindow(rect, self.manager, "Robots found", object_id="#robots_found")
+        self.window = UIWindow(rect, self.manager, ui("dialog.robots_found"), object_id="#robots_found")
         inner = self.window.get_container().get_rect()
         self.list = UISelectionList(pygame.Rect(0, 0, inner.w, inner.h),
                                     [r.line() for r in self.found], self.manager,

@@ -5,14 +5,15 @@ from __future__ import annotations
 import pygame
 
 from . import colors as C
+from .lang import tr
 
-ENTRIES = [
+ENTRIES = [  # legend.* keys
     ("free", C.FREE, "cell"), ("wall", C.WALL, "cell"), ("inflated", C.INFLATED, "cell"),
     ("explored", C.EXPLORED, "cell"), ("path", C.PATH, "cell"), ("start", C.START, "cell"),
     ("goal", C.GOAL, "cell"), ("waypoints", C.WAYPOINT, "line"), ("disc", C.ROBOT, "disc"),
-    ("disc trail", C.TRAIL, "line"), ("robot (reported)", C.REPORTED, "ring"),
-    ("robot trail", C.REPORTED_TRAIL, "line"), ("unseen wall", C.FAINT_WALL, "cell"),
-    ("sensor rays", C.RAY, "line"),
+    ("disc_trail", C.TRAIL, "line"), ("reported", C.REPORTED, "ring"),
+    ("reported_trail", C.REPORTED_TRAIL, "line"), ("unseen_wall", C.FAINT_WALL, "cell"),
+    ("rays", C.RAY, "line"),
 ]
 
 
@@ -32,5 +33,5 @@ def draw_legend(screen: pygame.Surface, font: pygame.font.Font, area: pygame.Rec
             pygame.draw.circle(box, colour, (x + 6, y + 8), 6)
         else:
             pygame.draw.circle(box, colour, (x + 6, y + 8), 6, 2)
-        box.blit(font.render(name, True, (225, 225, 225)), (x + 17, y))
+        box.blit(font.render(tr("legend." + name), True, (225, 225, 225)), (x + 17, y))
     screen.blit(box, (area.x + 6, area.bottom - h - 6))

@@ -15,11 +15,13 @@ from pygame_gui.elements import (
 )
 
 from ..planning import PlanOptions
+from .lang import ui
 
 ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps"}
 TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc's clock
-HEURISTICS = {"Euclidean": "euclidean", "Manhattan": "manhattan", "Octile": "octile",
-              "Chebyshev": "chebyshev"}
+HEURISTICS = {ui("heuristic." + h): h for h in ("euclidean", "manhattan", "octile", "chebyshev")}
+MANUAL_SPEED = (6.0, 0.5, 15.0)  # setWheelRadialSpeed, rad/s: the thesis's default, min, max
+TURN_SPEED = (1.5, 0.2, 6.0)     # wheel speed of A/D turns, rad/s: small corrections
 
 
 class Panel:
@@ -33,47 +35,45 @@ class Panel:
         self.x = 10
         self.w = rect.w - 34  # room for the scroll bar
         self.y = 8
-        self.section("Planner")
-        self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "Algorithm")
-        self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "Heuristic")
-        self.gain, self.d1, self.d2 = self.entries(("Gain K", f"{opts.weight:g}"),
+        self.section("planner")
+        self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "algorithm")
+        self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "heuristic")
+        self.gain, self.d1, self.d2 = self.entries((ui("panel.gain"), f"{opts.weight:g}"),
                                                    ("D1", f"{opts.d1:.6g}"), ("D2", f"{opts.d2:.6g}"))
-        self.diagonal, self.correction = self.checks(("Diagonal moves", opts.diagonal),
-                                                     ("Corner correction", opts.corner_correction))
-        self.inflate, self.shortcut = self.checks(("Robot inflation", opts.inflation > 0),
-                                                  ("Shortcut", False))
-        self.show_path, self.show_explored = self.checks(("Show path", True),
-                                                         ("Show explored", True))
-        self.find, self.clear_path, self.animate = self.buttons("Find path", "Clear path",
-                                                                "Animate: off")
+        self.diagonal, self.correction = self.checks(("diagonal", opts.diagonal),
+                                                     ("correction", opts.corner_correction))
+        self.inflate, self.shortcut = self.checks(("inflation", opts.inflation > 0),
+                                                  ("shortcut", False))
+        self.show_path, self.show_explored = self.checks(("show_path", True),
+                                                         ("show_explored", True))
+        self.find, self.clear_path, self.animate = self.buttons("find_path", "clear_path",
+                                                                "animate_off", weights=(6, 5, 6))
         self.readout = [self.label("") for _ in range(3)]
-        self.section("Simulation")
+        self.section("simulation")
         self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(
-            "Start", "Pause", "Reset", "Explore", reserve=62)
+            "start", "pause", "reset", "explore", reserve=62, weights=(4, 4, 4, 5))
         self.time_scale = UIDropDownMenu(list(TIME_SCALES), "1x",
                                          pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
                                          self.m, container=self.c)  # the disc's time scale
-        self.section("Edit")
-        self.edit, self.set_start, self.set_goal = self.buttons("Edit: off", "Set start", "Set goal")
+        self.section("edit")
+        self.edit, self.set_start, self.set_goal = self.buttons("edit_off", "set_start", "set_goal")
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
-            "Clear walls", "Save", "Save as", "Open")
+            "clear_walls", "save", "save_as", "open", weights=(6, 4, 5, 4))
         self.new_w, self.new_h, self.new_map = self.new_map_row()
-        self.section("Robot")
+        self.section("robot")
         self.host, self.port, self.connect = self.address_row()
-        self.key = self.entry("", "Key")
-        self.key.set_text_hidden(True)  # the link key; never saved with the map
-        self.find_robots, = self.buttons("Find robots (mDNS)")
+        self.key, self.find_robots = self.key_row()
         self.send_path, self.robot_start, self.robot_stop = self.buttons(
-            "Send path", "Start", "Stop")
+            "send_path", "start", "stop")
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
-            "W", "S", "A", "D", "Halt")
-        self.link_state = self.label("not connected")
+            "W", "S", "A", "D", "halt")
+        self.speed, self.turn, self.estop = self.teleop_rows()
+        self.link_state = self.label(ui("link.not_connected"))
         self.telemetry = [self.label("") for _ in range(2)]
         self.leds_anchor = UILabel(pygame.Rect(self.x, self.y + 2, self.w, 22), "", self.m,
                                    container=self.c)  # the LEDs and battery are drawn over it
-        self.y += 26
-        self.speed, self.estop = self.teleop_row()
-        self.c.set_scrollable_area_dimensions((rect.w - 24, self.y + 8))
+        self.y += 24
+        self.c.set_scrollable_area_dimensions((rect.w - 24, self.y))
 
     @property
     def leds_rect(self) -> pygame.Rect:
@@ -87,28 +87,21 @@ class Panel:
 
     # -- layout helpers -------------------------------------------------------------------
     def section(self, title: str) -> None:
-        self.y += 4
-        UILabel(pygame.Rect(self.x, self.y, self.w, 22), f"— {title} —", self.m, container=self.c)
-        self.y += 24
+        self.y += 2
+        UILabel(pygame.Rect(self.x, self.y - 1, self.w, 20), ui("panel." + title), self.m, container=self.c)
+        self.y += 20
 
     def label(self, text: str) -> UILabel:
-        lab = UILabel(pygame.Rect(self.x, self.y, self.w, 20), text, self.m, container=self.c)
-        self.y += 20
+        lab = UILabel(pygame.Rect(self.x, self.y - 1, self.w, 20), text, self.m, container=self.c)
+        self.y += 18
         return lab
 
     def dropdown(self, options: list[str], start: str, caption: str) -> UIDropDownMenu:
-        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m, container=self.c)
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), ui("panel." + caption), self.m, container=self.c)
         d = UIDropDownMenu(options, start, pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m,
                            container=self.c)
         self.y += 32
         return d
-
-    def entry(self, text: str, caption: str) -> UITextEntryLine:
-        UILabel(pygame.Rect(self.x, self.y, 90, 28), caption, self.m, container=self.c)
-        e = UITextEntryLine(pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m, container=self.c)
-        e.set_text(text)
-        self.y += 32
-        return e
 
     def entries(self, *items: tuple[str, str]) -> list[UITextEntryLine]:
         """Captioned entries side by side on one row (Gain K, D1, D2)."""
@@ -131,43 +124,76 @@ class Panel:
         out = []
         col = self.w // len(items)
         for i, (text, on) in enumerate(items):
-            out.append(UICheckBox(pygame.Rect(self.x + i * col, self.y + 3, 18, 18), text, self.m,
-                                  container=self.c, initial_state=on))
+            out.append(UICheckBox(pygame.Rect(self.x + i * col, self.y + 3, 18, 18),
+                                  ui("panel." + text), self.m, container=self.c, initial_state=on))
         self.y += 26
         return out
 
-    def buttons(self, *texts: str, reserve: int = 0) -> list[UIButton]:
-        col = (self.w - reserve) // len(texts)
-        out = [UIButton(pygame.Rect(self.x + i * col, self.y, col - 4, 28), t, self.m, container=self.c)
-               for i, t in enumerate(texts)]
+    def buttons(self, *texts: str, reserve: int = 0, weights: tuple[int, ...] = ()) -> list[UIButton]:
+        """A row of buttons; ``texts`` are panel.* keys, or one letter (W, A, S, D) shown as is;
+        ``weights`` share the width out unevenly."""
+        weights = weights or (1,) * len(texts)
+        unit = (self.w - reserve) / sum(weights)
+        out, x = [], 0.0
+        for t, wt in zip(texts, weights):
+            out.append(UIButton(pygame.Rect(self.x + round(x), self.y, round(unit * wt) - 4, 28),
+                                ui("panel." + t) if len(t) > 1 else t, self.m, container=self.c))
+            x += unit * wt
         self.y += 32
         return out
 
     def new_map_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
         q = (self.w - 8) // 4
-        UILabel(pygame.Rect(self.x, self.y, q, 28), "New W×H", self.m, container=self.c)
+        UILabel(pygame.Rect(self.x, self.y, q, 28), ui("panel.new_size"), self.m, container=self.c)
         w = UITextEntryLine(pygame.Rect(self.x + q, self.y, q - 4, 28), self.m, container=self.c)
         h = UITextEntryLine(pygame.Rect(self.x + 2 * q, self.y, q - 4, 28), self.m, container=self.c)
         w.set_text("35")
         h.set_text("35")
-        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), "New", self.m, container=self.c)
+        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), ui("panel.new"), self.m,
+                     container=self.c)
         self.y += 32
         return w, h, b
 
-    def teleop_row(self) -> tuple[UIHorizontalSlider, UIButton]:
-        """Manual speed (setWheelRadialSpeed, rad/s) and the big red STOP (also Esc)."""
-        slider = UIHorizontalSlider(pygame.Rect(self.x, self.y + 2, self.w - 128, 26), 6.0,
-                                    (0.5, 15.0), self.m, container=self.c)
-        stop = UIButton(pygame.Rect(self.x + self.w - 122, self.y, 122, 30), "STOP", self.m, container=self.c,
-                        object_id="#estop")
+    def key_row(self) -> tuple[UITextEntryLine, UIButton]:
+        """The link key (hidden, never saved with the map) and the mDNS Find button."""
+        UILabel(pygame.Rect(self.x, self.y, 50, 28), ui("panel.key"), self.m, container=self.c)
+        key = UITextEntryLine(pygame.Rect(self.x + 52, self.y, self.w - 226, 28), self.m, container=self.c)
+        key.set_text_hidden(True)
+        find = UIButton(pygame.Rect(self.x + self.w - 170, self.y, 170, 28), ui("panel.find_robots"),
+                        self.m, container=self.c)
         self.y += 32
-        return slider, stop
+        return key, find
+
+    def teleop_rows(self) -> tuple[UIHorizontalSlider, UIHorizontalSlider, UIButton]:
+        """Drive speed (setWheelRadialSpeed) and turn speed sliders, rad/s, each with its value,
+        under the big red STOP (also Esc) across the panel."""
+        stop = UIButton(pygame.Rect(self.x, self.y, self.w, 40), ui("panel.estop"), self.m,
+                        container=self.c, object_id="#estop")
+        sliders = []
+        for row, (name, (start, low, high)) in enumerate((("drive_speed", MANUAL_SPEED),
+                                                          ("turn_speed", TURN_SPEED))):
+            y = self.y + 44 + 30 * row
+            label = UILabel(pygame.Rect(self.x, y, 92, 28), ui("panel." + name), self.m,
+                            container=self.c, text_kwargs={"v": f"{start:.1f}"})
+            s = UIHorizontalSlider(pygame.Rect(self.x + 94, y + 1, self.w - 94, 26), start,
+                                   (low, high), self.m, container=self.c, click_increment=0.1)
+            s.caption, s.caption_key = label, ui("panel." + name)
+            sliders.append(s)
+        self.y += 104
+        return sliders[0], sliders[1], stop
+
+    @staticmethod
+    def show_value(slider: UIHorizontalSlider) -> float:
+        """A slider's value to one decimal, also shown in its caption."""
+        v = round(float(slider.get_current_value()), 1)
+        slider.caption.set_text(slider.caption_key, text_kwargs={"v": f"{v:.1f}"})
+        return v
 
     def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
         host = UITextEntryLine(pygame.Rect(self.x, self.y, self.w - 194, 28), self.m, container=self.c)
         port = UITextEntryLine(pygame.Rect(self.x + self.w - 190, self.y, 70, 28), self.m, container=self.c)
-        button = UIButton(pygame.Rect(self.x + self.w - 116, self.y, 116, 28), "Connect", self.m,
-                          container=self.c)
+        button = UIButton(pygame.Rect(self.x + self.w - 116, self.y, 116, 28), ui("panel.connect"),
+                          self.m, container=self.c)
         host.set_text("127.0.0.1")
         port.set_text("3333")
         self.y += 32

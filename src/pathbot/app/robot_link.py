@@ -8,6 +8,12 @@ import time
 from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
 from ..planning import to_metres
+from .lang import tr, ui, word
+
+TURNS = ("turnLeft", "turnRight")
+# the robot's state as the status line tells it (the robot reports it in getStatus)
+ROBOT_NEWS = {"driving": ("robot_driving", False), "arrived": ("robot_arrived", False),
+              "blocked": ("robot_blocked", True), "fault": ("robot_fault", True)}
 
 
 class RobotLinkMixin:
@@ -23,22 +29,23 @@ class RobotLinkMixin:
         try:
             key = key_from_text(self.panel.key.get_text()) or self.link_key
         except KeyFileError as e:
-            self.set_status(f"key: {e}", error=True)
+            self.set_status("bad_key", error=True, why=e)
             return
         try:
             port = int(self.panel.port.get_text())
             if not 0 < port < 65536:
                 raise ValueError
         except ValueError:
-            self.set_status("port must be a whole number 1..65535", error=True)
+            self.set_status("bad_port", error=True)
             return
-        self.link_state = f"connecting to {format_address(host, port)}…"
-        self.panel.link_state.set_text(self.link_state)
+        self.link_state = "connecting"
+        self.panel.link_state.set_text(ui("link.connecting"),
+                                       text_kwargs={"where": format_address(host, port)})
         self.link.connect(host, port, key)
 
     def robot_call(self, name: str, fn) -> None:
         if not self.link.connected:
-            self.set_status("not connected to a robot", error=True)
+            self.set_status("not_connected", error=True)
             return
         self.link.call(name, fn)
 
@@ -54,61 +61,92 @@ class RobotLinkMixin:
         self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
 
     def send_drive(self, cmd: str) -> None:
+        """W/S drive at the manual speed; A/D turn at the turn speed (small corrections)."""
         self.held.sent(time.monotonic())
         if not self.link.connected:
             if cmd != "noMovment":
-                self.set_status("not connected to a robot", error=True)
+                self.set_status("not_connected", error=True)
             return
-        self.link.call(cmd, lambda c: c.drive_manual(cmd))
+        turn = self.turn_speed if cmd in TURNS else None
+        self.link.call(cmd, lambda c: c.drive_manual(cmd, turn_speed=turn))
+        if cmd != "noMovment" and self.status_key[0] != "robot_manual":
+            self.set_status("robot_manual")
 
     def on_link_event(self, ev) -> None:
-        p = self.panel
-        if ev.kind == "connected":
-            self.link_lost = False
-            speed = getattr(self, "manual_speed", None)
-            if speed is not None:
-                self.link.call("speed", lambda c: c.set_wheel_speed(speed))
-            where = format_address(ev.data["host"], ev.data["port"])
-            self.link_state = f"connected {where}"
-            p.connect.set_text("Disconnect")
-            self.set_status(f"connected to {where}")
-        elif ev.kind == "disconnected":
-            self.link_state = "not connected"
-            self.link_lost = "user" not in ev.data.get("reason", "")
-            p.connect.set_text("Connect")
-            self.telemetry = {}
-            self.held.cmd = None
-            self.set_status(f"robot link closed: {ev.data.get('reason', '')}",
-                            error="user" not in ev.data.get("reason", ""))
-        elif ev.kind == "error":
-            self.set_status(f"robot: {ev.data['message']}", error=True)
-            if not self.link.connected:
-                self.link_state = "not connected"
-                p.connect.set_text("Connect")
+        handler = {"connected": self._on_connected, "disconnected": self._on_disconnected,
+                   "error": self._on_link_error, "telemetry": self._on_telemetry}.get(ev.kind)
+        if handler is not None:
+            handler(ev.data)
         elif ev.kind == "done" and ev.data["name"] == "send path":
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
-            self.set_status(f"path sent: {ev.data['result']} waypoints; press Start")
-        elif ev.kind == "telemetry":
-            self.telemetry = ev.data
-            x, y = ev.data["x"] / self.doc.cell_size, ev.data["y"] / self.doc.cell_size
-            if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
-                                                     y - self.reported_trail[-1][1]) > 0.05:
-                self.reported_trail.append((x, y))
-            self.link_state = (f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
-                               f"{ev.data['status'].get('mode', '?')} "
-                               f"{ev.data['status'].get('state', '?')}")
-        p.link_state.set_text(self.link_state)
-        t = self.telemetry
-        if t:
-            p.telemetry[0].set_text(f"wheels L {t['left']:+.2f}  R {t['right']:+.2f} rad/s")
-            err = self.cross_track_error()
-            p.telemetry[1].set_text(f"pose {t['x']:.2f} {t['y']:.2f} m {t['theta']:+.2f} rad"
-                                    + (f", xte {err * self.doc.cell_size * 100:.1f} cm"
-                                       if err is not None else ""))
+            self.set_status("path_sent", n=ev.data["result"])
+        self._show_telemetry()
+
+    def _on_connected(self, data: dict) -> None:
+        self.link_lost = False
+        self.robot_seen = None
+        speed = getattr(self, "manual_speed", None)
+        if speed is not None:
+            self.link.call("speed", lambda c: c.set_wheel_speed(speed))
+        where = format_address(data["host"], data["port"])
+        self.link_state = "connected"
+        self.panel.link_state.set_text(ui("link.connected"), text_kwargs={"where": where})
+        self.panel.connect.set_text(ui("panel.disconnect"))
+        self.set_status("connected", where=where)
+
+    def _on_disconnected(self, data: dict) -> None:
+        reason = data.get("reason", "")
+        self.link_lost = "user" not in reason
+        self.link_state = "lost" if self.link_lost else "not connected"
+        self.panel.link_state.set_text(ui("link.lost" if self.link_lost else "link.not_connected"))
+        self.panel.connect.set_text(ui("panel.connect"))
+        self.telemetry = {}
+        self.held.cmd = None
+        if self.link_lost:
+            self.set_status("link_lost", error=True, reason=reason)
         else:
+            self.set_status("disconnected")
+
+    def _on_link_error(self, data: dict) -> None:
+        self.set_status("robot_error", error=True, message=data["message"])
+        if not self.link.connected:
+            self.link_state = "not connected"
+            self.panel.link_state.set_text(ui("link.not_connected"))
+            self.panel.connect.set_text(ui("panel.connect"))
+
+    def _on_telemetry(self, data: dict) -> None:
+        self.telemetry = data
+        x, y = data["x"] / self.doc.cell_size, data["y"] / self.doc.cell_size
+        if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
+                                                 y - self.reported_trail[-1][1]) > 0.05:
+            self.reported_trail.append((x, y))
+        mode, state = data["status"].get("mode", "?"), data["status"].get("state", "?")
+        self.panel.link_state.set_text(ui("link.telemetry"), text_kwargs={
+            "ms": f"{data['rtt'] * 1000:.1f}", "mode": word("robot_mode", mode),
+            "state": word("robot_state", state)})
+        self._robot_news(mode, state)
+
+    def _robot_news(self, mode: str, state: str) -> None:
+        """Tell a change of the robot's state in the status line: driving, arrived, blocked."""
+        seen, self.robot_seen = self.robot_seen, (mode, state)
+        if seen is None or seen == (mode, state) or state not in ROBOT_NEWS:
+            return
+        name, error = ROBOT_NEWS[state]
+        self.set_status(name, error=error)
+
+    def _show_telemetry(self) -> None:
+        p, t = self.panel, self.telemetry
+        if not t:
             p.telemetry[0].set_text("")
             p.telemetry[1].set_text("")
+            return
+        p.telemetry[0].set_text(ui("link.wheels"), text_kwargs={"left": f"{t['left']:+.2f}",
+                                                                "right": f"{t['right']:+.2f}"})
+        err = self.cross_track_error()
+        xte = tr("link.xte", cm=f"{err * self.doc.cell_size * 100:.1f}") if err is not None else ""
+        p.telemetry[1].set_text(ui("link.pose"), text_kwargs={
+            "x": f"{t['x']:.2f}", "y": f"{t['y']:.2f}", "theta": f"{t['theta']:+.2f}", "xte": xte})
 
     def emergency_stop(self) -> None:
         """Esc: ``stop`` to the robot at once (every motion, any mode), and the disc halts."""
@@ -116,18 +154,23 @@ class RobotLinkMixin:
         self.held.cmd = None
         if self.link.connected:
             self.link.call("stop", lambda c: c.stop())
-            self.set_status("EMERGENCY STOP sent to the robot", error=True)
+            self.set_status("estop", error=True)
         else:
-            self.set_status("stopped (no robot connected)")
+            self.set_status("estop_local")
 
     def set_manual_speed(self, rad_s: float) -> None:
         """The speed slider: the robot's manual drive speed (setWheelRadialSpeed)."""
         v = round(rad_s, 1)
         if self.link.connected:
             self.link.call("speed", lambda c: c.set_wheel_speed(v))
-        self.set_status(f"manual speed {v:.1f} rad/s" + ("" if self.link.connected else
-                                                            " (sent when connected)"))
+        self.set_status("manual_speed" if self.link.connected else "manual_speed_later",
+                        v=f"{v:.1f}")
         self.manual_speed = v
+
+    def set_turn_speed(self, rad_s: float) -> None:
+        """The turn slider: the wheel speed of A/D turns (sent with each turn as setSpeed)."""
+        self.turn_speed = round(rad_s, 1)
+        self.set_status("turn_speed", v=f"{self.turn_speed:.1f}")
 
     def light_drive_buttons(self) -> None:
         """The on-screen W/A/S/D buttons look pressed while their key is held."""
@@ -150,17 +193,12 @@ class RobotLinkMixin:
             return
         self.panel.host.set_text(robot.address)
         self.panel.port.set_text(str(robot.port))
-        self.set_status(f"picked {robot.name} at {format_address(robot.address, robot.port)}: "
-                        "press Connect")
+        self.set_status("picked", name=robot.name, where=format_address(robot.address, robot.port))
 
     def link_colour(self) -> tuple[int, int, int]:
         """Green connected, amber connecting, red lost, grey not connected."""
-        state = self.link_state
-        if state.startswith("connected"):
-            return (80, 200, 90)
-        if state.startswith("connecting"):
-            return (230, 170, 40)
-        return (220, 70, 60) if getattr(self, "link_lost", False) else (120, 120, 120)
+        return {"connected": (80, 200, 90), "connecting": (230, 170, 40),
+                "lost": (220, 70, 60)}.get(self.link_state, (120, 120, 120))
 
     def draw_robot_lights(self) -> None:
         """The link state's colour, the robot's three status LEDs as it shows them, and its
@@ -182,13 +220,13 @@ class RobotLinkMixin:
             colour = _visible(leds[0][i]) if leds else (70, 70, 70)
             pygame.draw.circle(self.screen, colour, centre, 8)
             pygame.draw.circle(self.screen, (20, 20, 20), centre, 8, 1)
-        text, colour = "LEDs, battery", (150, 150, 150)
+        text, colour = tr("link.lights"), (150, 150, 150)
         if t:
             level = t["status"].get("battery_level", "unknown")
             battery = t.get("battery")
             text = (f"{leds[1] if leds else '?'}  "
-                    + (f"{battery[0]:.2f} V {battery[1]:.0f} %" if battery else "battery ?")
-                    + (f" {level}" if level in ("low", "cutoff") else ""))
+                    + (f"{battery[0]:.2f} V {battery[1]:.0f} %" if battery else tr("link.battery_unknown"))
+                    + (f" {word('battery', level)}" if level in ("low", "cutoff") else ""))
             colour = (235, 70, 60) if level in ("low", "cutoff") else (200, 220, 200)
         self.screen.blit(self.font.render(text, True, colour), (rect.x + 80, rect.y + 3))
 

@@ -12,6 +12,7 @@ from pygame_gui.windows import UIFileDialog
 
 from ..maps.errors import MapError
 from ..maps.loader import load_any
+from .lang import tr, ui
 
 
 class SavingMixin:
@@ -25,8 +26,8 @@ class SavingMixin:
 
     def update_title(self) -> None:
         d = self.doc
-        name = d.path.name if d.path else "new map"
-        title = f"pathbot — {name}{' *' if self.unsaved() else ''}"
+        name = d.path.name if d.path else tr("title.new_map")
+        title = tr("title.window", name=name, mark=" *" if self.unsaved() else "")
         if title != self._title:
             self._title = title
             pygame.display.set_caption(title)
@@ -41,7 +42,7 @@ class SavingMixin:
         start = str(self.doc.path) if self.doc.path else str(Path.cwd() / "map.json")
         rect = pygame.Rect(0, 0, 520, 420)
         rect.center = self.screen.get_rect().center
-        title = "Save map as" if action == "save as" else "Open map"
+        title = ui("dialog.save_as" if action == "save as" else "dialog.open")
         self.file_dialog = UIFileDialog(rect, self.manager, title, initial_file_path=start,
                                         allow_existing_files_only=action == "open",
                                         allow_picking_directories=False)
@@ -56,12 +57,12 @@ class SavingMixin:
 
     def open_map(self, path: str) -> None:
         if self.unsaved():
-            self.set_status("save or undo your changes first (Ctrl+S), then open", error=True)
+            self.set_status("open_unsaved", error=True)
             return
         try:
             doc = load_any(path)
         except MapError as e:
-            self.set_status(f"could not open: {e}", error=True)
+            self.set_status("open_failed", error=True, why=e)
             return
         self.doc = doc
         self.history.undos.clear()
@@ -69,7 +70,7 @@ class SavingMixin:
         self.dirty_map = False
         self._apply_doc()
         self.find_path()
-        self.set_status(f"opened {path}")
+        self.set_status("opened", path=path)
 
     # -- closing ------------------------------------------------------------------------------
     def request_close(self) -> None:
@@ -81,14 +82,15 @@ class SavingMixin:
             return
         rect = pygame.Rect(0, 0, 420, 150)
         rect.center = self.screen.get_rect().center
-        self.prompt = UIWindow(rect, self.manager, "Unsaved changes", object_id="#unsaved")
-        name = self.doc.path.name if self.doc.path else "the new map"
-        UILabel(pygame.Rect(10, 8, 380, 24), f"Save the changes to {name}?", self.manager,
-                container=self.prompt)
+        self.prompt = UIWindow(rect, self.manager, ui("dialog.unsaved"), object_id="#unsaved")
+        name = self.doc.path.name if self.doc.path else tr("dialog.the_new_map")
+        UILabel(pygame.Rect(10, 8, 380, 24), ui("dialog.save_changes"), self.manager,
+                container=self.prompt, text_kwargs={"name": name})
         self.prompt_buttons = {}
-        for i, label in enumerate(("Save", "Discard", "Cancel")):
-            b = UIButton(pygame.Rect(10 + i * 130, 46, 120, 32), label, self.manager, container=self.prompt)
-            self.prompt_buttons[b] = label
+        for i, choice in enumerate(("Save", "Discard", "Cancel")):
+            b = UIButton(pygame.Rect(10 + i * 130, 46, 120, 32), ui("dialog." + choice.lower()),
+                         self.manager, container=self.prompt)
+            self.prompt_buttons[b] = choice
 
     def on_prompt_button(self, button) -> bool:
         """A button of the close prompt; True if it was one."""
@@ -101,12 +103,12 @@ class SavingMixin:
             self.running = False
         elif choice == "Save":
             if self.doc.path is None:
-                self.set_status("this map has no file yet: use Save as", error=True)
+                self.set_status("no_file", error=True)
             elif self.save():
                 self.running = False
             # a failed save has said why in the status line; the window and the edits stay
         else:
-            self.set_status("close cancelled")
+            self.set_status("close_cancelled")
         return True
 
     def on_window_closed(self, window) -> None:

@@ -201,11 +201,16 @@ class RobotClient:
             raise ValueError(f"unknown drive command {command!r}")
         self._ok(command)
 
-    def drive_manual(self, command: str) -> None:
-        """Switch to manual mode if needed, then drive (what the W/A/S/D keys send)."""
+    def drive_manual(self, command: str, turn_speed: float | None = None) -> None:
+        """Switch to manual mode if needed, then drive (what the W/A/S/D keys send). With
+        ``turn_speed`` (rad/s) a turn spins the wheels at that speed (``setSpeed``) instead."""
         if self.status().get("mode") != "manual":
             self.set_mode("manual")
-        self.drive(command)
+        if turn_speed is not None and command in ("turnLeft", "turnRight"):
+            t = turn_speed if command == "turnRight" else -turn_speed
+            self.set_speed(t, -t)  # turnLeft: left -t, right +t, as the protocol's turnLeft
+        else:
+            self.drive(command)
 
     def set_speed(self, left: float, right: float) -> None:
         self._ok(f"setSpeed {P.number(left)} {P.number(right)}")
