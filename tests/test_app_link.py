@@ -55,8 +55,10 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
     assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
     d.click(app.panel.robot_start)
     gx, gy = (31.5 * 0.1, 17.5 * 0.1)
+    assert wait_frames(d, lambda: app.status == "robot driving the path", 5), app.status
     assert wait_frames(d, lambda: app.telemetry.get("status", {}).get("state") == "arrived", 30)
     wait_frames(d, lambda: False, 0.3)
+    assert app.status == "robot arrived" and not app.status_error  # the old news is gone
     t = app.telemetry
     assert math.hypot(t["x"] - gx, t["y"] - gy) < 0.05
     assert len(app.reported_trail) > 15
@@ -80,6 +82,7 @@ def test_w_key_drives_and_release_stops(app, robot_sim):
     left, right = watcher.wheel_speeds()
     assert left > 3 and right > 3
     assert watcher.status()["state"] == "driving"
+    assert app.status == "robot driving by hand"
     d.key_up(pygame.K_w)
     wait_frames(d, lambda: False, 0.3)
     assert watcher.status()["state"] in ("idle", "stopped")
@@ -100,7 +103,8 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     # the worker drops the link on its thread; its events reach the window on a later frame
     assert wait_frames(d, lambda: not app.link.connected and app.status_error, 5), app.status
     assert app.running
-    assert "lost" in app.status or "closed" in app.status or "robot" in app.status
+    assert app.status.startswith("lost link to the robot")
+    assert shown(app.panel.link_state) == "link lost" and app.link_colour() == (220, 70, 60)
     assert shown(app.panel.connect) == "Connect"
     d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash
     assert wait_frames(d, lambda: "refused" in app.status, 5), app.status

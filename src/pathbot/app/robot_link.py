@@ -133,7 +133,10 @@ class RobotLinkMixin:
         if seen is None or seen == (mode, state) or state not in ROBOT_NEWS:
             return
         name, error = ROBOT_NEWS[state]
-        self.set_status(name, error=error)
+        if name == "robot_driving" and mode == "manual":
+            name = "robot_manual"
+        if name != self.status_key[0]:
+            self.set_status(name, error=error)
 
     def _show_telemetry(self) -> None:
         p, t = self.panel, self.telemetry
