@@ -69,8 +69,7 @@ def test_paint_erase_and_move_markers_then_reload_the_saved_map(app, m02):
     from pathbot.maps.loader import load_any
     d = Driver(app)
     d.frames(2)
-    d.click(app.panel.edit)
-    assert app.edit_mode
+    assert app.edit_mode  # the editor starts ready to draw, as PathFinding.js
     g = app.doc.grid
     assert g.is_free(12, 3) and g.is_free(20, 3)
     d.drag(d.cell_pos(12, 3), d.cell_pos(20, 3), button=1)
@@ -82,7 +81,11 @@ def test_paint_erase_and_move_markers_then_reload_the_saved_map(app, m02):
     assert app.doc.start == (2, 30)
     d.drag(d.cell_pos(31, 17), d.cell_pos(31, 5), button=1)  # drag the goal marker
     assert app.doc.goal == (31, 5)
-    d.click_at(d.cell_pos(8, 5))  # a wall cell in edit mode gets painted, not a marker
+    assert not g.is_free(8, 5)
+    d.click_at(d.cell_pos(8, 5))  # a click on a wall erases it, as in PathFinding.js
+    assert g.is_free(8, 5)
+    d.click_at(d.cell_pos(8, 5))  # and on a free cell paints it
+    assert not g.is_free(8, 5)
     d.click(app.panel.set_goal)
     d.click_at(d.cell_pos(8, 5))  # the goal cannot go on a wall
     assert app.doc.goal == (31, 5) and "wall" in app.status
@@ -122,8 +125,14 @@ def test_zoom_pan_clear_and_new_map(app):
     d.frames(2)
     assert app.view.scale > scale
     ox = app.view.ox
-    d.drag(d.cell_pos(17, 17), (d.cell_pos(17, 17)[0] + 40, d.cell_pos(17, 17)[1]))
-    assert app.view.ox == pytest.approx(ox + 40, abs=2)
+    walls = app.doc.grid.blocked_cells()
+    d.drag(d.cell_pos(17, 17), (d.cell_pos(17, 17)[0] + 40, d.cell_pos(17, 17)[1]), button=2)
+    assert app.view.ox == pytest.approx(ox + 40, abs=2)  # the middle button pans while editing
+    d.click(app.panel.edit)
+    assert not app.edit_mode
+    d.drag(d.cell_pos(17, 17), (d.cell_pos(17, 17)[0] - 40, d.cell_pos(17, 17)[1]))
+    assert app.view.ox == pytest.approx(ox, abs=3)  # in view mode the left button pans
+    assert app.doc.grid.blocked_cells() == walls
     d.click(app.panel.clear_walls)
     assert app.doc.grid.blocked_cells() == []
     d.type_into(app.panel.new_w, "50")
@@ -137,7 +146,6 @@ def test_zoom_pan_clear_and_new_map(app):
 def test_no_path_and_bad_input_show_in_the_status_line(app):
     d = Driver(app)
     d.frames(2)
-    d.click(app.panel.edit)
     for y in range(1, 34):  # wall off the goal's column
         app.doc.grid.set_blocked(26, y)
     d.click(app.panel.find)

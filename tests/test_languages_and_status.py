@@ -94,7 +94,10 @@ def test_the_polish_window_through_real_events(tmp_path):
         d.click(app.panel.find)
         assert app.status.startswith("znaleziono ścieżkę")
         assert shown(app.panel.readout[0]) == "koszt 50.799 pól = 5.080 m"
+        assert shown(app.panel.edit) == "Edycja: wł."
         d.click(app.panel.edit)
+        assert shown(app.panel.edit) == "Edycja: wył." and app.status.startswith("podgląd:")
+        d.key(pygame.K_e)
         assert shown(app.panel.edit) == "Edycja: wł." and app.status.startswith("edycja:")
         d.drag(d.cell_pos(20, 3), d.cell_pos(24, 3))  # a wall stroke, re-planned at once
         assert app.status.startswith("znaleziono ścieżkę")
@@ -144,11 +147,11 @@ def test_planning_shows_before_the_result_and_no_path_says_why():
         app.status_log.clear()
         d.click(app.panel.find)
         assert list(app.status_log)[-2:] == ["planning", "path_found"]
-        d.click(app.panel.edit)
         gx, gy = app.doc.goal
         ring = [(gx + dx, gy + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if (dx, dy) != (0, 0)]
-        for x, y in ring:  # wall the goal in, one stroke a cell
-            d.click_at(d.cell_pos(x, y))
+        for x, y in ring:  # wall the goal in, one stroke a cell (a click on a wall erases it)
+            if app.doc.grid.is_free(x, y):
+                d.click_at(d.cell_pos(x, y))
         assert app.status == "no path: goal is in another connected region" and app.status_error
         d.click_at(d.cell_pos(gx - 1, gy), button=3)  # open it again: the message goes at once
         assert app.status.startswith("path found") and not app.status_error
@@ -160,6 +163,7 @@ def test_markers_drag_in_view_mode_and_a_drop_on_a_wall_is_refused_visibly():
     app, d = make()
     try:
         app.find_path()
+        d.key(pygame.K_e)  # view mode: the markers still drag
         assert not app.edit_mode
         sx, sy = app.doc.start
         g = app.doc.grid

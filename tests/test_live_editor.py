@@ -27,7 +27,6 @@ def test_a_stroke_replans_when_it_ends_and_the_old_path_never_lingers():
     try:
         old = list(app.result.path)
         x, y = old[len(old) // 2]
-        d.click(app.panel.edit)
         d.press(d.cell_pos(x - 1, y - 1))
         d.move(d.cell_pos(x + 1, y + 1), buttons=(1, 0, 0))
         assert app.result is None  # mid-stroke: no stale path on screen
@@ -43,7 +42,6 @@ def test_dragging_a_marker_replans_live():
     try:
         gx, gy = app.doc.goal
         target = next((gx - k, gy) for k in range(3, 12) if app.doc.grid.is_free(gx - k, gy))
-        d.click(app.panel.edit)
         d.press(d.cell_pos(gx, gy))
         d.move(d.cell_pos(*target), buttons=(1, 0, 0))
         assert app.doc.goal == target

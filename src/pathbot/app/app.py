@@ -85,7 +85,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.result: PlanResult | None = None
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
-        self.edit_mode = False
+        self.edit_mode = True   # drag draws walls at once, as in PathFinding.js; E toggles view
         self.placing: str | None = None     # "start" or "goal" after a Set button
         self.dragging: str | None = None    # "start", "goal", "paint", "erase" or "pan"
         self.last_cell: tuple[int, int] | None = None

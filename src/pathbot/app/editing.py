@@ -35,7 +35,9 @@ class EditMixin:
                 self.dragging = "pan"
             elif event.button in (1, 3) and self.edit_mode:
                 self.history.record(self.doc)  # one stroke, one undo
-                self.dragging = "paint" if event.button == 1 else "erase"
+                g = self.doc.grid
+                on_wall = g.in_bounds(*cell) and not g.is_free(*cell)  # PathFinding.js: from a wall, erase
+                self.dragging = "paint" if event.button == 1 and not on_wall else "erase"
                 self.last_cell = cell
                 self.paint(cell, cell, self.dragging == "paint")
         elif event.type == pygame.MOUSEMOTION and self.dragging:

@@ -56,7 +56,7 @@ class Panel:
                                          pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
                                          self.m, container=self.c)  # the disc's time scale
         self.section("edit")
-        self.edit, self.set_start, self.set_goal = self.buttons("edit_off", "set_start", "set_goal")
+        self.edit, self.set_start, self.set_goal = self.buttons("edit_on", "set_start", "set_goal")
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
             "clear_walls", "save", "save_as", "open", weights=(6, 4, 5, 4))
         self.new_w, self.new_h, self.new_map = self.new_map_row()
