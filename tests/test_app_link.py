@@ -127,7 +127,7 @@ def test_drive_tool_headless(robot_sim):
     w = drive.DriveWindow(robot_sim.host, robot_sim.port)
     try:
         end = time.monotonic() + 5
-        while time.monotonic() < end and "rtt" not in w.state.text:
+        while time.monotonic() < end and "rtt" not in shown(w.state):
             w.frame()
         pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_w, mod=0, unicode="w",
                                              scancode=0))
@@ -137,9 +137,9 @@ def test_drive_tool_headless(robot_sim):
                 w.frame()
             assert c.wheel_speeds()[0] > 2
             end = time.monotonic() + 2
-            while time.monotonic() < end and "+" not in w.wheels.text:
+            while time.monotonic() < end and "+" not in shown(w.wheels):
                 w.frame()
-            assert "wheels" in w.wheels.text and "L +" in w.wheels.text
+            assert "wheels" in shown(w.wheels) and "L +" in shown(w.wheels)
     finally:
         w.close()
 
@@ -174,9 +174,9 @@ def test_drive_tool_connects_from_its_fields(robot_sim):
     w = drive.DriveWindow("127.0.0.1", 1)  # nothing listens there
     try:
         end = time.monotonic() + 5
-        while time.monotonic() < end and "refused" not in w.state.text:
+        while time.monotonic() < end and "refused" not in shown(w.state):
             w.frame()
-        assert "refused" in w.state.text or "error" in w.state.text
+        assert "refused" in shown(w.state) or "error" in shown(w.state)
 
         class Shim:  # the gui Driver drives any object with frame(dt)
             def __init__(self, win):
@@ -188,8 +188,8 @@ def test_drive_tool_connects_from_its_fields(robot_sim):
         d.type_into(w.port, str(robot_sim.port))
         d.click(w.connect_button)
         end = time.monotonic() + 5
-        while time.monotonic() < end and "rtt" not in w.state.text:
+        while time.monotonic() < end and "rtt" not in shown(w.state):
             w.frame()
-        assert "connected" in w.state.text
+        assert "connected" in shown(w.state)
     finally:
         w.close()

@@ -19,7 +19,8 @@ from pathbot.app.app import App
 from pathbot.app.lang import DIRECTORY, choose
 from pathbot.link import RobotClient
 
-APP_SRC = Path(__file__).resolve().parent.parent / "src" / "pathbot" / "app"
+ROOT = Path(__file__).resolve().parent.parent
+WINDOWS = [*(ROOT / "src" / "pathbot" / "app").glob("*.py"), ROOT / "tools" / "drive.py"]
 PLACEHOLDER = re.compile(r"%\{(\w+)\}")
 
 
@@ -45,7 +46,7 @@ def test_english_and_polish_have_the_same_keys_and_placeholders():
 def used_keys() -> set[str]:
     """Every literal key the window's code passes to set_status, tr, ui and word."""
     keys = set()
-    for path in APP_SRC.glob("*.py"):
+    for path in WINDOWS:
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if not (isinstance(node, ast.Call) and node.args and isinstance(node.args[0], ast.Constant)):
                 continue
@@ -115,6 +116,18 @@ def test_the_polish_window_through_real_events(tmp_path):
     finally:
         app.running = False
         app.close()
+
+
+def test_the_drive_tool_speaks_polish(robot_sim):
+    sys.path.insert(0, str(ROOT / "tools"))
+    import drive
+    w = drive.DriveWindow("127.0.0.1", robot_sim.port, lang="pl")
+    try:
+        assert shown(w.connect_button) == "Połącz" and shown(w.buttons["forward"]) == "W naprzód"
+        assert wait_frames(Driver(w), lambda: shown(w.state).startswith("połączono, rtt"), 5)
+        assert pygame.display.get_caption()[0] == f"pathbot jazda — 127.0.0.1:{robot_sim.port}"
+    finally:
+        w.close()
 
 
 def run_sim(env_extra: dict[str, str], *args: str) -> str:

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """The seed's small manual-control window: W/A/S/D or buttons, a speed slider, live wheel speeds.
 
-Usage: drive.py [HOST[:PORT]] [--key-file PATH]. As in the thesis's manual window, the host
+Usage: drive.py [HOST[:PORT]] [--key-file PATH] [--lang en|pl]. As in the thesis's manual window, the host
 and port fields and the Connect button at the top connect to another robot at any time.
 Holding a key repeats its command every 150 ms (the robot's deadman stops it 500 ms after
-the last one); releasing it sends noMovment.
+the last one); releasing it sends noMovment. English or Polish, from --lang or the locale.
 """
 
 from __future__ import annotations
@@ -23,39 +23,43 @@ KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
 class DriveWindow:
     """A 420x340 window; ``frame()`` runs one loop iteration (tests call it)."""
 
-    def __init__(self, host: str, port: int, key: bytes | None = None) -> None:
+    def __init__(self, host: str, port: int, key: bytes | None = None, lang: str | None = None) -> None:
         import pygame
         import pygame_gui
         from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel, UITextEntryLine
 
+        from pathbot.app.lang import choose, tr, translation_paths, ui
         from pathbot.link import HeldDrive, LinkWorker
         from pathbot.link.protocol import format_address
+        self.tr, self.ui = tr, ui
         pygame.display.init()
         pygame.font.init()
-        pygame.display.set_caption(f"pathbot drive — {format_address(host, port)}")
         self.pg, self.gui = pygame, pygame_gui
         self.screen = pygame.display.set_mode((420, 340))
-        self.manager = pygame_gui.UIManager((420, 340))
+        self.manager = pygame_gui.UIManager((420, 340), starting_language=choose(lang),
+                                            translation_directory_paths=translation_paths())
+        pygame.display.set_caption(tr("drive.caption", where=format_address(host, port)))
         self.clock = pygame.time.Clock()
         R = pygame.Rect
         m = self.manager
         self.host = UITextEntryLine(R(10, 8, 200, 30), m)
         self.port = UITextEntryLine(R(216, 8, 80, 30), m)
-        self.connect_button = UIButton(R(302, 8, 108, 30), "Connect", m)
+        self.connect_button = UIButton(R(302, 8, 108, 30), ui("drive.connect"), m)
         self.host.set_text(host)
         self.port.set_text(str(port))
         self.key = key
         top = 44
         self.buttons = {
-            "forward": UIButton(R(160, top + 10, 100, 40), "W forward", m),
-            "turnLeft": UIButton(R(50, top + 60, 100, 40), "A left", m),
-            "noMovment": UIButton(R(160, top + 60, 100, 40), "stop", m),
-            "turnRight": UIButton(R(270, top + 60, 100, 40), "D right", m),
-            "backwards": UIButton(R(160, top + 110, 100, 40), "S back", m),
+            "forward": UIButton(R(160, top + 10, 100, 40), ui("drive.forward"), m),
+            "turnLeft": UIButton(R(50, top + 60, 100, 40), ui("drive.left"), m),
+            "noMovment": UIButton(R(160, top + 60, 100, 40), ui("drive.stop"), m),
+            "turnRight": UIButton(R(270, top + 60, 100, 40), ui("drive.right"), m),
+            "backwards": UIButton(R(160, top + 110, 100, 40), ui("drive.back"), m),
         }
         self.slider = UIHorizontalSlider(R(50, top + 170, 320, 26), 6.0, (0.0, 15.0), m)
-        self.speed_label = UILabel(R(50, top + 196, 320, 20), "speed 6.0 rad/s", m)
-        self.state = UILabel(R(10, top + 226, 400, 20), "connecting…", m)
+        self.speed_label = UILabel(R(50, top + 196, 320, 20), ui("drive.speed"), m,
+                                   text_kwargs={"v": "6.0"})
+        self.state = UILabel(R(10, top + 226, 400, 20), ui("drive.connecting"), m)
         self.wheels = UILabel(R(10, top + 250, 400, 20), "", m)
         self.link = LinkWorker(poll_interval=0.25)
         self.link.connect(host, port, key)
@@ -69,11 +73,12 @@ class DriveWindow:
         host = self.host.get_text().strip().strip("[]") or "127.0.0.1"
         text = self.port.get_text().strip()
         if not text.isdigit() or not 0 < int(text) < 65536:
-            self.state.set_text("error: the port is a whole number 1..65535")
+            self.state.set_text(self.ui("drive.bad_port"))
             return
         port = int(text)
-        self.state.set_text(f"connecting to {format_address(host, port)}…")
-        self.pg.display.set_caption(f"pathbot drive — {format_address(host, port)}")
+        where = format_address(host, port)
+        self.state.set_text(self.ui("drive.connecting_to"), text_kwargs={"where": where})
+        self.pg.display.set_caption(self.tr("drive.caption", where=where))
         self.link.connect(host, port, self.key)
 
     def send(self, cmd: str) -> None:
@@ -95,7 +100,7 @@ class DriveWindow:
                     self.send(cmd)
             elif e.type == gui.UI_HORIZONTAL_SLIDER_MOVED:
                 v = round(float(self.slider.get_current_value()), 1)
-                self.speed_label.set_text(f"speed {v:.1f} rad/s")
+                self.speed_label.set_text(self.ui("drive.speed"), text_kwargs={"v": f"{v:.1f}"})
                 self.link.call("speed", lambda c, v=v: c.set_wheel_speed(v))
             elif e.type in (pg.KEYDOWN, pg.KEYUP) and pg.key.name(e.key) in KEYS:
                 cmd = KEYS[pg.key.name(e.key)]
@@ -106,20 +111,26 @@ class DriveWindow:
         if again:
             self.send(again)
         for ev in self.link.events():
-            if ev.kind == "connected":
-                self.state.set_text(f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms")
-            elif ev.kind == "disconnected":
-                self.state.set_text(f"not connected: {ev.data.get('reason', '')}")
-            elif ev.kind == "error":
-                self.state.set_text(f"error: {ev.data['message']}"[:60])
-            elif ev.kind == "telemetry":
-                self.state.set_text(f"connected, rtt {ev.data['rtt'] * 1000:.1f} ms, "
-                                    f"{ev.data['status'].get('state', '')}")
-                self.wheels.set_text(f"wheels  L {ev.data['left']:+.2f}   R {ev.data['right']:+.2f} rad/s")
+            self.on_link_event(ev)
         self.manager.update(dt)
         self.screen.fill((36, 38, 44))
         self.manager.draw_ui(self.screen)
         pg.display.flip()
+
+    def on_link_event(self, ev) -> None:
+        from pathbot.app.lang import word
+        d, ui = ev.data, self.ui
+        if ev.kind == "connected":
+            self.state.set_text(ui("drive.connected"), text_kwargs={"ms": f"{d['rtt'] * 1000:.1f}"})
+        elif ev.kind == "disconnected":
+            self.state.set_text(ui("drive.not_connected"), text_kwargs={"reason": d.get("reason", "")})
+        elif ev.kind == "error":
+            self.state.set_text(ui("drive.error"), text_kwargs={"message": d["message"][:50]})
+        elif ev.kind == "telemetry":
+            self.state.set_text(ui("drive.state"), text_kwargs={
+                "ms": f"{d['rtt'] * 1000:.1f}", "state": word("robot_state", d["status"].get("state", ""))})
+            self.wheels.set_text(ui("drive.wheels"), text_kwargs={"left": f"{d['left']:+.2f}",
+                                                                  "right": f"{d['right']:+.2f}"})
 
     def close(self) -> None:
         self.link.close()
@@ -134,6 +145,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, help="quit after this many frames (scripts, tests)")
     ap.add_argument("--headless", action="store_true", help="no window (SDL dummy driver)")
     ap.add_argument("--key-file", help="the robot's link key, one line (default $PATHBOT_KEY_FILE)")
+    ap.add_argument("--lang", choices=("en", "pl"), help="English or Polish (default: from the locale)")
     args = ap.parse_args(argv)
     try:
         host, port = parse_address(args.address)
@@ -144,7 +156,7 @@ def main(argv: list[str] | None = None) -> int:
     if args.headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
     os.environ.setdefault("PYGAME_HIDE_SUPPORT_PROMPT", "1")
-    w = DriveWindow(host, port, key)
+    w = DriveWindow(host, port, key, lang=args.lang)
     n = 0
     try:
         while w.running and (args.frames is None or n < args.frames):

@@ -32,7 +32,7 @@ from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .history import History
-from .lang import DIRECTORY, choose, tr, ui
+from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
 from .panel import TURN_SPEED, Panel
 from .robot_link import RobotLinkMixin
@@ -66,7 +66,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.fps = fps
         self.lang = choose(lang)
         self.manager = pygame_gui.UIManager(SIZE, starting_language=self.lang,
-                                            translation_directory_paths=_translation_paths())
+                                            translation_directory_paths=translation_paths())
         self.manager.get_theme().load_theme(THEME)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
         self.font = pygame.font.Font(None, 22)
@@ -610,10 +610,3 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
 def reason_text(reason) -> str:
     """Why there is no path, in the window's language."""
     return tr("reason." + reason.name.lower())
-
-
-def _translation_paths() -> list[str]:
-    """Our translations for pygame_gui, once (every UIManager appends its paths to i18n's)."""
-    import i18n
-    path = str(DIRECTORY)
-    return [] if path in i18n.load_path else [path]

@@ -29,6 +29,12 @@ def choose(lang: str | None = None, env: dict[str, str] | None = None) -> str:
     return "en"
 
 
+def translation_paths() -> list[str]:
+    """Our translations for a UIManager, once (each UIManager adds its paths to i18n's list)."""
+    path = str(DIRECTORY)
+    return [] if path in i18n.load_path else [path]
+
+
 def ui(name: str) -> str:
     """A widget's text: the key pygame_gui translates when it draws the widget."""
     return NAMESPACE + name
