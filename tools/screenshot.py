@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Make the README screenshot: robot-sim driving the sent path beside the simulated disc.
 
-Usage: tools/screenshot.py [OUT.png] (default docs/screenshot.png); needs build/host/robot-sim.
+Usage: tools/screenshot.py [OUT.png] [--lang en|pl] (default docs/screenshot.png, English);
+needs build/host/robot-sim.
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import subprocess
 import sys
@@ -17,13 +19,18 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 def main() -> int:
-    out = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "docs" / "screenshot.png")
+    ap = argparse.ArgumentParser(description="Write the README screenshot.")
+    ap.add_argument("out", nargs="?", default=str(ROOT / "docs" / "screenshot.png"))
+    ap.add_argument("--lang", choices=("en", "pl"), default="en")
+    args = ap.parse_args()
+    out = args.out
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     from pathbot.app.app import App
     sim = subprocess.Popen([str(ROOT / "build" / "host" / "robot-sim"), "--port", "0", "--quiet",
                             "--time-scale", "2"], stdout=subprocess.PIPE, text=True)
     port = int(sim.stdout.readline().split()[1])
-    app = App(str(ROOT / "maps" / "m02.json"), save_on_close=False, robot_address=("127.0.0.1", port))
+    app = App(str(ROOT / "maps" / "m02.json"), save_on_close=False, robot_address=("127.0.0.1", port),
+              lang=args.lang)
     try:
         app.toggle_connect()
         app.find_path()
