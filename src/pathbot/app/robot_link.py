@@ -227,7 +227,7 @@ class RobotLinkMixin:
         if t:
             level = t["status"].get("battery_level", "unknown")
             battery = t.get("battery")
-            text = (f"{leds[1] if leds else '?'}  "
+            text = (f"{word('led', leds[1]) if leds else '?'}  "
                     + (f"{battery[0]:.2f} V {battery[1]:.0f} %" if battery else tr("link.battery_unknown"))
                     + (f" {word('battery', level)}" if level in ("low", "cutoff") else ""))
             colour = (235, 70, 60) if level in ("low", "cutoff") else (200, 220, 200)
