@@ -262,7 +262,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
         return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
     if not args.headless:
         from .app.app import run_app
-        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False)
+        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False, lang=args.lang)
     report = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size).run()
     for line in report.lines(doc.cell_size):
         print(line)
@@ -358,6 +358,8 @@ def _default_maps(args: argparse.Namespace) -> None:
 
 
 FORMATS_CHOICES = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")
+LANG_HELP = ("the window's language: en (English) or pl (Polish); default: from the locale "
+             "(LC_ALL, LC_MESSAGES, LANG), else English")
 KEY_HELP = ("file whose one line is the robot's link key (default: $PATHBOT_KEY_FILE; "
             "docs/SECURITY.md)")
 
@@ -409,9 +411,7 @@ def build_parser() -> argparse.ArgumentParser:
                                       "robot panel)")
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.add_argument("--key-file", help=KEY_HELP)
-    s.add_argument("--lang", choices=("en", "pl"),
-                   help="the window's language: English or Polish (default: from the locale, "
-                        "LC_ALL / LC_MESSAGES / LANG, else English)")
+    s.add_argument("--lang", choices=("en", "pl"), help=LANG_HELP)
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
@@ -436,6 +436,7 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--robot", type=_address, help="explore with robot-sim at HOST:PORT "
                                                  "(started with --map): its simScan senses")
     x.add_argument("--key-file", help=KEY_HELP)
+    x.add_argument("--lang", choices=("en", "pl"), help=LANG_HELP)
     add_planner_options(x)
     x.set_defaults(func=cmd_explore)
 

@@ -43,6 +43,11 @@ class RobotLinkMixin:
                                        text_kwargs={"where": format_address(host, port)})
         self.link.connect(host, port, key)
 
+    def find_robots(self) -> None:
+        """The Find robots button: an mDNS search off the frame loop (its end is told later)."""
+        name, values = self.finder.start()
+        self.set_status(name, **values)
+
     def robot_call(self, name: str, fn) -> None:
         if not self.link.connected:
             self.set_status("not_connected", error=True)
