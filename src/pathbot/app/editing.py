@@ -58,7 +58,7 @@ class EditMixin:
             if was in ("start", "goal"):
                 self.check_drop(was, self.view.to_cell(event.pos))
             if was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
-                keep = self.status_key if getattr(self, "refused_drop", False) else None
+                keep = self.status_key if self.refused_drop else None
                 self.find_path()  # after every stroke: the old path never lingers
                 if keep is not None:
                     self.set_status(keep[0], error=True, **keep[1])
