@@ -37,6 +37,8 @@ def test_the_installed_package_finds_its_maps_from_any_folder(installed, tmp_pat
     assert pkg.startswith(str(installed)) and default.startswith(str(installed)), where.stdout
     p = run(installed, tmp_path, "sim", "--headless", "--frames", "3", "--plan")
     assert p.returncode == 0, p.stderr
+    p = run(installed, tmp_path, "sim", "--headless", "--frames", "3", "--plan", "--lang", "pl")
+    assert p.returncode == 0 and "status: znaleziono ścieżkę" in p.stdout, p.stderr  # translations ship
     p = run(installed, tmp_path, "plan")
     assert p.returncode == 0 and "m02.json" in p.stdout and "cost" in p.stdout, p.stderr
     # a map named on the command line still means that file
