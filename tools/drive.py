@@ -28,10 +28,10 @@ class DriveWindow:
         import pygame_gui
         from pygame_gui.elements import UIButton, UIHorizontalSlider, UILabel, UITextEntryLine
 
-        from pathbot.app.lang import choose, tr, translation_paths, ui
+        from pathbot.app.lang import choose, tr, translation_paths, ui, word
         from pathbot.link import HeldDrive, LinkWorker
         from pathbot.link.protocol import format_address
-        self.tr, self.ui = tr, ui
+        self.tr, self.ui, self.word = tr, ui, word
         pygame.display.init()
         pygame.font.init()
         self.pg, self.gui = pygame, pygame_gui
@@ -118,7 +118,6 @@ class DriveWindow:
         pg.display.flip()
 
     def on_link_event(self, ev) -> None:
-        from pathbot.app.lang import word
         d, ui = ev.data, self.ui
         if ev.kind == "connected":
             self.state.set_text(ui("drive.connected"), text_kwargs={"ms": f"{d['rtt'] * 1000:.1f}"})
@@ -127,8 +126,9 @@ class DriveWindow:
         elif ev.kind == "error":
             self.state.set_text(ui("drive.error"), text_kwargs={"message": d["message"][:50]})
         elif ev.kind == "telemetry":
-            self.state.set_text(ui("drive.state"), text_kwargs={
-                "ms": f"{d['rtt'] * 1000:.1f}", "state": word("robot_state", d["status"].get("state", ""))})
+            state = self.word("robot_state", d["status"].get("state", ""))
+            self.state.set_text(ui("drive.state"), text_kwargs={"ms": f"{d['rtt'] * 1000:.1f}",
+                                                                "state": state})
             self.wheels.set_text(ui("drive.wheels"), text_kwargs={"left": f"{d['left']:+.2f}",
                                                                   "right": f"{d['right']:+.2f}"})
 
@@ -138,6 +138,7 @@ class DriveWindow:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from pathbot.app.lang import LANGUAGES
     from pathbot.link.keys import KeyFileError, resolve_key
     from pathbot.link.protocol import parse_address
     ap = argparse.ArgumentParser(description="Manual control window for the pathbot robot.")
@@ -145,7 +146,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--frames", type=int, help="quit after this many frames (scripts, tests)")
     ap.add_argument("--headless", action="store_true", help="no window (SDL dummy driver)")
     ap.add_argument("--key-file", help="the robot's link key, one line (default $PATHBOT_KEY_FILE)")
-    ap.add_argument("--lang", choices=("en", "pl"), help="English or Polish (default: from the locale)")
+    ap.add_argument("--lang", choices=tuple(LANGUAGES), help="English or Polish (default: from the locale)")
     args = ap.parse_args(argv)
     try:
         host, port = parse_address(args.address)

@@ -21,7 +21,8 @@ sys.path.insert(0, str(ROOT / "src"))
 def main() -> int:
     ap = argparse.ArgumentParser(description="Write the README screenshot.")
     ap.add_argument("out", nargs="?", default=str(ROOT / "docs" / "screenshot.png"))
-    ap.add_argument("--lang", choices=("en", "pl"), default="en")
+    from pathbot.app.lang import LANGUAGES
+    ap.add_argument("--lang", choices=tuple(LANGUAGES), default="en")
     args = ap.parse_args()
     out = args.out
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")

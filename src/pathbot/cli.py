@@ -10,6 +10,7 @@ import statistics
 import sys
 from pathlib import Path
 
+from .app.lang import LANGUAGES
 from .maps import MapError
 from .planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
 from .render_ascii import render
@@ -411,7 +412,7 @@ def build_parser() -> argparse.ArgumentParser:
                                       "robot panel)")
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.add_argument("--key-file", help=KEY_HELP)
-    s.add_argument("--lang", choices=("en", "pl"), help=LANG_HELP)
+    s.add_argument("--lang", choices=tuple(LANGUAGES), help=LANG_HELP)
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
@@ -436,7 +437,7 @@ def build_parser() -> argparse.ArgumentParser:
     x.add_argument("--robot", type=_address, help="explore with robot-sim at HOST:PORT "
                                                  "(started with --map): its simScan senses")
     x.add_argument("--key-file", help=KEY_HELP)
-    x.add_argument("--lang", choices=("en", "pl"), help=LANG_HELP)
+    x.add_argument("--lang", choices=tuple(LANGUAGES), help=LANG_HELP)
     add_planner_options(x)
     x.set_defaults(func=cmd_explore)
 
