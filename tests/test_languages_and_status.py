@@ -208,7 +208,7 @@ def test_a_and_d_turn_at_the_turn_speed_not_the_drive_speed(robot_sim):
         slider = app.panel.turn
         knob = slider.sliding_button.rect.center
         d.drag(knob, (slider.rect.left + 25, knob[1]))  # towards the slow end
-        assert app.turn_speed < 0.8 and shown(slider.caption) == f"Turn {app.turn_speed:.1f}"
+        assert app.turn_speed < 0.8 and shown(app.panel.captions[slider]) == f"Turn {app.turn_speed:.1f}"
         d.click_at(d.cell_pos(20, 20))
         d.key(pygame.K_a, up=False)
         assert wait_frames(d, lambda: watcher.wheel_speeds()[1] > app.turn_speed * 0.7, 3)

@@ -259,7 +259,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def _update_readout(self) -> None:
         r = self.result
-        lines: list = [None, None, None]
+        lines: list[tuple[str, dict]] = [("", {})] * 3
         if r is not None and r.found:
             line = ""
             if self.panel.shortcut.get_state() and len(self.waypoints) > 1:
@@ -273,8 +273,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         elif r is not None:
             lines = [("readout.no_path", {}), ("reason." + r.reason.name.lower(), {}),
                      ("readout.expanded", {"n": r.expanded})]
-        for lab, text in zip(self.panel.readout, lines):
-            name, values = text if text else ("", {})
+        for lab, (name, values) in zip(self.panel.readout, lines):
             lab.set_text(ui(name) if name else "",
                          text_kwargs={k: str(v) for k, v in values.items()})
 
@@ -289,7 +288,10 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     # -- status -----------------------------------------------------------------------------
     def set_status(self, name: str, /, error: bool = False, **values: object) -> None:
-        """Show the message ``status.<name>`` (translated when drawn), until the next one."""
+        """Show the message ``status.<name>`` (translated when drawn), until the next one;
+        the message already shown again changes nothing (held keys repeat theirs)."""
+        if (name, values) == self.status_key and error == self.status_error:
+            return
         self.status_key = (name, values)
         self.status_error = error
         self.status_log.append(name)

@@ -11,8 +11,6 @@ from .lang import tr, ui
 class EditMixin:
     """Mouse handling and map edits of :class:`pathbot.app.app.App`."""
 
-    refused_drop = False  # a marker was let go over a wall: the status says so after the re-plan
-
     # -- mouse: editing, markers, zoom and pan ----------------------------------------------
     def on_mouse(self, event: pygame.event.Event) -> None:
         if event.type == pygame.MOUSEWHEEL:
@@ -55,14 +53,10 @@ class EditMixin:
             was = self.dragging
             self.dragging = None
             self.last_cell = None
-            if was in ("start", "goal"):
-                self.check_drop(was, self.view.to_cell(event.pos))
             if was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
-                keep = self.status_key if self.refused_drop else None
                 self.find_path()  # after every stroke: the old path never lingers
-                if keep is not None:
-                    self.set_status(keep[0], error=True, **keep[1])
-            self.refused_drop = False
+            if was in ("start", "goal"):
+                self.check_drop(was, self.view.to_cell(event.pos))  # after the plan's own line
 
     def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
         g = self.doc.grid
@@ -91,7 +85,6 @@ class EditMixin:
         if cell != at and g.in_bounds(*cell) and not g.is_free(*cell):
             self.set_status("dropped_on_wall", error=True, which=tr("marker." + which),
                             x=at[0], y=at[1])
-            self.refused_drop = True
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
         """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""

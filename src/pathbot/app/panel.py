@@ -170,6 +170,7 @@ class Panel:
         stop = UIButton(pygame.Rect(self.x, self.y, self.w, 40), ui("panel.estop"), self.m,
                         container=self.c, object_id="#estop")
         sliders = []
+        self.captions: dict[UIHorizontalSlider, UILabel] = {}  # each slider's "Speed 6.0" label
         for row, (name, (start, low, high)) in enumerate((("drive_speed", MANUAL_SPEED),
                                                           ("turn_speed", TURN_SPEED))):
             y = self.y + 44 + 30 * row
@@ -177,16 +178,16 @@ class Panel:
                             container=self.c, text_kwargs={"v": f"{start:.1f}"})
             s = UIHorizontalSlider(pygame.Rect(self.x + 94, y + 1, self.w - 94, 26), start,
                                    (low, high), self.m, container=self.c, click_increment=0.1)
-            s.caption, s.caption_key = label, ui("panel." + name)
+            self.captions[s] = label
             sliders.append(s)
         self.y += 104
         return sliders[0], sliders[1], stop
 
-    @staticmethod
-    def show_value(slider: UIHorizontalSlider) -> float:
-        """A slider's value to one decimal, also shown in its caption."""
+    def show_value(self, slider: UIHorizontalSlider) -> float:
+        """A slider's value to one decimal, also shown in its caption (which keeps its key)."""
         v = round(float(slider.get_current_value()), 1)
-        slider.caption.set_text(slider.caption_key, text_kwargs={"v": f"{v:.1f}"})
+        caption = self.captions[slider]
+        caption.set_text(caption.text, text_kwargs={"v": f"{v:.1f}"})
         return v
 
     def address_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:

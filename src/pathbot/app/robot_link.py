@@ -11,6 +11,8 @@ from ..planning import to_metres
 from .lang import tr, ui, word
 
 TURNS = ("turnLeft", "turnRight")
+LINK_TEXT = {"not connected": "link.not_connected", "connecting": "link.connecting",
+             "connected": "link.connected", "lost": "link.lost"}  # the panel's link line
 # the robot's state as the status line tells it (the robot reports it in getStatus)
 ROBOT_NEWS = {"driving": ("robot_driving", False), "arrived": ("robot_arrived", False),
               "blocked": ("robot_blocked", True), "fault": ("robot_fault", True)}
@@ -38,10 +40,15 @@ class RobotLinkMixin:
         except ValueError:
             self.set_status("bad_port", error=True)
             return
-        self.link_state = "connecting"
-        self.panel.link_state.set_text(ui("link.connecting"),
-                                       text_kwargs={"where": format_address(host, port)})
+        self.show_link("connecting", where=format_address(host, port))
         self.link.connect(host, port, key)
+
+    def show_link(self, state: str, **values: str) -> None:
+        """The link's state (not connected, connecting, connected, lost), its line in the
+        panel and the Connect / Disconnect button."""
+        self.link_state = state
+        self.panel.link_state.set_text(ui(LINK_TEXT[state]), text_kwargs=values)
+        self.panel.connect.set_text(ui("panel.disconnect" if state == "connected" else "panel.connect"))
 
     def find_robots(self) -> None:
         """The Find robots button: an mDNS search off the frame loop (its end is told later)."""
@@ -74,7 +81,7 @@ class RobotLinkMixin:
             return
         turn = self.turn_speed if cmd in TURNS else None
         self.link.call(cmd, lambda c: c.drive_manual(cmd, turn_speed=turn))
-        if cmd != "noMovment" and self.status_key[0] != "robot_manual":
+        if cmd != "noMovment":
             self.set_status("robot_manual")
 
     def on_link_event(self, ev) -> None:
@@ -89,26 +96,21 @@ class RobotLinkMixin:
         self._show_telemetry()
 
     def _on_connected(self, data: dict) -> None:
-        self.link_lost = False
         self.robot_seen = None
         speed = getattr(self, "manual_speed", None)
         if speed is not None:
             self.link.call("speed", lambda c: c.set_wheel_speed(speed))
         where = format_address(data["host"], data["port"])
-        self.link_state = "connected"
-        self.panel.link_state.set_text(ui("link.connected"), text_kwargs={"where": where})
-        self.panel.connect.set_text(ui("panel.disconnect"))
+        self.show_link("connected", where=where)
         self.set_status("connected", where=where)
 
     def _on_disconnected(self, data: dict) -> None:
         reason = data.get("reason", "")
-        self.link_lost = "user" not in reason
-        self.link_state = "lost" if self.link_lost else "not connected"
-        self.panel.link_state.set_text(ui("link.lost" if self.link_lost else "link.not_connected"))
-        self.panel.connect.set_text(ui("panel.connect"))
+        lost = "user" not in reason
+        self.show_link("lost" if lost else "not connected")
         self.telemetry = {}
         self.held.cmd = None
-        if self.link_lost:
+        if lost:
             self.set_status("link_lost", error=True, reason=reason)
         else:
             self.set_status("disconnected")
@@ -116,9 +118,7 @@ class RobotLinkMixin:
     def _on_link_error(self, data: dict) -> None:
         self.set_status("robot_error", error=True, message=data["message"])
         if not self.link.connected:
-            self.link_state = "not connected"
-            self.panel.link_state.set_text(ui("link.not_connected"))
-            self.panel.connect.set_text(ui("panel.connect"))
+            self.show_link("not connected")
 
     def _on_telemetry(self, data: dict) -> None:
         self.telemetry = data
@@ -140,8 +140,7 @@ class RobotLinkMixin:
         name, error = ROBOT_NEWS[state]
         if name == "robot_driving" and mode == "manual":
             name = "robot_manual"
-        if name != self.status_key[0]:
-            self.set_status(name, error=error)
+        self.set_status(name, error=error)
 
     def _show_telemetry(self) -> None:
         p, t = self.panel, self.telemetry
