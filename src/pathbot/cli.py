@@ -63,14 +63,30 @@ def options_from_args(args: argparse.Namespace, base: PlanOptions | None = None,
     return PlanOptions(**fields)
 
 
+def _query(args: argparse.Namespace, doc) -> tuple[tuple[int, int], tuple[int, int]] | None:
+    """--start and --goal, else the map's; None (the error printed) when either is missing."""
+    start, goal = args.start or doc.start, args.goal or doc.goal
+    if start is None or goal is None:
+        print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
+        return None
+    return start, goal
+
+
+def _timeout_ok(args: argparse.Namespace) -> bool:
+    """--timeout is a finite number of seconds > 0; else the error is printed."""
+    if args.timeout > 0 and math.isfinite(args.timeout):
+        return True
+    print("error: --timeout takes seconds > 0", file=sys.stderr)
+    return False
+
+
 def cmd_plan(args: argparse.Namespace) -> int:
     from .maps.loader import load_any
     loaded = load_any(args.map)
-    start = args.start or loaded.start
-    goal = args.goal or loaded.goal
-    if start is None or goal is None:
-        print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
+    query = _query(args, loaded)
+    if query is None:
         return 2
+    start, goal = query
     cell_size = args.cell_size or (loaded.cell_size if loaded.source in ("pathbot", "thesis", "ros")
                                    else None)
     opts = options_from_args(args, loaded.options, cell_size)
@@ -244,10 +260,10 @@ def cmd_explore(args: argparse.Namespace) -> int:
     from .sim.explore import Explorer
     from .sim.rangefinder import SensorSpec
     doc = load_any(args.map)
-    start, goal = args.start or doc.start, args.goal or doc.goal
-    if start is None or goal is None:
-        print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
+    query = _query(args, doc)
+    if query is None:
         return 2
+    start, goal = query
     for name, cell in (("start", start), ("goal", goal)):
         if not doc.grid.is_free(*cell):
             print(f"error: the {name} {cell[0]},{cell[1]} is not a free cell of the map", file=sys.stderr)
@@ -284,8 +300,7 @@ def _place_robot(port: int, doc) -> None:
 
 def cmd_robots(args: argparse.Namespace) -> int:
     from .link.discovery import browse
-    if not (args.timeout > 0 and math.isfinite(args.timeout)):
-        print("error: --timeout takes seconds > 0", file=sys.stderr)
+    if not _timeout_ok(args):
         return 2
     found = browse(args.timeout)
     for robot in found:
@@ -341,8 +356,7 @@ def _link_key(args: argparse.Namespace) -> bytes | None:
 
 def cmd_send(args: argparse.Namespace) -> int:
     from .link.send import send_map
-    if not (args.timeout > 0 and math.isfinite(args.timeout)):
-        print("error: --timeout takes seconds > 0", file=sys.stderr)
+    if not _timeout_ok(args):
         return 2
     return send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
                     shortcut_on=args.shortcut, key=_link_key(args))
