@@ -13,14 +13,15 @@ SPEEDS = (25, 100, 400, 1600, 6400, 25600)  # cells a second
 class AnimationMixin:
     """Animated-search state and actions of :class:`pathbot.app.app.App`."""
 
-    animating = False
+    animate = False     # the Animate toggle: every plan is played
+    animating = False   # a play is running
     anim_paused = False
     anim_index = 0
     anim_carry = 0.0
     anim_speed = 2  # index into SPEEDS
 
     def toggle_animation(self) -> None:
-        self.animate = not getattr(self, "animate", False)
+        self.animate = not self.animate
         self.panel.animate.set_text(ui("panel.animate_on" if self.animate else "panel.animate_off"))
         if self.animate and self.result is not None:
             self.start_animation()

@@ -242,7 +242,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
-        if getattr(self, "animate", False) and self.dragging is None:
+        if self.animate and self.dragging is None:
             self.start_animation()  # a drag re-plans live: no replay until it ends
         else:
             self.animating = False

@@ -22,6 +22,8 @@ class RobotLinkMixin:
     """Robot-link actions and link events of :class:`pathbot.app.app.App`; the network work
     itself runs on ``self.link`` (a LinkWorker thread)."""
 
+    manual_speed: float | None = None  # the Speed slider's value once moved, sent on connect
+
     # -- the robot link ---------------------------------------------------------------------
     def toggle_connect(self) -> None:
         if self.link.connected:
@@ -97,7 +99,7 @@ class RobotLinkMixin:
 
     def _on_connected(self, data: dict) -> None:
         self.robot_seen = None
-        speed = getattr(self, "manual_speed", None)
+        speed = self.manual_speed
         if speed is not None:
             self.link.call("speed", lambda c: c.set_wheel_speed(speed))
         where = format_address(data["host"], data["port"])
