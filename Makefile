@@ -66,11 +66,7 @@ test: setup
 
 bench: setup
 	$(PY) -m pip install -q -e '.[dev,bench]'
-	$(PY) benchmarks/planner_vs_peers.py
-	$(PY) benchmarks/robot_sim_load.py --robot-sim $(ROBOT_SIM)
-	$(PY) benchmarks/wheel_step_response.py --wheel-step $(BUILD)/wheel-step
-	$(PY) benchmarks/gui_frames.py
-	$(PY) benchmarks/replanning.py
+	$(PY) benchmarks/run_all.py --build $(BUILD)
 
 fuzz: sysdeps
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)

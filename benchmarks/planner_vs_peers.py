@@ -204,7 +204,16 @@ def main() -> int:
     _, ts = run_pathbot(small, sc, "astar")
     print(f"\n{SMALL} (49x49): A* mean {ts / len(sc) * 1000:.3f} ms per plan")
     print(f"cost mismatches: {mismatches}")
-    return 1 if mismatches else 0
+    goals = [("A* vs pathfinding", "pathfinding", a, 4.0), ("A* vs networkx", "networkx", a, 3.0),
+             ("JPS vs pathfinding", "pathfinding", j, 20.0)]
+    ok = not mismatches
+    for what, peer, mine, want in goals:
+        if peer in totals:
+            got = totals[peer] / mine
+            ok &= got >= want
+            print(f"target {what} >= {want:g}x: {got:.1f}x {'met' if got >= want else 'MISSED'}")
+    print(f"target no cost mismatch: {'met' if not mismatches else 'MISSED'}")
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":

@@ -65,7 +65,8 @@ def main() -> int:
         print(f"{name:18} {len(pairs):8} {d:11.3f} {a:9.3f} {a / d:8.1f}x", flush=True)
     median = statistics.median(ratios)
     print(f"median re-plan speed-up over A* from scratch (target 5x): {median:.1f}x")
-    return 0
+    print(f"target 5x: {'met' if median >= 5 else 'MISSED'}")
+    return 0 if median >= 5 else 1
 
 
 if __name__ == "__main__":

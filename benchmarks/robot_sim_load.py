@@ -2,9 +2,10 @@
 """Load robot-sim over loopback: pipelined requests on one and on four connections.
 
 Counts every reply, checks their order (a marker every 100 requests), and reports the
-control loop's period jitter measured by robot-sim while under load. Target: at least
-20,000 requests a second on one connection, no lost or reordered reply, the period
-within 10 % of 100 ms.
+control loop's period measured by robot-sim while under load (in simulated time, which runs
+in lock-step with the control loop), and how far simulated time fell behind real time.
+Target: at least 20,000 requests a second on one connection, no lost or reordered reply,
+the simulated period within 1 % of 100 ms and no watchdog trip.
 """
 
 from __future__ import annotations
@@ -100,7 +101,9 @@ def main() -> int:
         r = res["one"]
         print(f"one connection: {r['replies']}/{r['sent']} replies, {r['mismatched']} wrong or "
               f"out of order, {r['rate']:,.0f} requests/s")
-        ok &= r["replies"] == r["sent"] and r["mismatched"] == 0 and r["rate"] >= 20000
+        one_ok = r["replies"] == r["sent"] and r["mismatched"] == 0 and r["rate"] >= 20000
+        print(f"target 20,000 requests/s, none lost or reordered: {'met' if one_ok else 'MISSED'}")
+        ok &= one_ok
         total = lost = wrong = 0
         t0 = time.perf_counter()
         while True:
@@ -122,9 +125,14 @@ def main() -> int:
         stats = dict(kv.split("=") for kv in ask(port, "simStats").split())
         mean, lo, hi = (float(stats[k]) for k in ("period_ms_mean", "period_ms_min", "period_ms_max"))
         jitter = max(hi - 100.0, 100.0 - lo)
-        print(f"control period under load: mean {mean:.2f} ms, min {lo:.2f}, max {hi:.2f} "
-              f"(worst deviation {jitter:.2f} ms = {jitter:.1f} %) over {stats['steps']} steps")
-        ok &= jitter <= 10.0
+        print(f"control period under load, simulated time: mean {mean:.2f} ms, min {lo:.2f}, "
+              f"max {hi:.2f} (worst deviation {jitter:.2f} ms = {jitter:.1f} %) over {stats['steps']} steps")
+        print(f"simulated time fell behind real time by {float(stats['behind_ms']):.0f} ms in "
+              f"{float(stats['real_s']):.1f} s (lock-step: the run is the same, only slower); "
+              f"watchdog trips {stats['watchdog_trips']}")
+        ok &= jitter <= 1.0 and stats["watchdog_trips"] == "0"
+        print(f"target period within 1 % in simulated time, no watchdog trip: "
+              f"{'met' if jitter <= 1.0 and stats['watchdog_trips'] == '0' else 'MISSED'}")
     finally:
         proc.terminate()
         proc.wait(5)

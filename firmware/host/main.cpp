@@ -15,6 +15,8 @@
 #include "robot_core/robot.hpp"
 #include "robot_core/watchdog.hpp"
 #include "key_file.hpp"
+#include "lockstep.hpp"
+#include "map_upload.hpp"
 #include "robot_crypto/crypto.hpp"
 #include "robot_net/server.hpp"
 #include "sim_hal.hpp"
@@ -34,6 +36,8 @@ struct Options {
     std::string map;
     double cell_size = 0.1;
     double radius = 0.07;
+    double fix_interval = 1.0;
+    double fix_sigma = 0.01;
 };
 
 [[noreturn]] void usage(int code) {
@@ -54,6 +58,10 @@ struct Options {
                  "                  robot, a disc, stops where it would touch a wall\n"
                  "  --cell-size M   metres per map cell (default 0.1)\n"
                  "  --radius M      the robot disc's radius (default 0.07)\n"
+                 "  --fix-interval S  a position fix (the true position plus noise) every S\n"
+                 "                  simulated seconds, the stand-in for a localization system\n"
+                 "                  (default 1; 0: none, odometry alone)\n"
+                 "  --fix-sigma M   the fix's noise, metres (default 0.01)\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);
 }
@@ -79,6 +87,8 @@ Options parse(int argc, char** argv) {
             else if (a == "--map") o.map = value();
             else if (a == "--cell-size") o.cell_size = std::stod(value());
             else if (a == "--radius") o.radius = std::stod(value());
+            else if (a == "--fix-interval") o.fix_interval = std::stod(value());
+            else if (a == "--fix-sigma") o.fix_sigma = std::stod(value());
             else if (a == "--help" || a == "-h") usage(0);
             else usage(2);
         } catch (const std::exception&) {
@@ -87,7 +97,8 @@ Options parse(int argc, char** argv) {
     }
     if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000) ||
         o.max_clients < 1 || o.max_clients > 64 || o.idle_evict_ms < 0 ||
-        !(o.cell_size > 0 && o.cell_size < 1000) || !(o.radius >= 0 && o.radius < 100))
+        !(o.cell_size > 0 && o.cell_size < 1000) || !(o.radius >= 0 && o.radius < 100) ||
+        !(o.fix_interval >= 0 && o.fix_interval <= 3600) || !(o.fix_sigma >= 0 && o.fix_sigma <= 10))
         usage(2);
     return o;
 }
@@ -103,42 +114,33 @@ struct PeriodStats {
     }
 };
 
+// simMapBegin W H CELL [RADIUS], simMapRow Y X HEX, simMapEnd (map_upload.hpp).
+robot::Reply map_command(sim::MapUpload& upload, sim::SimWorld& world,
+                         const std::vector<std::string_view>& w) {
+    std::vector<double> n;
+    const std::size_t numbers = w[0] == "simMapRow" ? 2 : w.size() - 1;
+    for (std::size_t i = 1; i <= numbers && i < w.size(); ++i) {
+        const auto v = robot::parse_number(w[i]);
+        if (!v) return robot::Reply::error("bad number: " + std::string(w[i].substr(0, 32)));
+        n.push_back(*v);
+    }
+    std::string err;
+    if (w[0] == "simMapBegin") {
+        if (w.size() != 4 && w.size() != 5)
+            return robot::Reply::error("wrong number of arguments: simMapBegin takes W H CELL [RADIUS]");
+        err = upload.begin(n[0], n[1], n[2], w.size() == 5 ? n[3] : world.radius());
+    } else if (w[0] == "simMapRow") {
+        if (w.size() != 4) return robot::Reply::error("wrong number of arguments: simMapRow takes Y X HEX");
+        err = upload.row(n[0], n[1], w[3]);
+    } else {
+        if (w.size() != 1) return robot::Reply::error("wrong number of arguments: simMapEnd takes 0");
+        auto map = upload.finish(err);
+        if (map) world.set_world(std::move(map), upload.radius());
+    }
+    return err.empty() ? robot::Reply::ok() : robot::Reply::error(err);
+}
+
 }  // namespace
-
-// The physics runs on its own thread, so that it, and the motor watchdog with it, go on
-// while the io/control thread is stalled (simStall), as the ESP32's esp_timer task does.
-class Physics {
-public:
-    Physics(sim::SimWorld& world, robot::MotorWatchdog& wd, double time_scale)
-        : world_(world), wd_(wd), scale_(time_scale), thread_([this] { run(); }) {}
-    ~Physics() {
-        running_ = false;
-        thread_.join();
-    }
-
-private:
-    void run() {
-        using clock = std::chrono::steady_clock;
-        auto last = clock::now();
-        while (running_) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));
-            const auto now = clock::now();
-            const double real_us = std::chrono::duration<double, std::micro>(now - last).count();
-            last = now;
-            world_.advance(static_cast<uint64_t>(real_us * scale_));
-            if (wd_.check(world_.clock.now_us())) {  // the control step is late: brake
-                world_.left_motor.force_stop();
-                world_.right_motor.force_stop();
-            }
-        }
-    }
-
-    sim::SimWorld& world_;
-    robot::MotorWatchdog& wd_;
-    double scale_;
-    std::atomic<bool> running_{true};
-    std::thread thread_;
-};
 
 int main(int argc, char** argv) {
     const Options opt = parse(argc, argv);
@@ -154,16 +156,53 @@ int main(int argc, char** argv) {
     uint64_t watchdog_trips = 0;
     bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
     bot.set_battery_sensor(&world.battery);
-    std::optional<sim::WorldMap> world_map;
+    sim::SimPositionFix fix(world, opt.fix_interval, opt.fix_sigma, opt.seed + 1);
+    bot.set_position_fix(&fix);
+    sim::LockStep* clock_ptr = nullptr;  // set once the clock runs, before io.run()
+    // Each control step runs on the io thread, when the simulated clock reaches it.
+    uint64_t last_step_us = world.clock.now_us();
+    double xtrack_max = 0.0;  // the true pose's largest distance from the path being driven
+    bool was_driving = false;
+    std::vector<robot::Waypoint> run_path;
+    robot::Pose xtrack_at{};  // where the true pose was when it strayed furthest
+    auto control_step = [&] {
+        const uint64_t now = world.clock.now_us();
+        if (now == last_step_us) return;  // this instant's step already ran
+        stats.add(static_cast<double>(now - last_step_us) / 1000.0);
+        last_step_us = now;
+        // one collision per contact: touches while already stopped against the wall are chatter
+        if (world.take_collisions() > 0 && bot.state() != robot::State::Blocked) bot.collided();
+        if (watchdog.step_ran(now)) {
+            ++watchdog_trips;
+            bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));  // the gap, in ms
+        }
+        bot.control_step();
+        const bool driving = bot.mode() == robot::Mode::Auto && bot.state() == robot::State::Driving;
+        if (driving && !was_driving) {  // a new run: its polyline starts where the robot is
+            xtrack_max = 0.0;
+            run_path = {{bot.pose().x, bot.pose().y}};
+            run_path.insert(run_path.end(), bot.path().begin(), bot.path().end());
+        }
+        if (driving && run_path.size() > 1) {
+            const auto p = world.true_pose();
+            const double d = sim::polyline_distance(run_path, p.x, p.y);
+            if (d > xtrack_max) {
+                xtrack_max = d;
+                xtrack_at = p;
+            }
+        }
+        was_driving = driving;
+    };
     if (!opt.map.empty()) {
         try {
-            world_map.emplace(sim::WorldMap::load(opt.map, opt.cell_size));
+            world.set_world(std::make_shared<sim::WorldMap>(sim::WorldMap::load(opt.map, opt.cell_size)),
+                            opt.radius);
         } catch (const std::exception& e) {
             std::fprintf(stderr, "robot-sim: %s\n", e.what());
             return 2;
         }
-        world.set_world(&*world_map, opt.radius);
     }
+    sim::MapUpload upload;
     bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
         if (w[0] == "simTruePose") {
             if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
@@ -179,7 +218,8 @@ int main(int argc, char** argv) {
             if (!ms || *ms < 0 || *ms > 10000 || *ms != std::floor(*ms))
                 r = robot::Reply::error("out of range: simStall takes whole milliseconds 0..10000");
             else {
-                std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(*ms / opt.time_scale));
+                clock_ptr->stall(static_cast<uint64_t>(*ms) * 1000);
+                control_step();  // the task, running again, does its late step at once
                 r = robot::Reply::ok();
             }
             return true;
@@ -209,8 +249,8 @@ int main(int argc, char** argv) {
             if (!ok || v[0] < 1 || v[0] > 360 || v[0] != std::floor(v[0]) || !(v[1] > 0 && v[1] <= 360) ||
                 !(v[2] > 0 && v[2] <= 100))
                 r = robot::Reply::error("out of range: simScan takes N (1..360) FOV (0..360 deg) RANGE (0..100 m)");
-            else if (!world.world())
-                r = robot::Reply::error("no map: start robot-sim with --map FILE");
+            else if (const auto map = world.world(); !map)
+                r = robot::Reply::error("no map: start robot-sim with --map FILE or send one (simMapBegin)");
             else {
                 const auto p = world.true_pose();
                 const int n = static_cast<int>(v[0]);
@@ -220,10 +260,14 @@ int main(int argc, char** argv) {
                     const double a = n == 1 ? p.theta
                                    : v[1] >= 360 ? p.theta + span * i / n
                                                  : p.theta - span / 2 + span * i / (n - 1);
-                    out += (i ? " " : "") + robot::fmt(world.world()->cast(p.x, p.y, a, v[2]));
+                    out += (i ? " " : "") + robot::fmt(map->cast(p.x, p.y, a, v[2]));
                 }
                 r = {out};
             }
+            return true;
+        }
+        if (w[0] == "simMapBegin" || w[0] == "simMapRow" || w[0] == "simMapEnd") {
+            r = map_command(upload, world, w);
             return true;
         }
         if (w[0] == "simLeds") {
@@ -246,10 +290,20 @@ int main(int argc, char** argv) {
                  " period_ms_min=" + robot::fmt(stats.count ? stats.min : 0.0) +
                  " period_ms_max=" + robot::fmt(stats.max) + " time_scale=" + robot::fmt(opt.time_scale) +
                  " watchdog_trips=" + std::to_string(watchdog_trips) +
+                 " skipped_steps=" + std::to_string(clock_ptr->skipped_steps()) +
+                 " sim_s=" + robot::fmt((world.clock.now_us() - 1'000'000) / 1e6) +
+                 " real_s=" + robot::fmt(clock_ptr->real_seconds()) +
+                 " behind_ms=" + robot::fmt(clock_ptr->behind_ms()) +
+                 " xtrack_max_m=" + robot::fmt(xtrack_max) +
+                 " xtrack_x=" + robot::fmt(xtrack_at.x) + " xtrack_y=" + robot::fmt(xtrack_at.y) +
+                 " fixes=" + std::to_string(fix.fixes()) +
                  " battery_ocv=" + robot::fmt(world.battery.open_circuit()) +
                  " battery_a=" + robot::fmt(world.battery.current()) +
                  " battery_charge=" + robot::fmt(world.battery.charge())};
-            if (w.size() == 2 && w[1] == "reset") stats = PeriodStats{};
+            if (w.size() == 2 && w[1] == "reset") {
+                stats = PeriodStats{};
+                xtrack_max = 0.0;
+            }
             return true;
         }
         return false;
@@ -274,39 +328,17 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "robot-sim: cannot listen on %s:%d: %s\n", opt.bind.c_str(), opt.port, e.what());
         return 1;
     }
-    Physics physics(world, watchdog, opt.time_scale);
-
-    using clock = std::chrono::steady_clock;
-    const auto real_period = std::chrono::duration_cast<clock::duration>(
-        std::chrono::duration<double, std::milli>(cfg.period_ms / opt.time_scale));
-    asio::steady_timer timer(io);
-    auto next = clock::now() + real_period;
-    auto last = clock::now();
-    std::function<void(std::error_code)> tick = [&](std::error_code ec) {
-        if (ec) return;
-        const auto now = clock::now();
-        const double real_ms = std::chrono::duration<double, std::milli>(now - last).count();
-        last = now;
-        stats.add(real_ms * opt.time_scale);
-        // one collision per contact: touches while already stopped against the wall are chatter
-        if (world.take_collisions() > 0 && bot.state() != robot::State::Blocked) bot.collided();
-        if (watchdog.step_ran(world.clock.now_us())) {
-            ++watchdog_trips;
-            bot.watchdog_tripped();
-        }
-        bot.control_step();
-        next += real_period;
-        if (next < now) next = now + real_period;  // fell behind: do not burst
-        timer.expires_at(next);
-        timer.async_wait(tick);
-    };
-    timer.expires_at(next);
-    timer.async_wait(tick);
+    sim::LockStep clock(world, watchdog, opt.time_scale, cfg.period_ms, [&] {
+        asio::post(io, [&] {
+            control_step();
+            clock_ptr->step_done();
+        });
+    });
+    clock_ptr = &clock;
 
     asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](std::error_code, int) {
         server->close_all();
-        timer.cancel();
         io.stop();
     });
 

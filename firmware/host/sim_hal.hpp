@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <cstdint>
 #include <mutex>
 #include <random>
@@ -125,9 +126,14 @@ public:
     robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
     void set_true_pose(const robot::Pose& p) { std::lock_guard<std::mutex> l(pose_mutex_); pose_ = p; }
     // The true world and the robot's disc: a move that would touch a wall does not happen.
-    void set_world(const WorldMap* world, double radius_m) { world_ = world; radius_ = radius_m; }
-    const WorldMap* world() const { return world_; }
-    double radius() const { return radius_; }
+    // The world may be replaced at any time (simMapEnd); readers keep the one they got.
+    void set_world(std::shared_ptr<const WorldMap> world, double radius_m) {
+        std::lock_guard<std::mutex> l(pose_mutex_);
+        world_ = std::move(world);
+        radius_ = radius_m;
+    }
+    std::shared_ptr<const WorldMap> world() const { std::lock_guard<std::mutex> l(pose_mutex_); return world_; }
+    double radius() const { std::lock_guard<std::mutex> l(pose_mutex_); return radius_; }
     int take_collisions() { return collisions_.exchange(0); }  // new contacts since last asked
 
     SimBattery battery;
@@ -142,10 +148,28 @@ private:
     std::mt19937 rng_;
     mutable std::mutex pose_mutex_;  // the physics thread moves the body, commands read it
     robot::Pose pose_{};
-    const WorldMap* world_ = nullptr;
+    std::shared_ptr<const WorldMap> world_;
     double radius_ = 0.0;
     bool touching_ = false;             // physics thread only
     std::atomic<int> collisions_{0};
+};
+
+// robot-sim's stand-in for a localization system: every interval of simulated time, the
+// true position with Gaussian noise of sigma metres. interval 0: none (odometry alone).
+class SimPositionFix : public robot::PositionFix {
+public:
+    SimPositionFix(const SimWorld& world, double interval_s, double sigma_m, uint32_t seed)
+        : world_(world), interval_us_(static_cast<uint64_t>(interval_s * 1e6)), sigma_(sigma_m), rng_(seed) {}
+    bool take(uint64_t now_us, double& x, double& y) override;
+    uint64_t fixes() const { return fixes_; }
+
+private:
+    const SimWorld& world_;
+    uint64_t interval_us_;
+    double sigma_;
+    std::mt19937 rng_;
+    uint64_t next_us_ = 0;
+    uint64_t fixes_ = 0;
 };
 
 }  // namespace sim

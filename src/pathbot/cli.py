@@ -90,7 +90,12 @@ def cmd_plan(args: argparse.Namespace) -> int:
     cell_size = args.cell_size or (loaded.cell_size if loaded.source in ("pathbot", "thesis", "ros")
                                    else None)
     opts = options_from_args(args, loaded.options, cell_size)
-    result = plan(loaded.grid, start, goal, opts)
+    if args.body:  # what pathbot send and the simulator send: the robot's body and clearance
+        from .planning import body_options, plan_body
+        opts = body_options(opts, loaded.robot.body(loaded.cell_size))
+        result = plan_body(loaded.grid, start, goal, opts, opts.inflation)
+    else:
+        result = plan(loaded.grid, start, goal, opts)
     print(f"map        {args.map} ({loaded.grid.width}x{loaded.grid.height})")
     print(f"query      {start} -> {goal}")
     print(f"algorithm  {result.algorithm}" + (f"  ({result.note})" if result.note else ""))
@@ -99,7 +104,8 @@ def cmd_plan(args: argparse.Namespace) -> int:
           f"  correction={'on' if opts.corner_correction else 'off'}"
           f"  inflation={opts.inflation:g} cells")
     if not result.found:
-        print(f"result     no path: {result.reason.value}")
+        from .link.send import no_path_text
+        print(f"result     no path: {no_path_text(result, loaded.cell_size)}")
         print(f"expanded   {result.expanded}")
         return 1
     cost_m = f"  ({result.cost * cell_size:.3f} m)" if cell_size else ""
@@ -272,10 +278,10 @@ def cmd_explore(args: argparse.Namespace) -> int:
     sensor = SensorSpec(args.rays or r.sensor_rays, args.fov or r.sensor_fov,
                         args.range or r.sensor_range)
     opts = options_from_args(args, doc.options, doc.cell_size)
+    if args.inflation is None and args.inflate_m is None:  # the robot's body and its clearance
+        opts = PlanOptions(**{**opts.__dict__, "inflation": doc.robot.body(doc.cell_size)})
     if args.robot:
         from .link.explore import explore_on_robot
-        if opts.inflation == 0 and doc.robot.radius > 0:  # a disc robot: keep it off the walls
-            opts = PlanOptions(**{**opts.__dict__, "inflation": (doc.robot.radius + 0.005) / doc.cell_size})
         return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
     if not args.headless:
         from .app.app import run_app
@@ -391,6 +397,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--goal", type=_cell, help="goal cell X,Y (default: the map's)")
     p.add_argument("--cell-size", type=float, help="metres per cell, for costs in metres")
     p.add_argument("--shortcut", action="store_true", help="line-of-sight waypoint shortcut")
+    p.add_argument("--body", action="store_true",
+                   help="plan for the robot's body, as pathbot send does: the map's robot.radius "
+                        "plus robot.clearance kept off the walls and the map's edge")
     p.add_argument("--ascii", action="store_true", help="print the map with path and explored cells")
     add_planner_options(p)
     p.set_defaults(func=cmd_plan)

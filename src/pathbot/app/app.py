@@ -21,8 +21,10 @@ from ..planning import (
     Grid,
     PlanOptions,
     PlanResult,
+    body_options,
     inflated_cells,
     plan,
+    plan_body,
     plan_waypoints,
 )
 from ..sim import DiscRobot
@@ -192,11 +194,22 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
             k = 1.0
         d1, d2 = self._octile_costs()
-        radius = self.doc.robot.radius / self.doc.cell_size if p.inflate.get_state() else 0.0
-        return PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
+        opts = PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
                            diagonal=p.diagonal.get_state(),
-                           corner_correction=p.correction.get_state(), inflation=radius,
-                           d1=d1, d2=d2)
+                           corner_correction=p.correction.get_state(), d1=d1, d2=d2)
+        if p.inflate.get_state():  # the robot's plan: its body and clearance off the walls
+            opts = body_options(opts, self.doc.robot.body(self.doc.cell_size))
+        return opts
+
+    def robot_plan(self) -> bool:
+        """Make sure the plan shown is the robot's (Send path and Start drive only that one):
+        tick Robot's body and re-plan if the grid plan was shown; False if there is no path."""
+        if not self.panel.inflate.get_state():
+            self.panel.inflate.set_state(True)
+            self.find_path()
+        elif not self.waypoints:
+            self.find_path()
+        return bool(self.waypoints)
 
     def _octile_costs(self) -> tuple[float, float]:
         """The panel's D1 and D2 (the octile heuristic's straight and diagonal costs)."""
@@ -228,13 +241,22 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.show_planning()
         if preview and opts.diagonal and opts.corner_correction:
             opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
-        self.result = plan(d.grid, d.start, d.goal, opts)
+        if opts.body:
+            self.result = plan_body(d.grid, d.start, d.goal, opts, opts.inflation)
+        else:
+            self.result = plan(d.grid, d.start, d.goal, opts)
         work = self.result.grid
         self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
         if self.result.found:
             self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
             self.set_status("path_found", n=len(self.waypoints),
                             note=f" ({self.result.note})" if self.result.note else "")
+        elif self.result.narrow:
+            (x, y), width = self.result.narrow
+            size = d.cell_size
+            self.waypoints = []
+            self.set_status("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
+                            need=f"{2 * opts.inflation * size:.2f}")
         else:
             self.waypoints = []
             self.set_status("no_path", error=True, reason=reason_text(self.result.reason))
@@ -345,6 +367,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.update_explore(dt)
         for ev in self.link.events():
             self.on_link_event(ev)
+        if self.dragging is None:
+            self.sync_world()
         found = self.finder.update()
         if found:
             name, values = found
@@ -484,9 +508,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     # -- simulation -------------------------------------------------------------------------
     def start_simulation(self) -> None:
-        if not self.waypoints and self.find_path() is None:
-            return
-        if not self.waypoints:
+        if not self.robot_plan():
             return
         if self.robot.arrived or not self.robot.trail:
             self.robot.load(self.waypoints)
@@ -540,6 +562,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             pygame.draw.circle(self.screen, C.REPORTED, (cx, cy), r, 2)
             pygame.draw.line(self.screen, C.REPORTED, (cx, cy),
                              (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
+        self.draw_contact()
         if self.show_legend:
             draw_legend(self.screen, self.small_font, self.view.area)
         self.screen.set_clip(clip)

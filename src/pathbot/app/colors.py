@@ -12,6 +12,7 @@ ROBOT_EDGE = (40, 120, 40)
 TRAIL = (60, 160, 60)
 WAYPOINT = (230, 120, 0)
 REPORTED = (255, 140, 0)
+CONTACT = (235, 40, 40)       # robot-sim's true pose and the wall point it touched
 REPORTED_TRAIL = (200, 90, 0)
 GRID_LINE = (222, 222, 218)
 BACKGROUND = (40, 42, 48)

@@ -42,8 +42,8 @@ class Panel:
                                                    ("D1", f"{opts.d1:.6g}"), ("D2", f"{opts.d2:.6g}"))
         self.diagonal, self.correction = self.checks(("diagonal", opts.diagonal),
                                                      ("correction", opts.corner_correction))
-        self.inflate, self.shortcut = self.checks(("inflation", opts.inflation > 0),
-                                                  ("shortcut", False))
+        # on: the robot's plan (its body plus clearance off the walls); off: the grid plan
+        self.inflate, self.shortcut = self.checks(("inflation", True), ("shortcut", False))
         self.show_path, self.show_explored = self.checks(("show_path", True),
                                                          ("show_explored", True))
         self.find, self.clear_path, self.animate = self.buttons("find_path", "clear_path",

@@ -8,12 +8,15 @@ import time
 from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
 from ..planning import to_metres
+from ..sim.world import nearest_wall_point, walls_of
+from .colors import CONTACT
 from .lang import tr, ui, word
 
 TURNS = ("turnLeft", "turnRight")
 LINK_TEXT = {"not connected": "link.not_connected", "connecting": "link.connecting",
              "connected": "link.connected", "lost": "link.lost"}  # the panel's link line
 # the robot's state as the status line tells it (the robot reports it in getStatus)
+STOP_REASONS = ("collision", "watchdog", "battery_cutoff", "deadman", "disconnect", "stop", "mode")
 ROBOT_NEWS = {"driving": ("robot_driving", False), "arrived": ("robot_arrived", False),
               "blocked": ("robot_blocked", True), "fault": ("robot_fault", True)}
 
@@ -23,6 +26,7 @@ class RobotLinkMixin:
     itself runs on ``self.link`` (a LinkWorker thread)."""
 
     manual_speed: float | None = None  # the Speed slider's value once moved, sent on connect
+    world_sent: tuple | bool | None = None  # the map robot-sim has; False: not robot-sim
 
     # -- the robot link ---------------------------------------------------------------------
     def toggle_connect(self) -> None:
@@ -67,12 +71,24 @@ class RobotLinkMixin:
         return to_metres(self.waypoints, self.doc.cell_size)
 
     def send_path(self) -> None:
-        if not self.waypoints and self.find_path() is None:
-            return
-        if not self.waypoints:
+        """Send the robot's plan (its body and clearance kept off the walls); robot-sim gets
+        the map as shown first."""
+        if not self.robot_plan():
             return
         points = self.path_metres()
+        self.sync_world()
         self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
+
+    def sync_world(self) -> None:
+        """robot-sim drives in the map the window shows: after an edit, New or Open, and on
+        connect, its walls go to robot-sim (a real robot declines and is not asked again)."""
+        d = self.doc
+        world = (bytes(d.grid.cells), d.grid.width, d.cell_size, d.robot.radius)
+        if not self.link.connected or world == self.world_sent or self.world_sent is False:
+            return
+        self.world_sent = world
+        walls, size, radius = walls_of(d.grid), d.cell_size, d.robot.radius
+        self.link.call("world", lambda c: c.load_world(walls, size, radius))
 
     def send_drive(self, cmd: str) -> None:
         """W/S drive at the manual speed; A/D turn at the turn speed (small corrections)."""
@@ -91,6 +107,8 @@ class RobotLinkMixin:
                    "error": self._on_link_error, "telemetry": self._on_telemetry}.get(ev.kind)
         if handler is not None:
             handler(ev.data)
+        elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] is False:
+            self.world_sent = False  # a real robot: it has its own world
         elif ev.kind == "done" and ev.data["name"] == "send path":
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
@@ -99,6 +117,7 @@ class RobotLinkMixin:
 
     def _on_connected(self, data: dict) -> None:
         self.robot_seen = None
+        self.world_sent = None
         speed = self.manual_speed
         if speed is not None:
             self.link.call("speed", lambda c: c.set_wheel_speed(speed))
@@ -128,21 +147,48 @@ class RobotLinkMixin:
         if not self.reported_trail or math.hypot(x - self.reported_trail[-1][0],
                                                  y - self.reported_trail[-1][1]) > 0.05:
             self.reported_trail.append((x, y))
-        mode, state = data["status"].get("mode", "?"), data["status"].get("state", "?")
+        st = data["status"]
+        mode, state = st.get("mode", "?"), st.get("state", "?")
+        why = self.stop_words(st) if state in ("blocked", "fault", "stopped") else ""
         self.panel.link_state.set_text(ui("link.telemetry"), text_kwargs={
             "ms": f"{data['rtt'] * 1000:.1f}", "mode": word("robot_mode", mode),
-            "state": word("robot_state", state)})
-        self._robot_news(mode, state)
+            "state": word("robot_state", state) + (f" ({why})" if why else "")})
+        self._robot_news(mode, state, st)
 
-    def _robot_news(self, mode: str, state: str) -> None:
-        """Tell a change of the robot's state in the status line: driving, arrived, blocked."""
+    def stop_words(self, status: dict) -> str:
+        """Why the robot stopped (getStatus reason=, late_ms=), in the window's language."""
+        reason = status.get("reason", "")
+        if reason in ("", "none", "arrived"):
+            return ""
+        return tr("stop_reason." + reason, late=status.get("late_ms", "?")) if reason in STOP_REASONS \
+            else reason
+
+    def _robot_news(self, mode: str, state: str, status: dict) -> None:
+        """Tell a change of the robot's state in the status line: driving, arrived, blocked
+        (where it touched the wall), a fault (its cause)."""
         seen, self.robot_seen = self.robot_seen, (mode, state)
         if seen is None or seen == (mode, state) or state not in ROBOT_NEWS:
             return
         name, error = ROBOT_NEWS[state]
+        values = {}
         if name == "robot_driving" and mode == "manual":
             name = "robot_manual"
-        self.set_status(name, error=error)
+        elif name == "robot_blocked" and self.telemetry.get("true"):
+            x, y = self.telemetry["true"][:2]
+            name, values = "robot_blocked_at", {"x": f"{x:.2f}", "y": f"{y:.2f}"}
+        elif name == "robot_fault":
+            name, values = "robot_fault_why", {"why": self.stop_words(status) or "?"}
+        self.set_status(name, error=error, **values)
+
+    def contact(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
+        """When the robot is blocked: robot-sim's true position and the wall point nearest to
+        it (cells), where the disc touched."""
+        t = self.telemetry
+        if not t.get("true") or t["status"].get("state") != "blocked":
+            return None
+        size = self.doc.cell_size
+        cx, cy = t["true"][0] / size, t["true"][1] / size
+        return (cx, cy), nearest_wall_point(self.doc.grid, cx, cy)
 
     def _show_telemetry(self) -> None:
         p, t = self.panel, self.telemetry
@@ -192,9 +238,10 @@ class RobotLinkMixin:
 
     def pose_reported(self) -> bool:
         """The robot's pose is drawn once it means something: after a path was sent, or
-        once it reports a pose other than the origin it starts at."""
+        once it reports a pose away from the origin it starts at (position fixes on robot-sim
+        move it by millimetres)."""
         t = self.telemetry
-        return bool(self.sent_path) or (t.get("x", 0.0), t.get("y", 0.0)) != (0.0, 0.0)
+        return bool(self.sent_path) or math.hypot(t.get("x", 0.0), t.get("y", 0.0)) > 0.05
 
     def on_robot_picked(self, robot) -> None:
         """A robot picked from the Find list: its address goes into the host and port fields."""
@@ -208,6 +255,22 @@ class RobotLinkMixin:
         """Green connected, amber connecting, red lost, grey not connected."""
         return {"connected": (80, 200, 90), "connecting": (230, 170, 40),
                 "lost": (220, 70, 60)}.get(self.link_state, (120, 120, 120))
+
+    def draw_contact(self) -> None:
+        """A blocked robot: its true disc (robot-sim's) and a cross where it touched the wall."""
+        import pygame as pg
+        hit = self.contact()
+        if hit is None:
+            return
+        (cx, cy), (wx, wy) = hit
+        s = self.view.scale
+        centre = self.view.to_screen(cx, cy)
+        r = max(3.0, self.doc.robot.radius / self.doc.cell_size * s)
+        pg.draw.circle(self.screen, CONTACT, centre, r, 2)
+        px, py = self.view.to_screen(wx, wy)
+        k = max(4.0, s / 3)
+        pg.draw.line(self.screen, CONTACT, (px - k, py - k), (px + k, py + k), 3)
+        pg.draw.line(self.screen, CONTACT, (px - k, py + k), (px + k, py - k), 3)
 
     def draw_robot_lights(self) -> None:
         """The link state's colour, the robot's three status LEDs as it shows them, and its

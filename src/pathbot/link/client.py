@@ -258,6 +258,20 @@ class RobotClient:
     def path_start(self) -> None:
         self._ok("path start")
 
+    def load_world(self, walls: list[list[bool]], cell_size: float, radius: float) -> bool:
+        """Give robot-sim the map to drive in (its simMap commands); False if the robot is not
+        robot-sim (a real robot answers that it does not know them)."""
+        lines = P.world_commands(walls, cell_size, radius)
+        try:
+            self._ok(lines[0])
+        except RobotError as e:
+            if e.reason.startswith("unknown command"):
+                return False
+            raise
+        for line in lines[1:]:
+            self._ok(line)
+        return True
+
     def send_path(self, points: list[tuple[float, float]], start: bool = True) -> None:
         """Pose at the first point facing the first segment, upload the rest, auto mode, start."""
         if not points:

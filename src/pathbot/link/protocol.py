@@ -112,3 +112,24 @@ def start_heading(points: list[tuple[float, float]]) -> float:
         return 0.0
     (x0, y0), (x1, y1) = points[0], points[1]
     return math.atan2(y1 - y0, x1 - x0)
+
+
+WORLD_CHUNK = 200  # hex digits a simMapRow line carries (800 cells; lines are <= 256 bytes)
+
+
+def world_commands(walls: list[list[bool]], cell_size: float, radius: float) -> list[str]:
+    """robot-sim's simMapBegin, simMapRow and simMapEnd lines for a grid of wall flags
+    (rows top to bottom): four cells a hex digit, the leftmost in the high bit."""
+    height = len(walls)
+    width = len(walls[0]) if height else 0
+    out = [f"simMapBegin {width} {height} {number(cell_size)} {number(radius)}"]
+    for y, row in enumerate(walls):
+        digits = []
+        for x in range(0, width, 4):
+            quad = list(row[x:x + 4]) + [False] * (4 - len(row[x:x + 4]))
+            digits.append("0123456789abcdef"[quad[0] << 3 | quad[1] << 2 | quad[2] << 1 | quad[3]])
+        text = "".join(digits)
+        for i in range(0, len(text), WORLD_CHUNK):
+            out.append(f"simMapRow {y} {4 * i} {text[i:i + WORLD_CHUNK]}")
+    out.append("simMapEnd")
+    return out

@@ -1,4 +1,4 @@
-"""``pathbot send``: plan a map, send the path to the robot, and optionally wait for arrival."""
+"""``pathbot send``: plan a map for the robot's body, send the path, and optionally wait."""
 
 from __future__ import annotations
 
@@ -7,47 +7,70 @@ import sys
 import time
 
 from ..maps.loader import load_any
-from ..planning import plan, plan_waypoints, to_metres
+from ..planning import plan_body, plan_waypoints, to_metres
+from ..sim.world import walls_of
 from .client import LinkError, RobotClient
 from .protocol import format_address
+from .stops import stop_reason
+
+ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
              shortcut_on: bool = False, key: bytes | None = None) -> int:
     """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error.
 
-    ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting."""
+    ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting.
+    robot-sim is given the map's walls first; a real robot is not asked."""
     deadline = time.monotonic() + timeout
     doc = load_any(map_path)
     if doc.start is None or doc.goal is None:
         print(f"error: {map_path} has no start and goal", file=sys.stderr)
         return 2
-    r = plan(doc.grid, doc.start, doc.goal, doc.options)
+    r = plan_body(doc.grid, doc.start, doc.goal, doc.options, doc.robot.body(doc.cell_size))
     if not r.found:
-        print(f"no path: {r.reason.value}", file=sys.stderr)
+        print(f"no path: {no_path_text(r, doc.cell_size)}", file=sys.stderr)
         return 1
     points = to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)
     host, port = address
     where = format_address(host, port)
     try:
         with RobotClient(host, port, timeout=5.0, key=key, deadline=deadline) as c:
+            c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
             c.send_path(points)
             print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
             if not wait:
                 return 0
-            state = ""
-            while True:
-                state = c.status().get("state", "")
-                if state in ("arrived", "stopped", "idle") or time.monotonic() + 0.1 >= deadline:
-                    break
-                time.sleep(0.1)
+            status = _wait_for_end(c, deadline)
             x, y, th = c.pose()
     except LinkError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
+    state = status.get("state", "")
     gx, gy = points[-1]
     dist = math.hypot(x - gx, y - gy)
     tol = doc.robot.tolerance * doc.cell_size
     print(f"state {state or 'unknown'}; final pose {x:.3f} {y:.3f} {th:+.3f}; "
           f"{dist:.3f} m from the goal (tolerance {tol:.3f} m)")
+    if state in ("blocked", "fault", "stopped"):
+        print(f"the robot stopped: {stop_reason(status)}", file=sys.stderr)
     return 0 if state == "arrived" and dist <= tol else 1
+
+
+def _wait_for_end(c: RobotClient, deadline: float) -> dict[str, str]:
+    """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up."""
+    while True:
+        status = c.status()
+        if status.get("state", "") in ENDED or time.monotonic() + 0.1 >= deadline:
+            return status
+        time.sleep(0.1)
+
+
+def no_path_text(r, cell_size: float) -> str:
+    """The no-path reason, with where and how wide the way is when the body does not fit."""
+    text = r.reason.value if r.reason else "unknown"
+    if r.narrow:
+        (x, y), width = r.narrow
+        text += (f": at cell {x},{y} the way is {width * cell_size:.3f} m wide; the robot needs "
+                 f"{2 * r.options.inflation * cell_size:.3f} m (2 x (radius + clearance))")
+    return text

@@ -29,6 +29,7 @@ class LinkWorker:
     def __init__(self, poll_interval: float = 0.25, timeout: float = 2.0) -> None:
         self.poll_interval = poll_interval
         self.timeout = timeout
+        self._real_robot = False  # the robot said it is not robot-sim (no simTruePose)
         self._jobs: queue.Queue = queue.Queue()
         self._events: queue.Queue = queue.Queue()
         self._client: RobotClient | None = None
@@ -99,6 +100,14 @@ class LinkWorker:
         except RobotError:
             return None
 
+    def _true_pose(self, c: RobotClient) -> tuple[float, float, float] | None:
+        """robot-sim's true pose; None from a real robot (asked once per connection)."""
+        if self._real_robot:
+            return None
+        pose = self._optional(c.true_pose)
+        self._real_robot = pose is None
+        return pose
+
     def _safely(self, job: str, arg: Any) -> None:
         """Run one job; failures become error events (and a lost link a disconnect)."""
         try:
@@ -115,6 +124,7 @@ class LinkWorker:
             self._drop("reconnecting")
             host, port, key = arg
             self._client = RobotClient(host, port, self.timeout, key=key).connect()
+            self._real_robot = False
             self.connected = True
             self._emit("connected", host=host, port=port, rtt=self._client.ping())
         elif job == "disconnect":
@@ -131,4 +141,5 @@ class LinkWorker:
             x, y, th = c.pose()
             st = c.status()
             self._emit("telemetry", rtt=rtt, left=left, right=right, x=x, y=y, theta=th, status=st,
-                       battery=self._optional(c.battery), leds=self._optional(c.leds))
+                       battery=self._optional(c.battery), leds=self._optional(c.leds),
+                       true=self._true_pose(c))

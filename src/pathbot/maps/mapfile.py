@@ -15,9 +15,15 @@ from .safe_save import read_companion, save_with_companions, sha256
 WALL, FREE = "#", "."
 
 
+# The margin (m) a robot's plan keeps between its disc and the walls, beyond its radius:
+# what the odometry drifts and the follower strays on the bundled maps (README, "Arrival").
+DEFAULT_CLEARANCE = 0.03
+
+
 @dataclass
 class RobotParams:
-    """The ``robot`` section: P gain, radius (m), arrival tolerance (cells), top speed (m/s)."""
+    """The ``robot`` section: P gain, radius (m), arrival tolerance (cells), top speed (m/s),
+    clearance (m, kept beyond the radius by every path sent to a robot)."""
 
     speed: float = 2.0
     radius: float = 0.0
@@ -26,6 +32,11 @@ class RobotParams:
     sensor_rays: int = 31          # the range sensor of `pathbot explore`: rays,
     sensor_fov: float = 180.0      # field of view in degrees,
     sensor_range: float = 1.0      # and reach in metres
+    clearance: float = DEFAULT_CLEARANCE
+
+    def body(self, cell_size: float) -> float:
+        """The body a robot plan keeps off the walls: radius plus clearance, in cells."""
+        return (self.radius + self.clearance) / cell_size
 
 
 @dataclass
@@ -157,9 +168,17 @@ def load_json_map(path: str | Path, text: str | None = None, data: object = None
     doc.robot = RobotParams(speed=r.number("speed", 2.0), radius=r.number("radius", 0.0),
                             tolerance=r.number("tolerance", 0.3),
                             max_speed=r.number("max_speed", 0.5, positive=True),
+                            clearance=_clearance(r),
                             **_sensor(r))
     doc.options = _planner_options(path, text, data.get("planner", {}), doc)
     return doc
+
+
+def _clearance(r: _Fields) -> float:
+    v = r.number("clearance", DEFAULT_CLEARANCE)
+    if v > 100:
+        raise r.err("clearance", f"must be at most 100 m, got {v:g}")
+    return v
 
 
 def _sensor(r: _Fields) -> dict:

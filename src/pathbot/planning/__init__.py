@@ -1,13 +1,15 @@
 """The planning layer: occupancy grids, A*, Dijkstra, JPS, inflation, waypoints (stdlib only)."""
 
+from .body import body_options, plan_body
 from .grid import Cell, Grid
 from .heuristics import NAMES as HEURISTICS
 from .inflate import inflate, inflated_cells
 from .planner import plan
 from .result import ALGORITHMS, NoPath, PlanOptions, PlanResult
-from .waypoints import line_of_sight, plan_waypoints, shortcut, to_metres, turn_points
+from .waypoints import clear_line, line_of_sight, plan_waypoints, shortcut, to_metres, turn_points
 
 __all__ = ["ALGORITHMS", "HEURISTICS", "Cell", "Grid", "NoPath", "PlanOptions", "PlanResult",
-           "inflate", "inflated_cells", "line_of_sight", "plan", "plan_waypoints", "shortcut",
+           "body_options", "plan_body",
+           "clear_line", "inflate", "inflated_cells", "line_of_sight", "plan", "plan_waypoints", "shortcut",
            "to_metres",
            "turn_points"]

@@ -32,11 +32,14 @@ def disk_offsets(radius: float) -> list[tuple[int, int]]:
 SEPARABLE_REACH = 6
 
 
-def inflate(grid: Grid, radius: float) -> Grid:
-    """A copy of ``grid`` with every free cell within ``radius`` cells of a wall blocked."""
+def inflate(grid: Grid, radius: float, edge: bool = False) -> Grid:
+    """A copy of ``grid`` with every free cell within ``radius`` cells of a wall blocked;
+    with ``edge``, everything off the grid counts as a wall too."""
     out = grid.copy()
     if not radius > 0:  # also NaN
         return out
+    if edge:
+        _inflate_edge(out, radius)
     w, h = grid.width, grid.height
     if radius > math.hypot(w, h):  # every cell is that close to any wall
         if grid.has_walls():
@@ -66,6 +69,20 @@ def inflate(grid: Grid, radius: float) -> Grid:
                 if 0 <= nx < w and 0 <= ny < h:
                     dst[(ny + 1) * stride + nx + 1] = 0
     return out
+
+
+def _inflate_edge(out: Grid, radius: float) -> None:
+    """Block the cells whose centre is closer than ``radius`` to the grid's edge."""
+    w, h, stride = out.width, out.height, out.stride
+    band = max(0, math.ceil(radius - 0.5))  # x + 0.5 < radius  <=>  x < radius - 0.5
+    bx, by = min(band, w), min(band, h)
+    for y in range(h):
+        row = (y + 1) * stride + 1
+        if y < by or y >= h - by:
+            out.cells[row:row + w] = bytes(w)
+        elif bx:
+            out.cells[row:row + bx] = bytes(bx)
+            out.cells[row + w - bx:row + w] = bytes(bx)
 
 
 def _inflate_separable(grid: Grid, out: Grid, radius: float) -> Grid:

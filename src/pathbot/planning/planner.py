@@ -38,8 +38,8 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
             return fail(wall)
     work = grid
     if opts.inflation > 0:
-        radius = opts.inflation  # the inflated grid is kept with the grid, per radius
-        work = grid.derived(f"inflate {radius!r}", lambda g: inflate(g, radius))
+        radius, edge = opts.inflation, opts.body  # kept with the grid, per radius and edge
+        work = grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
         if not work.is_free(*start):
             return fail(NoPath.START_INFLATED)
         if not work.is_free(*goal):

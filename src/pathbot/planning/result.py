@@ -22,6 +22,7 @@ class NoPath(StrEnum):
     START_INFLATED = "start is inside the robot-radius inflation"
     GOAL_INFLATED = "goal is inside the robot-radius inflation"
     UNREACHABLE = "goal is in another connected region"
+    TOO_NARROW = "the way is too narrow for the robot's body"
 
 
 @dataclass(frozen=True)
@@ -37,6 +38,9 @@ class PlanOptions:
     d2: float = SQRT2
     inflation: float = 0.0
     """Robot radius in cells; cells whose centre is closer than this to a wall are blocked."""
+    body: bool = False
+    """Plan for the robot's body (planning/body.py): the map's edge is a wall too, corners are
+    never cut, and the shortcut keeps the inflation's clearance along its whole line."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ALGORITHMS:
@@ -68,6 +72,8 @@ class PlanResult:
     """The grid that was searched: the inflated copy when inflation > 0 (None on early exits).
 
     The inflated copy is kept with the source grid for the next plan: read it, do not edit it."""
+    narrow: tuple[Cell, float] | None = None
+    """With TOO_NARROW: the cell where the widest way is narrowest, and its width in cells."""
 
     @property
     def found(self) -> bool:
@@ -80,7 +86,12 @@ class PlanResult:
     def summary(self, cell_size: float | None = None) -> str:
         """A one-line human readout."""
         if not self.found:
-            return f"no path: {self.reason.value if self.reason else 'unknown'}"
+            text = f"no path: {self.reason.value if self.reason else 'unknown'}"
+            if self.narrow:
+                (x, y), width = self.narrow
+                need = 2 * self.options.inflation
+                text += f" (it narrows to {width:g} cells at {x},{y}; the body needs {need:.3g})"
+            return text
         text = f"cost {self.cost:.4f} cells"
         if cell_size:
             text += f" ({self.cost * cell_size:.3f} m)"

@@ -66,8 +66,42 @@ def line_of_sight(grid: Grid, a: Cell, b: Cell, corner_correction: bool) -> bool
     return True
 
 
-def shortcut(grid: Grid, path: list[Cell], corner_correction: bool = True) -> list[Cell]:
-    """Line-of-sight waypoints: from each waypoint, go on along the path while it stays visible."""
+def clear_line(grid: Grid, a: Cell, b: Cell) -> bool:
+    """True if every point of the segment between the centres of ``a`` and ``b`` lies in a box
+    of four (or two, or one) free cell centres around it.
+
+    On a grid inflated by R that keeps the whole segment at least R from every wall: the
+    distance from a point to a grid-aligned wall square is smallest, over such a box, at one
+    of its corners. Cell-centre paths with the diagonal correction pass this test too.
+    """
+    (x0, y0), (x1, y1) = a, b
+    dx, dy = x1 - x0, y1 - y0
+    if not (dx and dy):  # along a row or a column: the centres on it
+        n = max(abs(dx), abs(dy))
+        sx, sy = (dx > 0) - (dx < 0), (dy > 0) - (dy < 0)
+        return all(grid.is_free(x0 + sx * k, y0 + sy * k) for k in range(n + 1))
+    # t in [0, T]: x = x0 + dx t / T is whole at multiples of 2|dy|, y at multiples of 2|dx|;
+    # between two such events (and at them) the box is constant, checked at every even t.
+    ax, ay = abs(dx), abs(dy)
+    T = 2 * ax * ay
+    events = sorted(set(range(0, T + 1, 2 * ay)) | set(range(0, T + 1, 2 * ax)))
+    checks = events + [(p + q) // 2 for p, q in zip(events, events[1:])]
+    seen = set()
+    for t in checks:
+        nx, ny = x0 * T + dx * t, y0 * T + dy * t  # T times the point
+        for cx in {nx // T, -(-nx // T)}:
+            for cy in {ny // T, -(-ny // T)}:
+                if (cx, cy) not in seen:
+                    if not grid.is_free(cx, cy):
+                        return False
+                    seen.add((cx, cy))
+    return True
+
+
+def shortcut(grid: Grid, path: list[Cell], corner_correction: bool = True,
+             body: bool = False) -> list[Cell]:
+    """Line-of-sight waypoints: from each waypoint, go on along the path while it stays visible
+    (with ``body``, while the whole line keeps the inflated grid's clearance: clear_line)."""
     if len(path) <= 2:
         return list(path)
     out = [path[0]]
@@ -75,7 +109,8 @@ def shortcut(grid: Grid, path: list[Cell], corner_correction: bool = True) -> li
     last = len(path) - 1
     while i < last:
         j = i + 1
-        while j < last and line_of_sight(grid, path[i], path[j + 1], corner_correction):
+        while j < last and (clear_line(grid, path[i], path[j + 1]) if body else
+                            line_of_sight(grid, path[i], path[j + 1], corner_correction)):
             j += 1
         out.append(path[j])
         i = j
@@ -88,7 +123,8 @@ def plan_waypoints(result: PlanResult, use_shortcut: bool = False) -> list[Cell]
     if not result.path:
         return []
     if use_shortcut and result.grid is not None:
-        return shortcut(result.grid, result.path, result.options.corner_correction)
+        o = result.options
+        return shortcut(result.grid, result.path, o.corner_correction, o.body)
     return turn_points(result.path)
 
 

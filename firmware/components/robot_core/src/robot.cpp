@@ -112,6 +112,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
     if (cmd == "getLeds") return {describe(leds(), led_pattern())};
     if (cmd == "stop") {
+        if (state_ == State::Driving) reason_ = "stop";
         stop_all();
         return Reply::ok();
     }
@@ -173,6 +174,7 @@ Reply Robot::manual_drive(int client, double left, double right) {
     right_.set_target(right);
     const bool moving = left_.target() != 0.0 || right_.target() != 0.0;
     state_ = moving ? State::Driving : State::Idle;
+    if (moving) reason_ = "none";
     motion_owner_ = moving ? client : -1;
     last_manual_us_ = clock_.now_us();
     return Reply::ok();
@@ -227,6 +229,7 @@ Reply Robot::path_start() {
         return Reply::error("low battery");
     moves_.start(follower_);
     state_ = State::Driving;
+    reason_ = "none";
     return Reply::ok();
 }
 
@@ -234,6 +237,7 @@ void Robot::set_mode(Mode m) {
     if (m == mode_) return;
     left_.stop();
     right_.stop();
+    if (state_ == State::Driving) reason_ = "mode";
     mode_ = m;
     motion_owner_ = -1;
     state_ = State::Idle;
@@ -248,16 +252,20 @@ void Robot::stop_all() {
     if (state_ == State::Driving) state_ = State::Stopped;
 }
 
-void Robot::watchdog_tripped() {
+void Robot::watchdog_tripped(uint32_t gap_ms) {
     const bool was_moving = state_ == State::Driving;
     stop_all();
-    if (was_moving) state_ = State::Fault;
+    if (!was_moving) return;
+    state_ = State::Fault;
+    reason_ = "watchdog";
+    late_ms_ = gap_ms > cfg_.period_ms ? gap_ms - cfg_.period_ms : 0;
 }
 
 void Robot::collided() {
     ++collisions_;
     stop_all();
     state_ = State::Blocked;
+    reason_ = "collision";
 }
 
 void Robot::client_disconnected(int client) {
@@ -266,6 +274,7 @@ void Robot::client_disconnected(int client) {
         right_.stop();
         motion_owner_ = -1;
         state_ = State::Stopped;
+        reason_ = "disconnect";
     }
 }
 
@@ -294,7 +303,10 @@ void Robot::set_battery_sensor(BatterySensor* s) {
 void Robot::check_battery() {
     if (battery_sensor_ == nullptr) return;
     battery_.sample(battery_sensor_->volts());
-    if (battery_.level() == BatteryLevel::Cutoff && state_ == State::Driving) stop_all();
+    if (battery_.level() == BatteryLevel::Cutoff && state_ == State::Driving) {
+        stop_all();
+        reason_ = "battery_cutoff";
+    }
 }
 
 void Robot::control_step() {
@@ -304,19 +316,28 @@ void Robot::control_step() {
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
     odom_.update(left_.sense(dt), right_.sense(dt));
+    double fx, fy;
+    if (fix_ && fix_->take(now, fx, fy)) {  // a share of each fix: its noise averages out
+        const Pose& p = odom_.pose();
+        const double g = cfg_.fix_gain;
+        odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y), p.theta});
+    }
     if (mode_ == Mode::Manual && state_ == State::Driving && deadman_ms_ > 0 &&
         now - last_manual_us_ > static_cast<uint64_t>(deadman_ms_) * 1000) {
         left_.stop();
         right_.stop();
         motion_owner_ = -1;
         state_ = State::Stopped;
+        reason_ = "deadman";
     }
     if (mode_ == Mode::Auto && state_ == State::Driving) {
+        follower_.set_still(left_.still() && right_.still());
         const Twist t = moves_.step(odom_.pose(), follower_, cfg_.follower_speed, kMoveYawRate);
         if (moves_.finished()) {
             left_.stop();
             right_.stop();
             state_ = State::Arrived;
+            reason_ = "arrived";
         } else {
             const WheelSpeeds s = limit(drive_.to_wheels(t), cfg_.max_wheel_speed);
             left_.set_target(s.left);
@@ -340,7 +361,8 @@ std::string Robot::status() const {
                     " auth=" + (auth_required_ ? "on" : "off") +
                     " battery=" + (battery_.known() ? fmt(battery_.volts()) : std::string("unknown")) +
                     " battery_level=" + to_string(battery_.level()) +
-                    " collisions=" + std::to_string(collisions_);
+                    " collisions=" + std::to_string(collisions_) +
+                    " reason=" + reason_ + " late_ms=" + std::to_string(late_ms_);
     return s;
 }
 

@@ -16,10 +16,18 @@ void Wheel::set_target(double rad_s) {
     target_ = std::clamp(rad_s, -cfg_.max_wheel_speed, cfg_.max_wheel_speed);
 }
 
+// A channel-A encoder cannot tell the way the wheel turns, only the way it is driven; so a
+// reversal waits at zero until the wheel is still, and no pulse is counted the wrong way.
 void Wheel::ramp(double dt) {
     const double step = cfg_.max_wheel_accel > 0 ? cfg_.max_wheel_accel * dt : 1e9;
-    setpoint_ += std::clamp(target_ - setpoint_, -step, step);
-    if (std::fabs(setpoint_) >= cfg_.deadband) encoder_.direction_hint(setpoint_ > 0 ? 1 : -1);
+    double goal = target_;
+    const bool reverses = goal != 0.0 && (goal > 0) != (direction_ > 0);
+    if (reverses && (std::fabs(setpoint_) >= cfg_.deadband || std::fabs(speed_) > kStillSpeed)) goal = 0.0;
+    setpoint_ += std::clamp(goal - setpoint_, -step, step);
+    if (std::fabs(setpoint_) >= cfg_.deadband) {
+        direction_ = setpoint_ > 0 ? 1 : -1;
+        encoder_.direction_hint(direction_);
+    }
 }
 
 int64_t Wheel::sense(double dt) {

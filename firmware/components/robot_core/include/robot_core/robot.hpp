@@ -43,13 +43,15 @@ public:
     void control_step();
     void client_disconnected(int client);
     void stop_all();                 // every motion stops, the path is dropped
-    void watchdog_tripped();         // the motors were stopped behind the core's back
+    // The motors were stopped behind the core's back; gap_ms: the time since the step before.
+    void watchdog_tripped(uint32_t gap_ms = 0);
     void collided();                 // robot-sim: the disc touched a wall; motion stops
     void set_extension(Extension e) { extension_ = std::move(e); }
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
     void set_clients(int n) { clients_ = n; }
     void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
     void set_battery_sensor(BatterySensor* s);  // read now and at every step
+    void set_position_fix(PositionFix* f) { fix_ = f; }  // odometry's x, y follow its fixes
     void set_network(bool booting, bool wifi) { booting_ = booting, wifi_ = wifi; }  // for the LEDs
     LedPattern led_pattern() const;
     LedFrame leds() const { return render(led_pattern(), clock_.now_us() / 1000); }
@@ -57,7 +59,11 @@ public:
 
     Mode mode() const { return mode_; }
     State state() const { return state_; }
+    // Why the last motion ended (getStatus reason=): none, arrived, stop, deadman, watchdog,
+    // collision, battery_cutoff, disconnect, mode.
+    const char* reason() const { return reason_; }
     const Pose& pose() const { return odom_.pose(); }
+    const std::vector<Waypoint>& path() const { return follower_.path(); }  // the group driven now
     const Wheel& left() const { return left_; }
     const Wheel& right() const { return right_; }
     uint32_t deadman_ms() const { return deadman_ms_; }
@@ -92,8 +98,11 @@ private:
     int clients_ = 0;
     bool auth_required_ = false;
     uint32_t collisions_ = 0;
+    const char* reason_ = "none";
+    uint32_t late_ms_ = 0;           // with reason watchdog: how late the control step was
     Battery battery_;
     BatterySensor* battery_sensor_ = nullptr;
+    PositionFix* fix_ = nullptr;
     bool booting_ = false, wifi_ = true;
     Extension extension_;
     PoseHook pose_hook_;

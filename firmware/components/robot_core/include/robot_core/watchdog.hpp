@@ -15,6 +15,8 @@ public:
     // The control step is running: feed first, so a check in between cannot trip again,
     // then say whether it tripped since the step before.
     bool step_ran(uint64_t now_us) {
+        const uint64_t last = last_us_.load();
+        gap_us_ = now_us > last ? now_us - last : 0;
         feed(now_us);
         return take_trip();
     }
@@ -24,6 +26,8 @@ public:
         return tripped_.load();
     }
     bool tripped() const { return tripped_.load(); }
+    // How long before the step that step_ran() was told of the step before it ran.
+    uint64_t late_us() const { return gap_us_; }
     // The control task, running again, learns of the trip once.
     bool take_trip() { return tripped_.exchange(false); }
 
@@ -31,6 +35,7 @@ private:
     uint64_t timeout_us_;
     std::atomic<uint64_t> last_us_{0};
     std::atomic<bool> tripped_{false};
+    uint64_t gap_us_ = 0;  // the control task's own
 };
 
 }  // namespace robot

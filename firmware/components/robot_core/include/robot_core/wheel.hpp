@@ -1,6 +1,8 @@
 // One wheel: speed from encoder deltas, a PID with feedforward, duty to the motor.
 #pragma once
 
+#include <cmath>
+
 #include <cstdint>
 
 #include "robot_core/config.hpp"
@@ -18,6 +20,7 @@ public:
     double speed() const { return speed_; } // measured, wheel rad/s
     double motor_speed() const { return speed_ / cfg_.gear_ratio; }  // motor-shaft rad/s
     double duty() const { return duty_; }
+    bool still() const { return std::fabs(speed_) <= kStillSpeed; }  // under a pulse a period
     // Read the encoder, update the measured speed; returns the tick delta (for odometry).
     int64_t sense(double dt);
     // Run the PID for the current target and drive the motor.
@@ -38,6 +41,9 @@ private:
     double speed_ = 0.0;
     double duty_ = 0.0;
     int drive_sign_ = 0;                    // direction the PID's output is limited to
+    int direction_ = 1;                     // the way the encoder's pulses are counted
+    // wheel rad/s: about one pulse a period; slower counts as still, for a reversal
+    static constexpr double kStillSpeed = 0.1;
 };
 
 }  // namespace robot

@@ -1,0 +1,163 @@
+#!/usr/bin/env python3
+"""Plan, send, arrive: random queries on the bundled maps (and MovingAI maps from ../shared),
+each planned with default options for the robot's body, driven to the end by robot-sim with
+the map's walls.
+
+Per map and in total it prints: arrived, collisions, the largest cross-track distance of the
+true pose from the sent polyline (robot-sim's xtrack_max_m), and the drive time (simulated)
+against the path length at the follower's cruise speed. The last line is
+``arrived A/N, collisions C``. Target: every query arrives, no collision, also with
+``--busy K`` busy-loop processes beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import multiprocessing
+import random
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "src"))
+
+from pathbot.link import RobotClient  # noqa: E402
+from pathbot.link.protocol import parse_status  # noqa: E402
+from pathbot.maps.loader import load_any  # noqa: E402
+from pathbot.maps.mapfile import RobotParams  # noqa: E402
+from pathbot.planning import inflate, plan_body, plan_waypoints, to_metres  # noqa: E402
+from pathbot.sim.world import walls_of  # noqa: E402
+
+BUNDLED = ["maps/m02.json", "maps/warehouse.json", "maps/campus256.json"]
+MOVINGAI = ["arena.map", "den312d.map", "64room_005.map", "Boston_0_256.map"]
+CRUISE = 0.25  # m/s, the firmware's follower speed (RobotConfig::follower_speed)
+ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
+
+
+def busy_loop() -> None:
+    while True:
+        pass
+
+
+def start_sim(exe: str, time_scale: float, fix: bool = True) -> tuple[subprocess.Popen, int]:
+    extra = [] if fix else ["--fix-interval", "0"]
+    p = subprocess.Popen([exe, "--port", "0", "--quiet", "--time-scale", str(time_scale), *extra],
+                         stdout=subprocess.PIPE, text=True)
+    word, port = p.stdout.readline().split()
+    assert word == "LISTENING"
+    return p, int(port)
+
+
+def stats(c: RobotClient) -> dict[str, float]:
+    return {k: float(v) for k, v in parse_status(c.request("simStats")).items()}
+
+
+def queries(doc, radius: float, n: int, rng: random.Random, max_len: float) -> list:
+    """n random (start, goal) pairs of free body cells with a body path between them."""
+    body = inflate(doc.grid, radius, edge=True)
+    free = [(x, y) for y in range(body.height) for x in range(body.width) if body.is_free(x, y)]
+    out, tries = [], 0
+    while len(out) < n and tries < 50 * n:
+        tries += 1
+        s, g = rng.choice(free), rng.choice(free)
+        r = plan_body(doc.grid, s, g, doc.options, radius)
+        if s != g and r.found and r.cost * doc.cell_size <= max_len:
+            out.append(r)
+    return out
+
+
+def drive(c: RobotClient, r, doc, wall_clock_limit: float) -> dict:
+    points = to_metres(plan_waypoints(r), doc.cell_size)
+    c.request("simStats reset")
+    t0 = stats(c)["sim_s"]
+    c.send_path(points)
+    deadline = time.monotonic() + wall_clock_limit
+    while True:
+        st = c.status()
+        if st["state"] in ENDED or time.monotonic() > deadline:
+            break
+        time.sleep(0.02)
+    s = stats(c)
+    tx, ty, _ = c.true_pose()
+    gx, gy = points[-1]
+    miss = ((tx - gx) ** 2 + (ty - gy) ** 2) ** 0.5
+    return {"state": st["state"], "reason": st.get("reason", ""), "collisions": int(st["collisions"]),
+            "xtrack": s["xtrack_max_m"], "drive_s": s["sim_s"] - t0, "length": r.cost * doc.cell_size,
+            "miss": miss, "tolerance": doc.robot.tolerance * doc.cell_size}
+
+
+def run_map(exe: str, path: str, n: int, seed: int, time_scale: float, max_len: float,
+            fix: bool = True) -> list[dict]:
+    doc = load_any(path)
+    if doc.source == "movingai":  # no robot section: the thesis robot on 0.1 m cells
+        doc.cell_size, doc.robot = 0.1, RobotParams(radius=0.07, tolerance=0.3)
+    radius = doc.robot.body(doc.cell_size)
+    rng = random.Random(seed)
+    sim, port = start_sim(exe, time_scale, fix)
+    runs = []
+    try:
+        with RobotClient("127.0.0.1", port, timeout=30.0) as c:
+            c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
+            for r in queries(doc, radius, n, rng, max_len):
+                runs.append(drive(c, r, doc, wall_clock_limit=600.0))
+    finally:
+        sim.terminate()
+        sim.wait(5)
+    return runs
+
+
+def summary(name: str, runs: list[dict]) -> str:
+    arrived = sum(1 for r in runs if r["state"] == "arrived" and r["miss"] <= r["tolerance"])
+    coll = sum(r["collisions"] for r in runs)
+    xt = max((r["xtrack"] for r in runs), default=0.0)
+    ratio = sum(r["drive_s"] for r in runs) / max(1e-9, sum(r["length"] / CRUISE for r in runs))
+    return (f"{name:<22} arrived {arrived:>3}/{len(runs):<3} collisions {coll:<3} "
+            f"max cross-track {xt * 100:5.1f} cm  drive time {ratio:.2f}x length/cruise")
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--robot-sim", default=str(ROOT / "build/host/robot-sim"))
+    ap.add_argument("--queries", type=int, default=30, help="queries a map (default 30)")
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--time-scale", type=float, default=200.0,
+                    help="robot-sim's time scale (default 200; simulated time, so it changes no result)")
+    ap.add_argument("--max-length", type=float, default=60.0, help="longest path driven, m (default 60)")
+    ap.add_argument("--busy", type=int, default=0, help="busy-loop processes to run beside it")
+    ap.add_argument("--no-fix", action="store_true",
+                    help="robot-sim without its position fixes: odometry alone (--fix-interval 0)")
+    ap.add_argument("--maps", nargs="*", help="maps to use (default: bundled + MovingAI from ../shared)")
+    args = ap.parse_args()
+    maps = args.maps or [str(ROOT / m) for m in BUNDLED] + [
+        str(p) for p in (ROOT.parent / "shared/benchmarks/movingai" / m for m in MOVINGAI) if p.exists()]
+    hogs = [multiprocessing.Process(target=busy_loop, daemon=True) for _ in range(args.busy)]
+    for h in hogs:
+        h.start()
+    total: list[dict] = []
+    try:
+        print(f"{args.queries} queries a map, time scale {args.time_scale:g}, {args.busy} busy processes, "
+              f"position fixes {'off' if args.no_fix else 'on'}")
+        for m in maps:
+            runs = run_map(args.robot_sim, m, args.queries, args.seed, args.time_scale, args.max_length,
+                           not args.no_fix)
+            total += runs
+            print(summary(Path(m).name, runs), flush=True)
+            for i, r in enumerate(runs):
+                if r["state"] != "arrived" or r["collisions"] or r["miss"] > r["tolerance"]:
+                    print(f"  query {i}: {r['state']} ({r['reason']}), {r['miss']:.3f} m from the goal")
+    finally:
+        for h in hogs:
+            h.terminate()
+    print(summary("total", total))
+    arrived = sum(1 for r in total if r["state"] == "arrived" and r["miss"] <= r["tolerance"])
+    coll = sum(r["collisions"] for r in total)
+    met = arrived == len(total) and coll == 0
+    print(f"target {'met' if met else 'MISSED'}: every query arrives with no collision")
+    print(f"arrived {arrived}/{len(total)}, collisions {coll}")
+    return 0 if met else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
