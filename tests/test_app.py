@@ -31,6 +31,13 @@ def test_find_path_and_every_option_changes_the_result(app):
     d = Driver(app)
     d.frames(2)
     d.click(app.panel.find)
+    # the robot's plan by default: its body (0.07 m) and clearance (0.03 m) kept off the walls
+    assert shown(app.panel.inflate) == "Robot body" and app.panel.inflate.get_state()
+    assert app.result.options.body and app.options().inflation == pytest.approx(1.0)
+    assert app.result.cost == pytest.approx(56.314, abs=1e-3) and app.inflated
+    assert not set(app.inflated) & set(app.result.path)
+    d.click(app.panel.inflate)  # the grid plan, as in the thesis's experiments
+    assert not app.result.options.body and not app.inflated
     assert app.result is not None and app.result.cost == pytest.approx(50.799, abs=1e-3)
     assert "cost 50.799" in shown(app.panel.readout[0])
     costs = {"base": app.result.cost}
@@ -55,8 +62,8 @@ def test_find_path_and_every_option_changes_the_result(app):
     d.choose(app.panel.algorithm, "Dijkstra")
     assert app.result.expanded > expanded
     cost = app.result.cost
-    d.click(app.panel.inflate)  # robot radius 0.07 m = 0.7 cells of 0.1 m
-    assert app.options().inflation == pytest.approx(0.7)
+    d.click(app.panel.inflate)  # the robot's plan again: radius 0.7 + clearance 0.3 cells
+    assert app.options().inflation == pytest.approx(1.0)
     assert app.inflated and app.result.found and app.result.cost > cost
     assert not set(app.inflated) & set(app.result.path)
     d.click(app.panel.shortcut)
@@ -139,6 +146,7 @@ def test_zoom_pan_clear_and_new_map(app):
     d.type_into(app.panel.new_h, "20")
     d.click(app.panel.new_map)
     assert (app.doc.grid.width, app.doc.grid.height) == (50, 20)
+    d.click(app.panel.inflate)  # the grid plan: the markers are on the map's edge
     d.click(app.panel.find)
     assert app.result.found and app.result.cost == pytest.approx(19 * 2 ** 0.5 + 30)
 
@@ -175,7 +183,7 @@ def test_headless_cli_writes_screenshot_and_frame_stats(m02, tmp_path):
                         "--plan", "--simulate", "--frames", "30", "--screenshot", str(out),
                         "--frame-stats", "--no-save"], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0, p.stderr
-    assert "median" in p.stdout and "p95" in p.stdout and "plan: cost 50.7990" in p.stdout
+    assert "median" in p.stdout and "p95" in p.stdout and "plan: cost 56.3137" in p.stdout
     assert out.stat().st_size > 10000
     import pygame
     img = pygame.image.load(str(out))

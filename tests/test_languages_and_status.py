@@ -94,7 +94,7 @@ def test_the_polish_window_through_real_events(tmp_path):
         assert "Znajdź trasę" in texts and "Połącz" in texts and "— Planer —" in texts
         d.click(app.panel.find)
         assert app.status.startswith("znaleziono ścieżkę")
-        assert shown(app.panel.readout[0]) == "koszt 50.799 pól = 5.080 m"
+        assert shown(app.panel.readout[0]) == "koszt 56.314 pól = 5.631 m"  # the robot's plan
         assert shown(app.panel.edit) == "Edycja: wł."
         d.click(app.panel.edit)
         assert shown(app.panel.edit) == "Edycja: wył." and app.status.startswith("podgląd:")

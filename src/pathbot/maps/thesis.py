@@ -71,8 +71,10 @@ def load_thesis_map(path: Path, text: str, data: dict) -> MapDoc:
                              f"{grid.width}x{grid.height}")
     cell = tx / 100.0
     radius_px = r.number("radius", 0.0)
+    # The thesis format has no clearance: its maps are 0.5-1.4 m across, where the odometry
+    # drifts millimetres, and its cells (1-10 cm) leave no room for more than the radius.
     robot = RobotParams(speed=gain_from_thesis(r.number("maxSpeedX", 0.2)),
-                        radius=radius_px / ppcm / 100.0)
+                        radius=radius_px / ppcm / 100.0, clearance=0.0)
     doc = MapDoc(grid=grid, start=start, goal=goal, cell_size=cell,
                  tile_size=max(1, min(400, round(ppcm * tx))), robot=robot, path=path,
                  grid_name=str(grid_path), source="thesis", original=copy.deepcopy(data))

@@ -8,6 +8,7 @@ way, the result says where the widest way is narrowest and how wide it is there.
 
 from __future__ import annotations
 
+import heapq
 import math
 from dataclasses import replace
 
@@ -23,17 +24,70 @@ def body_options(options: PlanOptions, radius: float) -> PlanOptions:
 
 
 def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius: float) -> PlanResult:
-    """Plan for the body; a way closed only by the margin is reported as TOO_NARROW."""
+    """Plan for the body; a way closed only by the margin is reported as TOO_NARROW. A start
+    or goal inside the margin (a robot put down near a wall) is left, or reached, by the
+    shortest way through it, and the result's note says so."""
     opts = body_options(options, radius)
     result = plan(grid, start, goal, opts)
-    if result.reason != NoPath.UNREACHABLE:
+    closed = (NoPath.START_INFLATED, NoPath.GOAL_INFLATED, NoPath.UNREACHABLE)
+    if result.reason in closed[:2]:
+        result = _escaping(grid, start, goal, opts, result)
+    if result.reason not in closed:
         return result
     bare = plan(grid, start, goal, replace(options, inflation=0.0, body=False))
-    if not bare.found:
+    if not bare.found:  # no way even for a point: that is the reason
+        result.reason = bare.reason
         return result
     result.reason = NoPath.TOO_NARROW
     result.narrow = narrowest(grid, start, goal, opts)
     return result
+
+
+def _escaping(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions, failed: PlanResult) -> PlanResult:
+    """The plan between the free cells nearest to start and goal, with the ways out of and
+    into the margin added at its ends; ``failed`` if there is no such way."""
+    body = inflate(grid, opts.inflation, edge=True)
+    out = _escape(grid, body, start, opts.diagonal)
+    into = _escape(grid, body, goal, opts.diagonal)
+    if out is None or into is None:
+        return failed
+    middle = plan(grid, out[-1], into[-1], opts)
+    if not middle.found:
+        return middle
+    path = out[:-1] + middle.path + list(reversed(into[:-1]))
+    ends = [name for name, way in (("start", out), ("goal", into)) if len(way) > 1]
+    middle.path = path
+    middle.cost = sum(math.dist(a, b) for a, b in zip(path, path[1:]))
+    middle.note = (f"the {' and the '.join(ends)} {'is' if len(ends) == 1 else 'are'} inside the "
+                   "clearance margin: the path leaves it by the shortest way")
+    return middle
+
+
+def _escape(grid: Grid, body: Grid, cell: Cell, diagonal: bool) -> list[Cell] | None:
+    """The shortest way (free cells, corners not cut) from ``cell`` to a cell the body fits."""
+    if not grid.is_free(*cell):
+        return None
+    steps = [(1, 0), (-1, 0), (0, 1), (0, -1)] + ([(1, 1), (1, -1), (-1, 1), (-1, -1)] if diagonal else [])
+    best, came, heap = {cell: 0.0}, {cell: None}, [(0.0, cell)]
+    while heap:
+        d, c = heapq.heappop(heap)
+        if d > best[c]:
+            continue
+        if body.is_free(*c):
+            way = [c]
+            while came[way[-1]] is not None:
+                way.append(came[way[-1]])
+            return way[::-1]
+        for dx, dy in steps:
+            n = (c[0] + dx, c[1] + dy)
+            if not grid.is_free(*n) or (dx and dy and not (grid.is_free(c[0] + dx, c[1]) and
+                                                          grid.is_free(c[0], c[1] + dy))):
+                continue
+            nd = d + (math.sqrt(2) if dx and dy else 1.0)
+            if nd < best.get(n, math.inf):
+                best[n], came[n] = nd, c
+                heapq.heappush(heap, (nd, n))
+    return None
 
 
 def _radii(limit: float) -> list[float]:

@@ -1,0 +1,204 @@
+"""Plan, send, arrive: with default settings the robot reaches the goal on every bundled map,
+against robot-sim with the map's walls, through ``pathbot send --wait`` and through the
+window; also on a host whose cores are busy, after an edit, and it says why when it stops."""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+from conftest import ROOT, RobotSim
+from gui import Driver, shown
+from test_app_link import connect, wait_frames
+
+from pathbot.link import RobotClient
+from pathbot.link.protocol import parse_status
+from pathbot.maps.loader import load_any
+
+MAPS = ["maps/m02.json", "maps/warehouse.json", "maps/campus256.json"]
+SCALE = {"maps/m02.json": 20.0, "maps/warehouse.json": 50.0, "maps/campus256.json": 200.0}
+
+
+def world_sim(map_path: str, time_scale: float) -> RobotSim:
+    """robot-sim started with the map's walls, as ``pathbot sim --robot-sim`` starts it."""
+    from pathbot.cli import _world_args
+    return RobotSim(time_scale=time_scale, extra=tuple(_world_args(load_any(map_path))))
+
+
+def sim_stats(c: RobotClient) -> dict[str, str]:
+    return parse_status(c.request("simStats"))
+
+
+def check_arrived(sim: RobotSim, map_path: str) -> None:
+    """arrived, no collision, robot-sim's true pose within the map's goal tolerance."""
+    doc = load_any(map_path)
+    with RobotClient(sim.host, sim.port) as c:
+        st = c.status()
+        x, y, _ = c.true_pose()
+        stats = sim_stats(c)
+    gx, gy = ((doc.goal[0] + 0.5) * doc.cell_size, (doc.goal[1] + 0.5) * doc.cell_size)
+    assert st["state"] == "arrived", st
+    assert st["collisions"] == "0", st
+    assert math.hypot(x - gx, y - gy) <= doc.robot.tolerance * doc.cell_size, (x, y, gx, gy)
+    assert stats["watchdog_trips"] == "0", stats
+    # the true pose stayed in the clearance margin around the sent line
+    assert float(stats["xtrack_max_m"]) < doc.robot.clearance, stats
+
+
+def send(map_path: str, sim: RobotSim, timeout: float = 900) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "pathbot.cli", "send", map_path, "--robot", sim.address,
+                           "--wait", "--timeout", str(timeout)], cwd=ROOT, capture_output=True,
+                          text=True, timeout=timeout + 60)
+
+
+@pytest.mark.timeout(1200)
+@pytest.mark.parametrize("map_path", MAPS)
+def test_pathbot_send_wait_arrives_with_the_defaults(map_path):
+    sim = world_sim(map_path, SCALE[map_path])
+    try:
+        p = send(map_path, sim)
+        assert p.returncode == 0, p.stdout + p.stderr
+        assert "state arrived" in p.stdout
+        check_arrived(sim, map_path)
+    finally:
+        sim.stop()
+
+
+@pytest.mark.timeout(1200)
+@pytest.mark.parametrize("map_path", MAPS)
+def test_the_window_sends_and_the_robot_arrives_with_the_defaults(map_path):
+    from pathbot.app.app import App
+    sim = world_sim(map_path, SCALE[map_path])
+    app = App(map_path, save_on_close=False)
+    try:
+        d = Driver(app)
+        d.frames(2)
+        connect(d, app, sim)
+        d.click(app.panel.send_path)  # no Find first: Send path plans the robot's path itself
+        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+        assert shown(app.panel.inflate) == "Robot body" and app.panel.inflate.get_state()
+        assert app.result.options.body and app.inflated  # the robot's plan, inflated cells shown
+        d.click(app.panel.robot_start)
+        state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
+        assert wait_frames(d, lambda: state() in ("arrived", "blocked", "fault"), 900), app.status
+        assert state() == "arrived", app.telemetry
+        check_arrived(sim, map_path)
+    finally:
+        app.close()
+        sim.stop()
+
+
+def _busy() -> None:
+    while True:
+        pass
+
+
+@pytest.mark.timeout(1200)
+def test_arrives_while_every_core_is_busy():
+    """Simulated time runs in lock-step: a busy host slows the run, it never trips the
+    watchdog or changes where the robot ends."""
+    hogs = [multiprocessing.Process(target=_busy, daemon=True) for _ in range(os.cpu_count() or 2)]
+    for h in hogs:
+        h.start()
+    sim = world_sim("maps/warehouse.json", 50.0)
+    try:
+        p = send("maps/warehouse.json", sim)
+        assert p.returncode == 0, p.stdout + p.stderr
+        check_arrived(sim, "maps/warehouse.json")
+    finally:
+        for h in hogs:
+            h.terminate()
+        sim.stop()
+
+
+@pytest.mark.timeout(600)
+def test_an_edit_after_robot_sim_started_reaches_robot_sim():
+    """robot-sim starts with m02's walls; a gap erased in the editor is where the robot drives."""
+    from pathbot.app.app import App
+    sim = world_sim("maps/m02.json", 20.0)
+    app = App("maps/m02.json", save_on_close=False)
+    try:
+        d = Driver(app)
+        d.frames(2)
+        connect(d, app, sim)
+        d.drag(d.cell_pos(8, 9), d.cell_pos(8, 15), button=3)  # right-drag erases the wall
+        assert all(app.doc.grid.is_free(8, y) for y in range(9, 16))
+        d.click(app.panel.send_path)
+        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+        assert any(x == 8 and 9 <= y <= 15 for x, y in app.result.path)  # through the gap
+        d.click(app.panel.robot_start)
+        state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
+        assert wait_frames(d, lambda: state() in ("arrived", "blocked", "fault"), 300), app.status
+        check_arrived(sim, "maps/m02.json")
+    finally:
+        app.close()
+        sim.stop()
+
+
+def _walls_everywhere(doc) -> list[list[bool]]:
+    """A world with no free cell: the robot is blocked at its first move."""
+    return [[True] * doc.grid.width for _ in range(doc.grid.height)]
+
+
+@pytest.mark.timeout(300)
+def test_send_wait_stops_waiting_when_the_robot_is_blocked_or_faults():
+    doc = load_any("maps/m02.json")
+    walls = _walls_everywhere(doc)
+    for spoil, words in ((lambda c: c.load_world(walls, doc.cell_size, 0.07), "touched a wall"),
+                         (lambda c: c.request("simStall 1000"), "motor watchdog")):
+        sim = RobotSim(time_scale=2.0)
+        try:
+            t0 = time.monotonic()
+            p = subprocess.Popen([sys.executable, "-m", "pathbot.cli", "send", "maps/m02.json",
+                                  "--robot", sim.address, "--wait", "--timeout", "250"], cwd=ROOT,
+                                 stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            assert p.stdout.readline().startswith("sent ")
+            with RobotClient(sim.host, sim.port, timeout=10) as c:
+                spoil(c)
+            out, err = p.communicate(timeout=200)
+            assert p.returncode == 1, out + err
+            assert time.monotonic() - t0 < 120  # not the whole --timeout
+            assert words in err, err
+        finally:
+            sim.stop()
+
+
+@pytest.mark.timeout(300)
+def test_the_window_says_why_the_robot_stopped():
+    from pathbot.app.app import App
+    sim = RobotSim(time_scale=2.0)
+    app = App("maps/m02.json", save_on_close=False)
+    try:
+        d = Driver(app)
+        d.frames(2)
+        connect(d, app, sim)
+        d.click(app.panel.send_path)
+        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+        d.click(app.panel.robot_start)
+        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        with RobotClient(sim.host, sim.port, timeout=10) as c:
+            c.request("simStall 1000")
+        assert wait_frames(d, lambda: app.status.startswith("robot fault"), 60), app.status
+        assert "motor watchdog: the control loop ran" in app.status and app.status_error
+        assert "(motor watchdog" in shown(app.panel.link_state)
+        # again, and a wall painted across its way while it drives: robot-sim gets it at once
+        d.click(app.panel.send_path)
+        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+        d.click(app.panel.robot_start)
+        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        d.drag(d.cell_pos(4, 26), d.cell_pos(10, 26))  # across the run down x = 7
+        assert wait_frames(d, lambda: app.status.startswith("robot blocked"), 120), app.status
+        assert "touched a wall at" in app.status and app.status_error
+        (cx, cy), (wx, wy) = app.contact()
+        x, y, _ = app.telemetry["true"]
+        assert (cx, cy) == pytest.approx((x / 0.1, y / 0.1))
+        assert wy == pytest.approx(26.0) and 4 <= wx <= 11  # on the painted wall's edge
+        assert math.hypot(wx - cx, wy - cy) <= 0.7 + 0.3  # the disc (0.7 cells) touches it
+    finally:
+        app.close()
+        sim.stop()
