@@ -36,7 +36,7 @@ struct Options {
     std::string map;
     double cell_size = 0.1;
     double radius = 0.07;
-    double fix_interval = 1.0;
+    double fix_interval = 0.2;
     double fix_sigma = 0.01;
 };
 
@@ -58,9 +58,9 @@ struct Options {
                  "                  robot, a disc, stops where it would touch a wall\n"
                  "  --cell-size M   metres per map cell (default 0.1)\n"
                  "  --radius M      the robot disc's radius (default 0.07)\n"
-                 "  --fix-interval S  a position fix (the true position plus noise) every S\n"
+                 "  --fix-interval S  a pose fix (the true pose plus noise) every S\n"
                  "                  simulated seconds, the stand-in for a localization system\n"
-                 "                  (default 1; 0: none, odometry alone)\n"
+                 "                  (default 0.2; 0: none, odometry alone)\n"
                  "  --fix-sigma M   the fix's noise, metres (default 0.01)\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);

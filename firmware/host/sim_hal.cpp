@@ -103,13 +103,14 @@ void SimWorld::advance(uint64_t dt_us) {
     }
 }
 
-bool SimPositionFix::take(uint64_t now_us, double& x, double& y) {
+bool SimPositionFix::take(uint64_t now_us, double& x, double& y, double& theta) {
     if (interval_us_ == 0 || now_us < next_us_) return false;
     next_us_ = now_us + interval_us_;
     std::normal_distribution<double> noise(0.0, sigma_);
     const robot::Pose p = world_.true_pose();
     x = p.x + (sigma_ > 0 ? noise(rng_) : 0.0);
     y = p.y + (sigma_ > 0 ? noise(rng_) : 0.0);
+    theta = p.theta + (sigma_ > 0 ? noise(rng_) / 0.5 : 0.0);
     ++fixes_;
     return true;
 }

@@ -155,12 +155,13 @@ private:
 };
 
 // robot-sim's stand-in for a localization system: every interval of simulated time, the
-// true position with Gaussian noise of sigma metres. interval 0: none (odometry alone).
+// true pose with Gaussian noise of sigma metres (and sigma / 0.5 m radians of heading, as a
+// camera or two beacons half a metre apart would see it). interval 0: none.
 class SimPositionFix : public robot::PositionFix {
 public:
     SimPositionFix(const SimWorld& world, double interval_s, double sigma_m, uint32_t seed)
         : world_(world), interval_us_(static_cast<uint64_t>(interval_s * 1e6)), sigma_(sigma_m), rng_(seed) {}
-    bool take(uint64_t now_us, double& x, double& y) override;
+    bool take(uint64_t now_us, double& x, double& y, double& theta) override;
     uint64_t fixes() const { return fixes_; }
 
 private:

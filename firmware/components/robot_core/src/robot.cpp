@@ -316,11 +316,12 @@ void Robot::control_step() {
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
     odom_.update(left_.sense(dt), right_.sense(dt));
-    double fx, fy;
-    if (fix_ && fix_->take(now, fx, fy)) {  // a share of each fix: its noise averages out
+    double fx, fy, fth;
+    if (fix_ && fix_->take(now, fx, fy, fth)) {  // a share of each fix: its noise averages out
         const Pose& p = odom_.pose();
         const double g = cfg_.fix_gain;
-        odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y), p.theta});
+        odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y),
+                        p.theta + g * normalize_angle(fth - p.theta)});
     }
     if (mode_ == Mode::Manual && state_ == State::Driving && deadman_ms_ > 0 &&
         now - last_manual_us_ > static_cast<uint64_t>(deadman_ms_) * 1000) {

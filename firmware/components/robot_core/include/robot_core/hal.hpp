@@ -34,13 +34,13 @@ public:
     virtual uint64_t now_us() = 0;
 };
 
-// An absolute position source: a beacon, a camera or robot-sim's true pose. Optional; without
-// one the pose is odometry alone and drifts with the distance driven.
+// An absolute pose source: a camera, beacons or robot-sim's true pose. Optional; without one
+// the pose is odometry alone and drifts with the distance driven.
 class PositionFix {
 public:
     virtual ~PositionFix() = default;
-    // True, with the position (map frame, metres), when a new fix has come since the last call.
-    virtual bool take(uint64_t now_us, double& x, double& y) = 0;
+    // True, with the pose (map frame: metres, radians), when a new fix has come since the last call.
+    virtual bool take(uint64_t now_us, double& x, double& y, double& theta) = 0;
 };
 
 }  // namespace robot

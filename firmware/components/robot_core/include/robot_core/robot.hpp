@@ -51,7 +51,7 @@ public:
     void set_clients(int n) { clients_ = n; }
     void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
     void set_battery_sensor(BatterySensor* s);  // read now and at every step
-    void set_position_fix(PositionFix* f) { fix_ = f; }  // odometry's x, y follow its fixes
+    void set_position_fix(PositionFix* f) { fix_ = f; }  // the odometry follows its fixes
     void set_network(bool booting, bool wifi) { booting_ = booting, wifi_ = wifi; }  // for the LEDs
     LedPattern led_pattern() const;
     LedFrame leds() const { return render(led_pattern(), clock_.now_us() / 1000); }
