@@ -108,8 +108,8 @@ def _busy() -> None:
 @pytest.mark.timeout(1200)
 def test_arrives_while_every_core_is_busy():
     """Simulated time runs in lock-step: a busy host slows the run, it never trips the
-    watchdog or changes where the robot ends."""
-    hogs = [multiprocessing.Process(target=_busy, daemon=True) for _ in range(os.cpu_count() or 2)]
+    watchdog or changes where the robot ends (three busy loops a core, as in issue 19)."""
+    hogs = [multiprocessing.Process(target=_busy, daemon=True) for _ in range(3 * (os.cpu_count() or 2))]
     for h in hogs:
         h.start()
     sim = world_sim("maps/warehouse.json", 50.0)

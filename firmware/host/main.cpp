@@ -14,6 +14,7 @@
 
 #include "robot_core/robot.hpp"
 #include "robot_core/watchdog.hpp"
+#include "cross_track.hpp"
 #include "key_file.hpp"
 #include "lockstep.hpp"
 #include "map_upload.hpp"
@@ -161,10 +162,7 @@ int main(int argc, char** argv) {
     sim::LockStep* clock_ptr = nullptr;  // set once the clock runs, before io.run()
     // Each control step runs on the io thread, when the simulated clock reaches it.
     uint64_t last_step_us = world.clock.now_us();
-    double xtrack_max = 0.0;  // the true pose's largest distance from the path being driven
-    bool was_driving = false;
-    std::vector<robot::Waypoint> run_path;
-    robot::Pose xtrack_at{};  // where the true pose was when it strayed furthest
+    sim::CrossTrack xtrack;
     auto control_step = [&] {
         const uint64_t now = world.clock.now_us();
         if (now == last_step_us) return;  // this instant's step already ran
@@ -177,21 +175,7 @@ int main(int argc, char** argv) {
             bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));  // the gap, in ms
         }
         bot.control_step();
-        const bool driving = bot.mode() == robot::Mode::Auto && bot.state() == robot::State::Driving;
-        if (driving && !was_driving) {  // a new run: its polyline starts where the robot is
-            xtrack_max = 0.0;
-            run_path = {{bot.pose().x, bot.pose().y}};
-            run_path.insert(run_path.end(), bot.path().begin(), bot.path().end());
-        }
-        if (driving && run_path.size() > 1) {
-            const auto p = world.true_pose();
-            const double d = sim::polyline_distance(run_path, p.x, p.y);
-            if (d > xtrack_max) {
-                xtrack_max = d;
-                xtrack_at = p;
-            }
-        }
-        was_driving = driving;
+        xtrack.step(bot, world.true_pose());
     };
     if (!opt.map.empty()) {
         try {
@@ -294,15 +278,15 @@ int main(int argc, char** argv) {
                  " sim_s=" + robot::fmt((world.clock.now_us() - 1'000'000) / 1e6) +
                  " real_s=" + robot::fmt(clock_ptr->real_seconds()) +
                  " behind_ms=" + robot::fmt(clock_ptr->behind_ms()) +
-                 " xtrack_max_m=" + robot::fmt(xtrack_max) +
-                 " xtrack_x=" + robot::fmt(xtrack_at.x) + " xtrack_y=" + robot::fmt(xtrack_at.y) +
+                 " xtrack_max_m=" + robot::fmt(xtrack.max()) +
+                 " xtrack_x=" + robot::fmt(xtrack.at().x) + " xtrack_y=" + robot::fmt(xtrack.at().y) +
                  " fixes=" + std::to_string(fix.fixes()) +
                  " battery_ocv=" + robot::fmt(world.battery.open_circuit()) +
                  " battery_a=" + robot::fmt(world.battery.current()) +
                  " battery_charge=" + robot::fmt(world.battery.charge())};
             if (w.size() == 2 && w[1] == "reset") {
                 stats = PeriodStats{};
-                xtrack_max = 0.0;
+                xtrack.reset();
             }
             return true;
         }

@@ -32,10 +32,4 @@ private:
     std::vector<uint8_t> cells_;  // 1 blocked
 };
 
-// Distance (metres) from (x, y) to the polyline through points (to the point if only one).
-template <typename Point>
-double polyline_distance(const std::vector<Point>& points, double x, double y);
-
 }  // namespace sim
-
-#include "world_map_inl.hpp"

@@ -8,7 +8,7 @@
 
 #include "fixture.hpp"
 #include "map_upload.hpp"
-#include "world_map.hpp"
+#include "cross_track.hpp"
 
 namespace {
 

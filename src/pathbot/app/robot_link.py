@@ -160,8 +160,9 @@ class RobotLinkMixin:
         reason = status.get("reason", "")
         if reason in ("", "none", "arrived"):
             return ""
-        return tr("stop_reason." + reason, late=status.get("late_ms", "?")) if reason in STOP_REASONS \
-            else reason
+        if reason not in STOP_REASONS:  # a newer firmware's reason: shown as it came
+            return reason
+        return tr("stop_reason." + reason, late=status.get("late_ms", "?"))
 
     def _robot_news(self, mode: str, state: str, status: dict) -> None:
         """Tell a change of the robot's state in the status line: driving, arrived, blocked
