@@ -249,8 +249,11 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
         if self.result.found:
             self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
+            notes = [self.result.note] if self.result.note else []
+            if opts.body:  # say which plan is shown: the robot's, or the grid's
+                notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
             self.set_status("path_found", n=len(self.waypoints),
-                            note=f" ({self.result.note})" if self.result.note else "")
+                            note=f" ({'; '.join(notes)})" if notes else "")
         elif self.result.narrow:
             (x, y), width = self.result.narrow
             size = d.cell_size
