@@ -191,3 +191,12 @@ def test_the_window_says_why_the_robot_stopped():
         assert (cx, cy) == pytest.approx((x / 0.1, y / 0.1))
         assert wy == pytest.approx(26.0) and 4 <= wx <= 11  # on the painted wall's edge
         assert math.hypot(wx - cx, wy - cy) <= 0.7 + 0.3  # the disc (0.7 cells) touches it
+        # and a pack run down while it drives
+        d.click(app.panel.send_path)
+        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+        d.click(app.panel.robot_start)
+        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        with RobotClient(sim.host, sim.port, timeout=10) as c:
+            c.request("simBattery 12.4")
+        assert wait_frames(d, lambda: app.status.startswith("robot stopped"), 60), app.status
+        assert app.status == "robot stopped: the battery reached its cutoff" and app.status_error

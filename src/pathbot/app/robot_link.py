@@ -168,7 +168,12 @@ class RobotLinkMixin:
         """Tell a change of the robot's state in the status line: driving, arrived, blocked
         (where it touched the wall), a fault (its cause)."""
         seen, self.robot_seen = self.robot_seen, (mode, state)
-        if seen is None or seen == (mode, state) or state not in ROBOT_NEWS:
+        if seen is None or seen == (mode, state):
+            return
+        if state == "stopped" and status.get("reason") == "battery_cutoff":
+            self.set_status("robot_stopped_why", error=True, why=self.stop_words(status))
+            return
+        if state not in ROBOT_NEWS:
             return
         name, error = ROBOT_NEWS[state]
         values = {}
