@@ -13,6 +13,7 @@ against the path length at the follower's cruise speed. The last line is
 from __future__ import annotations
 
 import argparse
+import math
 import multiprocessing
 import random
 import subprocess
@@ -54,16 +55,39 @@ def stats(c: RobotClient) -> dict[str, float]:
     return {k: float(v) for k, v in parse_status(c.request("simStats")).items()}
 
 
+def component(body) -> list[tuple[int, int]]:
+    """The largest 4-connected region of cells the body fits: any two of its cells are joined."""
+    seen, best = set(), []
+    for y in range(body.height):
+        for x in range(body.width):
+            if (x, y) in seen or not body.is_free(x, y):
+                continue
+            region, todo = [], [(x, y)]
+            seen.add((x, y))
+            while todo:
+                cx, cy = todo.pop()
+                region.append((cx, cy))
+                for n in ((cx + 1, cy), (cx - 1, cy), (cx, cy + 1), (cx, cy - 1)):
+                    if n not in seen and body.is_free(*n):
+                        seen.add(n)
+                        todo.append(n)
+            if len(region) > len(best):
+                best = region
+    return best
+
+
 def queries(doc, radius: float, n: int, rng: random.Random, max_len: float) -> list:
-    """n random (start, goal) pairs of free body cells with a body path between them."""
-    body = inflate(doc.grid, radius, edge=True)
-    free = [(x, y) for y in range(body.height) for x in range(body.width) if body.is_free(x, y)]
+    """n random (start, goal) pairs in the largest region the body fits, at most max_len
+    metres apart by their path."""
+    free = component(inflate(doc.grid, radius, edge=True))
     out, tries = [], 0
-    while len(out) < n and tries < 50 * n:
+    while len(out) < n and tries < 200 * n:
         tries += 1
         s, g = rng.choice(free), rng.choice(free)
+        if s == g or math.dist(s, g) * doc.cell_size > max_len:
+            continue
         r = plan_body(doc.grid, s, g, doc.options, radius)
-        if s != g and r.found and r.cost * doc.cell_size <= max_len:
+        if r.found and r.cost * doc.cell_size <= max_len:
             out.append(r)
     return out
 
