@@ -41,11 +41,10 @@ bool Follower::passed(const Pose& pose) const {
 }
 
 void Follower::advance(const Pose& pose) {
-    if (!started_) {  // the first segment runs from where the robot is, turned to it first
+    const bool first = !started_;
+    if (first) {  // the first segment runs from where the robot is
         from_ = {pose.x, pose.y};
         started_ = true;
-        aligning_ = true;
-        turning_ = false;
     }
     while (index_ < path_.size() && passed(pose)) {
         aligning_ = turn_at(index_) > p_.corner_angle;
@@ -53,6 +52,7 @@ void Follower::advance(const Pose& pose) {
         from_ = path_[index_];
         ++index_;
     }
+    if (first) aligning_ = true;  // and the robot turns to it on the spot first
 }
 
 Twist Follower::step(const Pose& pose) {
