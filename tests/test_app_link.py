@@ -63,9 +63,9 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
     assert math.hypot(t["x"] - gx, t["y"] - gy) < 0.05
     assert len(app.reported_trail) > 15
     err = app.cross_track_error()
-    # within 6 cm of the planned path: the follower turns for the next waypoint 4 cm before
-    # a corner (waypoint_tolerance), and the odometry trail is sampled at 4 Hz (5.03 cm seen)
-    assert err is not None and err * 0.1 < 0.06
+    # within 3 cm of the planned path: the follower stops at each corner and turns on the
+    # spot (it turned 4 cm before a corner once, 5.03 cm off seen then)
+    assert err is not None and err * 0.1 < 0.03
     assert "xte" in shown(app.panel.telemetry[1])
 
 
