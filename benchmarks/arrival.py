@@ -95,7 +95,6 @@ def queries(doc, radius: float, n: int, rng: random.Random, max_len: float) -> l
 def drive(c: RobotClient, r, doc, wall_clock_limit: float) -> dict:
     points = to_metres(plan_waypoints(r), doc.cell_size)
     c.request("simStats reset")
-    t0 = stats(c)["sim_s"]
     c.send_path(points)
     deadline = time.monotonic() + wall_clock_limit
     while True:
@@ -108,7 +107,7 @@ def drive(c: RobotClient, r, doc, wall_clock_limit: float) -> dict:
     gx, gy = points[-1]
     miss = ((tx - gx) ** 2 + (ty - gy) ** 2) ** 0.5
     return {"state": st["state"], "reason": st.get("reason", ""), "collisions": int(st["collisions"]),
-            "xtrack": s["xtrack_max_m"], "drive_s": s["sim_s"] - t0, "length": r.cost * doc.cell_size,
+            "xtrack": s["xtrack_max_m"], "drive_s": s["run_s"], "length": r.cost * doc.cell_size,
             "miss": miss, "tolerance": doc.robot.tolerance * doc.cell_size}
 
 

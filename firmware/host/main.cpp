@@ -175,7 +175,7 @@ int main(int argc, char** argv) {
             bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));  // the gap, in ms
         }
         bot.control_step();
-        xtrack.step(bot, world.true_pose());
+        xtrack.step(bot, world.true_pose(), now);
     };
     if (!opt.map.empty()) {
         try {
@@ -280,6 +280,7 @@ int main(int argc, char** argv) {
                  " behind_ms=" + robot::fmt(clock_ptr->behind_ms()) +
                  " xtrack_max_m=" + robot::fmt(xtrack.max()) +
                  " xtrack_x=" + robot::fmt(xtrack.at().x) + " xtrack_y=" + robot::fmt(xtrack.at().y) +
+                 " run_s=" + robot::fmt(xtrack.run_seconds()) +
                  " fixes=" + std::to_string(fix.fixes()) +
                  " battery_ocv=" + robot::fmt(world.battery.open_circuit()) +
                  " battery_a=" + robot::fmt(world.battery.current()) +
