@@ -31,9 +31,9 @@ def test_find_path_and_every_option_changes_the_result(app):
     d = Driver(app)
     d.frames(2)
     d.click(app.panel.find)
-    # the robot's plan by default: its body (0.07 m) and clearance (0.03 m) kept off the walls
+    # the robot's plan by default: its body (0.07 m) and clearance (0.04 m) kept off the walls
     assert shown(app.panel.inflate) == "Robot body" and app.panel.inflate.get_state()
-    assert app.result.options.body and app.options().inflation == pytest.approx(1.0)
+    assert app.result.options.body and app.options().inflation == pytest.approx(1.1)
     assert app.result.cost == pytest.approx(56.314, abs=1e-3) and app.inflated
     assert not set(app.inflated) & set(app.result.path)
     d.click(app.panel.inflate)  # the grid plan, as in the thesis's experiments
@@ -62,8 +62,8 @@ def test_find_path_and_every_option_changes_the_result(app):
     d.choose(app.panel.algorithm, "Dijkstra")
     assert app.result.expanded > expanded
     cost = app.result.cost
-    d.click(app.panel.inflate)  # the robot's plan again: radius 0.7 + clearance 0.3 cells
-    assert app.options().inflation == pytest.approx(1.0)
+    d.click(app.panel.inflate)  # the robot's plan again: radius 0.7 + clearance 0.4 cells
+    assert app.options().inflation == pytest.approx(1.1)
     assert app.inflated and app.result.found and app.result.cost > cost
     assert not set(app.inflated) & set(app.result.path)
     d.click(app.panel.shortcut)

@@ -17,7 +17,7 @@ WALL, FREE = "#", "."
 
 # The margin (m) a robot's plan keeps between its disc and the walls, beyond its radius:
 # what the odometry drifts and the follower strays on the bundled maps (README, "Arrival").
-DEFAULT_CLEARANCE = 0.03
+DEFAULT_CLEARANCE = 0.04
 
 
 @dataclass
