@@ -246,7 +246,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         else:
             self.result = plan(d.grid, d.start, d.goal, opts)
         work = self.result.grid
-        self.inflated = inflated_cells(d.grid, work) if opts.inflation > 0 and work is not None else []
+        self.inflated = [] if opts.inflation <= 0 or work is None else d.grid.derived(
+            f"inflated cells {opts.inflation!r} {opts.body}", lambda g: inflated_cells(g, work))
         if self.result.found:
             self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
             notes = [self.result.note] if self.result.note else []

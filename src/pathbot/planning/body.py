@@ -14,7 +14,7 @@ from dataclasses import replace
 
 from .grid import Cell, Grid
 from .inflate import inflate
-from .planner import plan
+from .planner import inflated_grid, plan
 from .result import NoPath, PlanOptions, PlanResult
 
 
@@ -46,7 +46,7 @@ def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius:
 def _escaping(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions, failed: PlanResult) -> PlanResult:
     """The plan between the free cells nearest to start and goal, with the ways out of and
     into the margin added at its ends; ``failed`` if there is no such way."""
-    body = inflate(grid, opts.inflation, edge=True)
+    body = inflated_grid(grid, opts.inflation, edge=True)
     out = _escape(grid, body, start, opts.diagonal)
     into = _escape(grid, body, goal, opts.diagonal)
     if out is None or into is None:

@@ -38,8 +38,7 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
             return fail(wall)
     work = grid
     if opts.inflation > 0:
-        radius, edge = opts.inflation, opts.body  # kept with the grid, per radius and edge
-        work = grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
+        work = inflated_grid(grid, opts.inflation, opts.body)
         if not work.is_free(*start):
             return fail(NoPath.START_INFLATED)
         if not work.is_free(*goal):
@@ -55,6 +54,12 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
     return PlanResult([coords(i) for i in path], cost, len(expanded),
                       [coords(i) for i in expanded], elapsed, admissible, algorithm,
                       None if cost is not None else NoPath.UNREACHABLE, note, opts, work)
+
+
+def inflated_grid(grid: Grid, radius: float, edge: bool = False) -> Grid:
+    """``inflate(grid, radius, edge)``, kept with the grid per radius and edge until its cells
+    change: read it, do not edit it."""
+    return grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
 
 
 def _effective_algorithm(opts: PlanOptions) -> tuple[str, str]:
