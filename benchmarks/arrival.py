@@ -3,9 +3,10 @@
 each planned with default options for the robot's body, driven to the end by robot-sim with
 the map's walls.
 
-Per map and in total it prints: arrived, collisions, the largest cross-track distance of the
-true pose from the sent polyline (robot-sim's xtrack_max_m), and the drive time (simulated)
-against the path length at the follower's cruise speed. The last line is
+Per map and in total it prints: arrived (the robot says so and its true pose is within the
+map's goal tolerance), collisions, the largest cross-track distance of the true pose from
+the sent polyline (robot-sim's xtrack_max_m), the largest distance of the true pose from the
+goal, and the drive time (simulated) against the path length at the follower's cruise speed. The last line is
 ``arrived A/N, collisions C``. Target: every query arrives, no collision, also with
 ``--busy K`` busy-loop processes beside it.
 """
@@ -136,8 +137,10 @@ def summary(name: str, runs: list[dict]) -> str:
     coll = sum(r["collisions"] for r in runs)
     xt = max((r["xtrack"] for r in runs), default=0.0)
     ratio = sum(r["drive_s"] for r in runs) / max(1e-9, sum(r["length"] / CRUISE for r in runs))
+    miss = max((r["miss"] for r in runs), default=0.0)
     return (f"{name:<22} arrived {arrived:>3}/{len(runs):<3} collisions {coll:<3} "
-            f"max cross-track {xt * 100:5.1f} cm  drive time {ratio:.2f}x length/cruise")
+            f"max cross-track {xt * 100:4.1f} cm  max goal miss {miss * 100:4.1f} cm  "
+            f"drive time {ratio:.2f}x length/cruise")
 
 
 def main() -> int:

@@ -30,7 +30,7 @@ struct FollowerParams {
     double align_tolerance = 0.05; // rad: turning on the spot ends within this
     double waypoint_tolerance = 0.04;  // m: at most this far from a corner that is passed
     double stop_tolerance = 0.01;  // m: a corner taken stopped is passed this short of it
-    double goal_tolerance = 0.015;
+    double goal_tolerance = 0.01;
 };
 
 class Follower {
