@@ -51,7 +51,7 @@ struct RobotConfig {
     double follower_speed = 0.25;        // m/s cruise speed in auto mode
     double waypoint_tolerance = 0.04;    // m: an intermediate waypoint counts as passed
     double goal_tolerance = 0.01;        // m: the last waypoint counts as reached
-    double fix_gain = 0.2;               // share of each position fix taken into the pose
+    double fix_gain = 0.1;               // share of each pose fix taken into the pose
     std::uint16_t port = 3333;
     int max_clients = 4;
     std::size_t max_line = 256;          // bytes per request line, newline excluded
