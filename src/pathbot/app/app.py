@@ -242,7 +242,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         if preview and opts.diagonal and opts.corner_correction:
             opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
         if opts.body:
-            self.result = plan_body(d.grid, d.start, d.goal, opts, opts.inflation)
+            self.result = plan_body(d.grid, d.start, d.goal, opts, opts.inflation, diagnose=not preview)
         else:
             self.result = plan(d.grid, d.start, d.goal, opts)
         work = self.result.grid

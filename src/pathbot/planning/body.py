@@ -23,10 +23,11 @@ def body_options(options: PlanOptions, radius: float) -> PlanOptions:
     return replace(options, inflation=radius, corner_correction=True, body=True)
 
 
-def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius: float) -> PlanResult:
-    """Plan for the body; a way closed only by the margin is reported as TOO_NARROW. A start
-    or goal inside the margin (a robot put down near a wall) is left, or reached, by the
-    shortest way through it, and the result's note says so."""
+def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius: float,
+              diagnose: bool = True) -> PlanResult:
+    """Plan for the body; a way closed only by the margin is reported as TOO_NARROW (with
+    ``diagnose``, also where: a few more searches). A start or goal inside the margin (a robot
+    put down near a wall) is left, or reached, by the shortest way, and the note says so."""
     opts = body_options(options, radius)
     result = plan(grid, start, goal, opts)
     closed = (NoPath.START_INFLATED, NoPath.GOAL_INFLATED, NoPath.UNREACHABLE)
@@ -39,7 +40,7 @@ def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius:
         result.reason = bare.reason
         return result
     result.reason = NoPath.TOO_NARROW
-    result.narrow = narrowest(grid, start, goal, opts)
+    result.narrow = narrowest(grid, start, goal, opts) if diagnose else None
     return result
 
 
