@@ -45,6 +45,14 @@ def window(map_path: str, sim: RobotSim):
         sim.stop()
 
 
+def send_and_start(d: Driver, app) -> None:
+    """Send path, then the robot panel's Start, by real clicks; the robot is driving then."""
+    d.click(app.panel.send_path)
+    assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
+    d.click(app.panel.robot_start)
+    assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+
+
 def sim_stats(c: RobotClient) -> dict[str, str]:
     return parse_status(c.request("simStats"))
 
@@ -169,20 +177,14 @@ def test_send_wait_stops_waiting_when_the_robot_is_blocked_or_faults():
 def test_the_window_says_why_the_robot_stopped():
     sim = RobotSim(time_scale=2.0)
     with window("maps/m02.json", sim) as (app, d):
-        d.click(app.panel.send_path)
-        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
-        d.click(app.panel.robot_start)
-        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        send_and_start(d, app)
         with RobotClient(sim.host, sim.port, timeout=10) as c:
             c.request("simStall 1000")
         assert wait_frames(d, lambda: app.status.startswith("robot fault"), 60), app.status
         assert "motor watchdog: the control loop ran" in app.status and app.status_error
         assert "(motor watchdog" in shown(app.panel.link_state)
         # again, and a wall painted across its way while it drives: robot-sim gets it at once
-        d.click(app.panel.send_path)
-        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
-        d.click(app.panel.robot_start)
-        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        send_and_start(d, app)
         d.drag(d.cell_pos(4, 26), d.cell_pos(10, 26))  # across the run down x = 7
         assert wait_frames(d, lambda: app.status.startswith("robot blocked"), 120), app.status
         assert "touched a wall at" in app.status and app.status_error
@@ -192,10 +194,7 @@ def test_the_window_says_why_the_robot_stopped():
         assert wy == pytest.approx(26.0) and 4 <= wx <= 11  # on the painted wall's edge
         assert math.hypot(wx - cx, wy - cy) <= 0.7 + 0.3  # the disc (0.7 cells) touches it
         # and a pack run down while it drives
-        d.click(app.panel.send_path)
-        assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
-        d.click(app.panel.robot_start)
-        assert wait_frames(d, lambda: app.status == "robot driving the path", 60), app.status
+        send_and_start(d, app)
         with RobotClient(sim.host, sim.port, timeout=10) as c:
             c.request("simBattery 12.4")
         assert wait_frames(d, lambda: app.status.startswith("robot stopped"), 60), app.status
