@@ -92,11 +92,13 @@ void SimWorld::advance(uint64_t dt_us) {
         {
             std::lock_guard<std::mutex> lock(pose_mutex_);
             const robot::Pose next = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
-            const bool moving = dl != 0.0 || dr != 0.0;  // standing still touches nothing new
-            const bool hits = moving && world_ != nullptr && world_->disc_hits(next.x, next.y, radius_);
-            if (hits && !touching_) ++collisions_;
-            touching_ = hits;
-            if (!hits) pose_ = next;  // against a wall the wheels slip; the body stays
+            // standing still neither touches anything new nor ends a contact
+            if (dl != 0.0 || dr != 0.0) {
+                const bool hits = world_ != nullptr && world_->disc_hits(next.x, next.y, radius_);
+                if (hits && !touching_) ++collisions_;
+                touching_ = hits;
+                if (!hits) pose_ = next;  // against a wall the wheels slip; the body stays
+            }
         }
         clock.advance_us(step);
         dt_us -= step;

@@ -124,7 +124,13 @@ public:
     // Integrate the physics for dt_us microseconds of simulated time (1 ms sub-steps).
     void advance(uint64_t dt_us);
     robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
-    void set_true_pose(const robot::Pose& p) { std::lock_guard<std::mutex> l(pose_mutex_); pose_ = p; }
+    // A new place (setPose): a contact counted at the old one, not yet reported, is dropped.
+    void set_true_pose(const robot::Pose& p) {
+        std::lock_guard<std::mutex> l(pose_mutex_);
+        pose_ = p;
+        touching_ = false;
+        collisions_ = 0;
+    }
     // The true world and the robot's disc: a move that would touch a wall does not happen.
     // The world may be replaced at any time (simMapEnd); readers keep the one they got.
     void set_world(std::shared_ptr<const WorldMap> world, double radius_m) {
@@ -150,7 +156,7 @@ private:
     robot::Pose pose_{};
     std::shared_ptr<const WorldMap> world_;
     double radius_ = 0.0;
-    bool touching_ = false;             // physics thread only
+    bool touching_ = false;             // under pose_mutex_
     std::atomic<int> collisions_{0};
 };
 
