@@ -6,6 +6,7 @@ from __future__ import annotations
 import time
 
 import pygame
+import pytest
 from gui import Driver, shown
 from test_app_link import connect, wait_frames
 from test_robot_sim import Line, status
@@ -88,7 +89,11 @@ def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
     app, d = make()
     try:
         connect(d, app, robot_sim)
-        assert not app.pose_reported()  # the robot has not been placed: nothing drawn
+        # robot-sim's robot starts at the origin, in m02's corner wall: it is put on the start
+        assert wait_frames(d, lambda: "robot_placed" in app.status_log, 5), app.status
+        assert wait_frames(d, app.pose_reported, 5)
+        t = app.telemetry
+        assert (t["x"], t["y"]) == pytest.approx((0.35, 1.25), abs=0.01)
         d.key(pygame.K_w, up=False)  # hold W: drive
         c = Line(robot_sim.port)
         assert wait_frames(d, lambda: status(c)["state"] == "driving", 3)

@@ -88,7 +88,19 @@ class RobotLinkMixin:
             return
         self.world_sent = world
         walls, size, radius = walls_of(d.grid), d.cell_size, d.robot.radius
-        self.link.call("world", lambda c: c.load_world(walls, size, radius))
+        grid, start = d.grid.copy(), d.start
+
+        def load(c) -> bool | str:
+            """The walls; a robot that stands inside one of them goes to the map's start."""
+            if not c.load_world(walls, size, radius):
+                return False
+            x, y, _ = c.true_pose()
+            wx, wy = nearest_wall_point(grid, x / size, y / size)
+            if start is not None and math.hypot(wx * size - x, wy * size - y) < radius:
+                c.set_pose((start[0] + 0.5) * size, (start[1] + 0.5) * size, 0.0)
+                return "placed"
+            return True
+        self.link.call("world", load)
 
     def send_drive(self, cmd: str) -> None:
         """W/S drive at the manual speed; A/D turn at the turn speed (small corrections)."""
@@ -109,6 +121,8 @@ class RobotLinkMixin:
             handler(ev.data)
         elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] is False:
             self.world_sent = False  # a real robot: it has its own world
+        elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] == "placed":
+            self.set_status("robot_placed")
         elif ev.kind == "done" and ev.data["name"] == "send path":
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
