@@ -7,8 +7,9 @@ import time
 
 from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
-from ..planning import to_metres
-from ..sim.world import nearest_wall_point, walls_of
+from ..link.stops import REASONS
+from ..planning import nearest_wall_point, to_metres
+from ..sim.world import walls_of
 from .colors import CONTACT
 from .lang import tr, ui, word
 
@@ -16,7 +17,6 @@ TURNS = ("turnLeft", "turnRight")
 LINK_TEXT = {"not connected": "link.not_connected", "connecting": "link.connecting",
              "connected": "link.connected", "lost": "link.lost"}  # the panel's link line
 # the robot's state as the status line tells it (the robot reports it in getStatus)
-STOP_REASONS = ("collision", "watchdog", "battery_cutoff", "deadman", "disconnect", "stop", "mode")
 ROBOT_NEWS = {"driving": ("robot_driving", False), "arrived": ("robot_arrived", False),
               "blocked": ("robot_blocked", True), "fault": ("robot_fault", True)}
 
@@ -83,7 +83,8 @@ class RobotLinkMixin:
         """robot-sim drives in the map the window shows: after an edit, New or Open, and on
         connect, its walls go to robot-sim (a real robot declines and is not asked again)."""
         d = self.doc
-        world = (bytes(d.grid.cells), d.grid.width, d.cell_size, d.robot.radius)
+        # a token kept with the grid until its cells change (no copy of the cells each frame)
+        world = (d.grid.derived("robot-sim world", lambda g: object()), d.cell_size, d.robot.radius)
         if not self.link.connected or world == self.world_sent or self.world_sent is False:
             return
         self.world_sent = world
@@ -174,7 +175,7 @@ class RobotLinkMixin:
         reason = status.get("reason", "")
         if reason in ("", "none", "arrived"):
             return ""
-        if reason not in STOP_REASONS:  # a newer firmware's reason: shown as it came
+        if reason not in REASONS:  # a newer firmware's reason: shown as it came
             return reason
         return tr("stop_reason." + reason, late=status.get("late_ms", "?"))
 

@@ -3,13 +3,12 @@
 from .body import body_options, plan_body
 from .grid import Cell, Grid
 from .heuristics import NAMES as HEURISTICS
-from .inflate import inflate, inflated_cells
+from .inflate import inflate, inflated_cells, nearest_wall_point
 from .planner import plan
 from .result import ALGORITHMS, NoPath, PlanOptions, PlanResult
 from .waypoints import clear_line, line_of_sight, plan_waypoints, shortcut, to_metres, turn_points
 
 __all__ = ["ALGORITHMS", "HEURISTICS", "Cell", "Grid", "NoPath", "PlanOptions", "PlanResult",
-           "body_options", "plan_body",
-           "clear_line", "inflate", "inflated_cells", "line_of_sight", "plan", "plan_waypoints", "shortcut",
-           "to_metres",
+           "body_options", "clear_line", "inflate", "inflated_cells", "line_of_sight",
+           "nearest_wall_point", "plan", "plan_body", "plan_waypoints", "shortcut", "to_metres",
            "turn_points"]

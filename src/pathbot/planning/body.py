@@ -13,7 +13,7 @@ import math
 from dataclasses import replace
 
 from .grid import Cell, Grid
-from .inflate import inflate
+from .inflate import inflate, nearest_wall_point
 from .planner import inflated_grid, plan
 from .result import NoPath, PlanOptions, PlanResult
 
@@ -125,15 +125,8 @@ def narrowest(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions) -> tuple[C
 
 def _clearance(grid: Grid, cell: Cell, limit: float) -> float:
     """Distance from the centre of ``cell`` to the nearest wall square or the edge (at most limit)."""
-    x, y = cell
-    best = min(limit, x + 0.5, y + 0.5, grid.width - x - 0.5, grid.height - y - 0.5)
-    reach = math.ceil(limit)
-    for wy in range(y - reach, y + reach + 1):
-        for wx in range(x - reach, x + reach + 1):
-            if grid.in_bounds(wx, wy) and not grid.is_free(wx, wy):
-                ex, ey = max(0.0, abs(wx - x) - 0.5), max(0.0, abs(wy - y) - 0.5)
-                best = min(best, math.hypot(ex, ey))
-    return best
+    x, y = cell[0] + 0.5, cell[1] + 0.5
+    return min(limit, math.dist((x, y), nearest_wall_point(grid, x, y, math.ceil(limit))))
 
 
 def _free_width(grid: Grid, cell: Cell) -> float:

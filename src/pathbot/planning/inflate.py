@@ -146,6 +146,25 @@ def _inside(k: int, a: float, r2: float) -> bool:
     return a + ey * ey < r2
 
 
+def nearest_wall_point(grid: Grid, x: float, y: float, reach: int = 3) -> tuple[float, float]:
+    """The point of a wall cell (or of the map's edge) nearest to (x, y), in cells."""
+    best, out = math.inf, (x, y)
+    edges = ((0.0, y), (float(grid.width), y), (x, 0.0), (x, float(grid.height)))
+    for p in edges:
+        d = math.dist(p, (x, y))
+        if d < best:
+            best, out = d, p
+    cx, cy = int(math.floor(x)), int(math.floor(y))
+    for wy in range(cy - reach, cy + reach + 1):
+        for wx in range(cx - reach, cx + reach + 1):
+            if grid.in_bounds(wx, wy) and not grid.is_free(wx, wy):
+                p = (min(max(x, wx), wx + 1.0), min(max(y, wy), wy + 1.0))
+                d = math.dist(p, (x, y))
+                if d < best:
+                    best, out = d, p
+    return out
+
+
 def inflated_cells(grid: Grid, radius: float | Grid) -> list[tuple[int, int]]:
     """Cells that are free in ``grid`` but blocked by the inflation (the GUI draws them).
 

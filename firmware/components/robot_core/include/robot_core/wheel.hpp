@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cmath>
-
 #include <cstdint>
 
 #include "robot_core/config.hpp"
