@@ -30,7 +30,7 @@ venv: $(VENV)/.installed
 $(VENV)/.installed: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q -e '.[dev]'
+	$(PY) -m pip install -q -e '.[dev,plot]'
 	touch $@
 
 firmware: sysdeps
@@ -65,7 +65,7 @@ test: setup
 	$(MAKE) --no-print-directory pytest
 
 bench: setup
-	$(PY) -m pip install -q -e '.[dev,bench]'
+	$(PY) -m pip install -q -e '.[dev,plot,bench]'
 	$(PY) benchmarks/run_all.py --build $(BUILD)
 
 fuzz: sysdeps

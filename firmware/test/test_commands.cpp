@@ -132,3 +132,26 @@ TEST(Commands, ManualWheelSpeedsFollowTheSetpoint) {
     EXPECT_NEAR(r.bot.left().speed(), 8.0, 0.3);
     EXPECT_NEAR(r.bot.right().speed(), -4.0, 0.3);
 }
+
+// getStatus reports the setpoints the wheel PIDs chase (set_left, set_right): ramped
+// towards the target, so a plot of speed against setpoint shows the controller's work.
+TEST(Commands, StatusReportsSetpoints) {
+    SimRobot r;
+    auto field = [&](const std::string& key) {
+        const std::string st = r.cmd("getStatus");
+        const auto at = st.find(" " + key + "=");
+        EXPECT_NE(at, std::string::npos) << key << " in " << st;
+        return std::stod(st.substr(at + key.size() + 2));
+    };
+    EXPECT_DOUBLE_EQ(field("set_left"), 0.0);
+    EXPECT_EQ(r.cmd("setDeadman 0"), "ok");
+    EXPECT_EQ(r.cmd("setSpeed 4 -4"), "ok");
+    r.run_ms(100);
+    const double early = field("set_left");
+    EXPECT_GT(early, 0.0);
+    EXPECT_LT(field("set_right"), 0.0);
+    r.run_ms(3000);
+    EXPECT_GT(field("set_left"), early);
+    EXPECT_NEAR(field("set_left"), 4.0, 1e-6);
+    EXPECT_NEAR(field("set_right"), -4.0, 1e-6);
+}

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import socket
 import time
+from collections.abc import Callable
 
 from . import protocol as P
 from .keys import respond
@@ -63,6 +64,8 @@ class RobotClient:
         self.key, self.deadline = key, deadline
         self.sock: socket.socket | None = None
         self.buf = b""
+        # Called as tap(line, reply, error, seconds) after every request (a session Recorder).
+        self.tap: Callable[[str, str | None, str | None, float], None] | None = None
 
     @property
     def where(self) -> str:
@@ -129,6 +132,21 @@ class RobotClient:
     # -- requests -----------------------------------------------------------------------
     def request(self, line: str) -> str:
         """Send one line, return its reply; ``error`` replies raise RobotError."""
+        if self.tap is None:
+            return self._request(line)
+        t0 = time.monotonic()
+        try:
+            reply = self._request(line)
+        except RobotError as e:
+            self.tap(line, f"error {e.reason}", None, time.monotonic() - t0)
+            raise
+        except LinkError as e:
+            self.tap(line, None, str(e), time.monotonic() - t0)
+            raise
+        self.tap(line, reply, None, time.monotonic() - t0)
+        return reply
+
+    def _request(self, line: str) -> str:
         if self.sock is None:
             raise LinkLost("not connected")
         if "\n" in line or "\r" in line:

@@ -8,20 +8,23 @@ import time
 
 from ..maps.loader import load_any
 from ..planning import plan_body, plan_waypoints, to_metres
+from ..session.events import map_event, plan_event
 from ..sim.world import walls_of
 from .client import LinkError, RobotClient
 from .protocol import format_address
 from .stops import stop_reason
+from .telemetry import TelemetrySampler
 
 ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
-             shortcut_on: bool = False, key: bytes | None = None) -> int:
+             shortcut_on: bool = False, key: bytes | None = None, recorder=None) -> int:
     """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error.
 
     ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting.
-    robot-sim is given the map's walls first; a real robot is not asked."""
+    robot-sim is given the map's walls first; a real robot is not asked. A session
+    ``recorder`` gets the map, the plan, every command and, while waiting, the telemetry."""
     deadline = time.monotonic() + timeout
     doc = load_any(map_path)
     if doc.start is None or doc.goal is None:
@@ -31,18 +34,30 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     if not r.found:
         print(f"no path: {no_path_text(r, doc.cell_size)}", file=sys.stderr)
         return 1
-    points = to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)
+    cells = plan_waypoints(r, shortcut_on)
+    points = to_metres(cells, doc.cell_size)
+    rec = recorder
+    if rec is not None:
+        rec.event("map", **map_event(doc))
+        rec.event("plan", **plan_event(r, cells, doc.cell_size))
     host, port = address
     where = format_address(host, port)
+    c = RobotClient(host, port, timeout=5.0, key=key, deadline=deadline)
+    c.tap = rec.command if rec is not None else None
     try:
-        with RobotClient(host, port, timeout=5.0, key=key, deadline=deadline) as c:
+        with c:
             c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
             c.send_path(points)
+            if rec is not None:
+                rec.event("sent", metres=[list(p) for p in points])
             print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
             if not wait:
                 return 0
-            status = _wait_for_end(c, deadline)
-            x, y, th = c.pose()
+            _wait_for_end(c, deadline, rec)
+            status = c.status()  # the final pose: the same reading as the log's last sample
+            if rec is not None:
+                rec.event("telemetry", **TelemetrySampler(c).event(status))
+            x, y, th = _pose_of(status) or c.pose()
     except LinkError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
@@ -57,13 +72,24 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     return 0 if state == "arrived" and dist <= tol else 1
 
 
-def _wait_for_end(c: RobotClient, deadline: float) -> dict[str, str]:
-    """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up."""
+def _wait_for_end(c: RobotClient, deadline: float, rec=None) -> dict[str, str]:
+    """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
+    poll is a telemetry sample for the recorder (with robot-sim's true pose)."""
+    sample = TelemetrySampler(c)
     while True:
         status = c.status()
+        if rec is not None:
+            rec.event("telemetry", **sample.event(status))
         if status.get("state", "") in ENDED or time.monotonic() + 0.1 >= deadline:
             return status
         time.sleep(0.1)
+
+
+def _pose_of(status: dict[str, str]) -> tuple[float, float, float] | None:
+    try:
+        return float(status["x"]), float(status["y"]), float(status["theta"])
+    except (KeyError, ValueError):
+        return None
 
 
 def no_path_text(r, cell_size: float) -> str:

@@ -363,7 +363,8 @@ std::string Robot::status() const {
                     " battery=" + (battery_.known() ? fmt(battery_.volts()) : std::string("unknown")) +
                     " battery_level=" + to_string(battery_.level()) +
                     " collisions=" + std::to_string(collisions_) +
-                    " reason=" + reason_ + " late_ms=" + std::to_string(late_ms_);
+                    " reason=" + reason_ + " late_ms=" + std::to_string(late_ms_) +
+                    " set_left=" + fmt(left_.setpoint()) + " set_right=" + fmt(right_.setpoint());
     return s;
 }
 

@@ -16,6 +16,7 @@ public:
 
     void set_target(double rad_s);          // clamped to +-max_wheel_speed
     double target() const { return target_; }
+    double setpoint() const { return setpoint_; }  // the ramped target the PID chases
     double speed() const { return speed_; } // measured, wheel rad/s
     double motor_speed() const { return speed_ / cfg_.gear_ratio; }  // motor-shaft rad/s
     double duty() const { return duty_; }

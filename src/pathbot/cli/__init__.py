@@ -10,10 +10,13 @@ import statistics
 import sys
 from pathlib import Path
 
-from .app.lang import LANGUAGES
-from .maps import MapError
-from .planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
-from .render_ascii import render
+from ..app.lang import LANGUAGES
+from ..maps import MapError
+from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
+from ..render_ascii import render
+from ..session import LogError
+from . import plot, replay
+from .record import add_record_option, open_recorder
 
 
 def _cell(text: str) -> tuple[int, int]:
@@ -81,7 +84,7 @@ def _timeout_ok(args: argparse.Namespace) -> bool:
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
-    from .maps.loader import load_any
+    from ..maps.loader import load_any
     loaded = load_any(args.map)
     query = _query(args, loaded)
     if query is None:
@@ -91,7 +94,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
                                    else None)
     opts = options_from_args(args, loaded.options, cell_size)
     if args.body:  # what pathbot send and the simulator send: the robot's body and clearance
-        from .planning import body_options, plan_body
+        from ..planning import body_options, plan_body
         opts = body_options(opts, loaded.robot.body(loaded.cell_size))
         result = plan_body(loaded.grid, start, goal, opts, opts.inflation)
     else:
@@ -104,7 +107,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
           f"  correction={'on' if opts.corner_correction else 'off'}"
           f"  inflation={opts.inflation:g} cells")
     if not result.found:
-        from .link.send import no_path_text
+        from ..link.send import no_path_text
         print(f"result     no path: {no_path_text(result, loaded.cell_size)}")
         print(f"expanded   {result.expanded}")
         return 1
@@ -122,7 +125,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
-    from .maps.movingai import load_map, load_scenarios, matches_optimal
+    from ..maps.movingai import load_map, load_scenarios, matches_optimal
     grid = load_map(args.map)
     scens = load_scenarios(args.scen)
     if args.limit:
@@ -158,7 +161,7 @@ def cmd_bench(args: argparse.Namespace) -> int:
 
 
 def _address(text: str) -> tuple[str, int]:
-    from .link.protocol import parse_address
+    from ..link.protocol import parse_address
     try:
         return parse_address(text)
     except ValueError:
@@ -168,7 +171,7 @@ def _address(text: str) -> tuple[str, int]:
 def cmd_sim(args: argparse.Namespace) -> int:
     import signal
 
-    from .app.app import run_app
+    from ..app.app import run_app
 
     def on_term(signum, frame):
         raise SystemExit(128 + signum)  # unwind, so the map is saved and robot-sim stopped
@@ -177,7 +180,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
     address = args.robot
     map_path, untitled = args.map, False
     if map_path is None:  # the bundled default: opened from the package, never saved over
-        from .maps.bundled import bundled_map
+        from ..maps.bundled import bundled_map
         map_path, untitled = str(bundled_map()), True
     advert = None
     if args.robot_sim:
@@ -203,7 +206,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
 
 def _world_doc(map_path: str):
     """The map robot-sim is to know, read once for the launcher; None (and a note) if not."""
-    from .maps.loader import load_any
+    from ..maps.loader import load_any
     try:
         return load_any(map_path)
     except MapError as e:
@@ -216,7 +219,7 @@ def _world_args(doc) -> list[str]:
     import atexit
     import tempfile
 
-    from .maps.loader import save_any
+    from ..maps.loader import save_any
     fd, tmp = tempfile.mkstemp(prefix="pathbot-world-", suffix=".map")
     os.close(fd)
     atexit.register(lambda: os.path.exists(tmp) and os.unlink(tmp))
@@ -250,8 +253,8 @@ def _advertise_robot_sim(port: int):
     Find button and ``pathbot robots`` list it; None (and a note) if that cannot be done."""
     import socket
 
-    from .link import RobotClient
-    from .link.discovery import Advertiser
+    from ..link import RobotClient
+    from ..link.discovery import Advertiser
     try:
         with RobotClient("127.0.0.1", port, timeout=2.0) as c:
             fw, proto = c.version()
@@ -262,9 +265,9 @@ def _advertise_robot_sim(port: int):
 
 
 def cmd_explore(args: argparse.Namespace) -> int:
-    from .maps.loader import load_any
-    from .sim.explore import Explorer
-    from .sim.rangefinder import SensorSpec
+    from ..maps.loader import load_any
+    from ..sim.explore import Explorer
+    from ..sim.rangefinder import SensorSpec
     doc = load_any(args.map)
     query = _query(args, doc)
     if query is None:
@@ -281,10 +284,10 @@ def cmd_explore(args: argparse.Namespace) -> int:
     if args.inflation is None and args.inflate_m is None:  # the robot's body and its clearance
         opts = PlanOptions(**{**opts.__dict__, "inflation": doc.robot.body(doc.cell_size)})
     if args.robot:
-        from .link.explore import explore_on_robot
+        from ..link.explore import explore_on_robot
         return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
     if not args.headless:
-        from .app.app import run_app
+        from ..app.app import run_app
         return run_app(args.map, explore=(start, goal, sensor, opts), ask=False, lang=args.lang)
     report = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size).run()
     for line in report.lines(doc.cell_size):
@@ -294,7 +297,7 @@ def cmd_explore(args: argparse.Namespace) -> int:
 
 def _place_robot(port: int, doc) -> None:
     """Put robot-sim's robot on the map's start cell, facing +x (it starts at 0, 0)."""
-    from .link import LinkError, RobotClient
+    from ..link import LinkError, RobotClient
     if doc.start is None:
         return
     try:
@@ -305,7 +308,7 @@ def _place_robot(port: int, doc) -> None:
 
 
 def cmd_robots(args: argparse.Namespace) -> int:
-    from .link.discovery import browse
+    from ..link.discovery import browse
     if not _timeout_ok(args):
         return 2
     found = browse(args.timeout)
@@ -317,7 +320,7 @@ def cmd_robots(args: argparse.Namespace) -> int:
 
 
 def cmd_compare(args: argparse.Namespace) -> int:
-    from .app.compare import compare
+    from ..app.compare import compare
     for line in compare(args.map, args.out):
         print(line)
     print(f"wrote {args.out}")
@@ -325,7 +328,7 @@ def cmd_compare(args: argparse.Namespace) -> int:
 
 
 def cmd_figures(args: argparse.Namespace) -> int:
-    from .app.figures import FIGURES, reproduce
+    from ..app.figures import FIGURES, reproduce
     folder = Path(args.folder)
     missing = [n for n in ("m05.json", "m06.json") if not (folder / n).is_file()]
     if missing:
@@ -339,7 +342,7 @@ def cmd_figures(args: argparse.Namespace) -> int:
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
-    from .maps.loader import load_any, save_any
+    from ..maps.loader import load_any, save_any
     doc = load_any(args.input)
     if args.cell_size:
         doc.cell_size = args.cell_size
@@ -352,7 +355,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
 
 def _link_key(args: argparse.Namespace) -> bytes | None:
     """The key of --key-file or $PATHBOT_KEY_FILE; a bad key file exits 2 with one line."""
-    from .link.keys import KeyFileError, resolve_key
+    from ..link.keys import KeyFileError, resolve_key
     try:
         return resolve_key(args.key_file)
     except KeyFileError as e:
@@ -361,11 +364,20 @@ def _link_key(args: argparse.Namespace) -> bytes | None:
 
 
 def cmd_send(args: argparse.Namespace) -> int:
-    from .link.send import send_map
+    from ..link.send import send_map
     if not _timeout_ok(args):
         return 2
-    return send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
-                    shortcut_on=args.shortcut, key=_link_key(args))
+    key = _link_key(args)
+    rec = open_recorder(args, "send")
+    try:
+        code = send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
+                        shortcut_on=args.shortcut, key=key, recorder=rec)
+    finally:
+        if rec is not None:
+            rec.close()
+    if rec is not None:
+        print(f"recorded {rec.lines} events to {rec.path}")
+    return code
 
 
 MAP_HELP = "map file, any format pathbot reads (default: the bundled m02.json)"
@@ -374,7 +386,7 @@ MAP_HELP = "map file, any format pathbot reads (default: the bundled m02.json)"
 def _default_maps(args: argparse.Namespace) -> None:
     """Commands run without a MAP use the bundled m02.json, found from any folder."""
     if getattr(args, "map", "") is None and args.func is not cmd_sim:
-        from .maps.bundled import bundled_map
+        from ..maps.bundled import bundled_map
         args.map = str(bundled_map())
 
 
@@ -500,7 +512,10 @@ def build_parser() -> argparse.ArgumentParser:
                    help="seconds for all of it: connecting, upload and --wait (default 120)")
     d.add_argument("--key-file", help=KEY_HELP)
     d.add_argument("--shortcut", action="store_true", help="line-of-sight shortcut waypoints")
+    add_record_option(d)
     d.set_defaults(func=cmd_send)
+    replay.add_parser(sub)
+    plot.add_parser(sub)
     return parser
 
 
@@ -511,7 +526,7 @@ def main(argv: list[str] | None = None) -> int:
     _default_maps(args)
     try:
         return args.func(args)
-    except MapError as e:
+    except (MapError, LogError) as e:
         print(e, file=sys.stderr)  # one line: "file: reason"
         return 2
     except ValueError as e:
@@ -521,6 +536,3 @@ def main(argv: list[str] | None = None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 2
 
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -1,0 +1,57 @@
+"""The fields of the session log's events, built from pathbot's own objects."""
+
+from __future__ import annotations
+
+from dataclasses import asdict
+from typing import Any
+
+MAX_EXPLORED = 200_000  # explored cells kept in a plan event; beyond, only their count
+
+
+def map_event(doc) -> dict[str, Any]:
+    """A map in full: its grid as rows of ``.`` and ``#``, cell size, markers, robot section."""
+    g = doc.grid
+    return {"name": str(doc.path) if doc.path else None, "width": g.width, "height": g.height,
+            "cell_size": doc.cell_size, "start": list(doc.start) if doc.start else None,
+            "goal": list(doc.goal) if doc.goal else None, "robot": asdict(doc.robot),
+            "rows": g.to_rows("#", ".")}
+
+
+def plan_event(result, waypoints: list[tuple[int, int]], cell_size: float) -> dict[str, Any]:
+    """A plan's options, its summary, its path cells and its waypoints (cells and metres)."""
+    from ..planning import to_metres
+    explored = result.explored if len(result.explored) <= MAX_EXPLORED else []
+    return {"options": {k: v for k, v in asdict(result.options).items()},
+            "found": result.found, "cost": result.cost,
+            "cost_m": result.cost_m(cell_size), "expanded": result.expanded,
+            "ms": round(result.elapsed_s * 1000, 3), "algorithm": result.algorithm,
+            "admissible": result.admissible,
+            "reason": result.reason.name.lower() if result.reason else None, "note": result.note,
+            "path": [list(c) for c in result.path], "explored": [list(c) for c in explored],
+            "waypoints": [list(c) for c in waypoints],
+            "metres": [list(p) for p in to_metres(waypoints, cell_size)] if waypoints else []}
+
+
+def telemetry_event(status: dict[str, str], true: tuple[float, float, float] | None = None,
+                    battery: tuple[float, float] | None = None, leds=None) -> dict[str, Any]:
+    """One telemetry sample from a getStatus reply (pose, wheel speeds and setpoints, state,
+    battery), with robot-sim's true pose and the LEDs when known."""
+    def num(key: str) -> float | None:
+        try:
+            return float(status[key])
+        except (KeyError, ValueError):
+            return None
+    out: dict[str, Any] = {k: num(k) for k in ("x", "y", "theta", "left", "right",
+                                               "set_left", "set_right", "battery")}
+    out.update(state=status.get("state"), mode=status.get("mode"),
+               reason=status.get("reason"), battery_level=status.get("battery_level"),
+               collisions=int(num("collisions") or 0), wp=int(num("wp") or 0),
+               wps=int(num("wps") or 0))
+    out["true"] = list(true) if true else None
+    if battery:
+        out["battery"], out["battery_percent"] = battery
+    if leds:
+        colours, pattern = leds
+        out["leds"] = [f"{r:02x}{g:02x}{b:02x}" for r, g, b in colours]
+        out["pattern"] = pattern
+    return out

@@ -1,0 +1,157 @@
+"""Reads a session log back, with one clear error (file and line) for anything malformed.
+
+A log cut mid-line (a crash, a kill) reads up to its last whole line."""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+import stat
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .recorder import FORMAT, VERSION
+
+MAX_LOG_BYTES = 1024 * 1024 * 1024  # a log is read in full; past this it is refused
+MAX_LINE_BYTES = 64 * 1024 * 1024   # one event (a 5000x5000 map is 25 MB)
+
+# The fields each kind needs, and their types; other fields are optional.
+REQUIRED: dict[str, dict[str, tuple[type, ...]]] = {
+    "map": {"width": (int,), "height": (int,), "cell_size": (int, float), "rows": (list,)},
+    "plan": {"found": (bool,), "waypoints": (list,), "metres": (list,)},
+    "command": {"line": (str,)},
+    "telemetry": {},
+    "disc": {"x": (int, float), "y": (int, float)},
+    "explore": {"x": (int, float), "y": (int, float)},
+}
+
+
+class LogError(Exception):
+    """A session log that cannot be read: one line naming the file, the line and the reason."""
+
+    def __init__(self, path: str | Path, message: str, line: int | None = None) -> None:
+        where = f"{path}:{line}" if line is not None else str(path)
+        super().__init__(f"{where}: {message}")
+
+
+@dataclass
+class Session:
+    """The events of one log, in order, and whether its last line was cut."""
+
+    path: Path
+    header: dict[str, Any]
+    events: list[dict[str, Any]] = field(default_factory=list)
+    truncated: bool = False
+
+    @property
+    def duration(self) -> float:
+        return self.events[-1]["t"] if self.events else 0.0
+
+    def of(self, kind: str) -> list[dict[str, Any]]:
+        return [e for e in self.events if e["kind"] == kind]
+
+
+def _open_regular(path: Path):
+    """Open for reading without blocking on a FIFO; refuse anything but a regular file."""
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
+    except FileNotFoundError:
+        raise LogError(path, "file not found") from None
+    except OSError as e:
+        raise LogError(path, e.strerror or str(e)) from None
+    info = os.fstat(fd)
+    if not stat.S_ISREG(info.st_mode):
+        os.close(fd)
+        raise LogError(path, "not a regular file")
+    if info.st_size > MAX_LOG_BYTES:
+        os.close(fd)
+        raise LogError(path, f"larger than {MAX_LOG_BYTES >> 20} MiB")
+    os.set_blocking(fd, True)
+    return os.fdopen(fd, "rb")
+
+
+def _parse(path: Path, number: int, raw: bytes) -> dict[str, Any]:
+    try:
+        event = json.loads(raw.decode("utf-8"))
+    except UnicodeDecodeError:
+        raise LogError(path, "not UTF-8 text", number) from None
+    except (json.JSONDecodeError, RecursionError) as e:
+        raise LogError(path, f"bad JSON: {getattr(e, 'msg', 'nested too deeply')}", number) from None
+    if not isinstance(event, dict):
+        raise LogError(path, "an event is a JSON object", number)
+    t, kind = event.get("t"), event.get("kind")
+    if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t) or t < 0:
+        raise LogError(path, "'t' must be seconds >= 0", number)
+    if not isinstance(kind, str):
+        raise LogError(path, "'kind' must be a string", number)
+    for name, types in REQUIRED.get(kind, {}).items():
+        value = event.get(name)
+        if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
+            raise LogError(path, f"{kind} event: '{name}' missing or of the wrong type", number)
+    return event
+
+
+def _check_header(path: Path, event: dict[str, Any]) -> None:
+    if event["kind"] != "header" or event.get("format") != FORMAT:
+        raise LogError(path, "not a pathbot session log (no header line)", 1)
+    version = event.get("version")
+    if not isinstance(version, int) or version < 1:
+        raise LogError(path, "header: bad version", 1)
+    if version > VERSION:
+        raise LogError(path, f"written by a newer pathbot (log version {version}, this reads "
+                             f"{VERSION})", 1)
+
+
+def _check_map(path: Path, number: int, e: dict[str, Any]) -> None:
+    w, h, rows = e["width"], e["height"], e["rows"]
+    if not (0 < w <= 5000 and 0 < h <= 5000) or len(rows) != h:
+        raise LogError(path, f"map event: {len(rows)} rows for a {w}x{h} map", number)
+    if not all(isinstance(r, str) and len(r) == w and set(r) <= {".", "#"} for r in rows):
+        raise LogError(path, f"map event: every row is {w} of '.' and '#'", number)
+    if not (math.isfinite(e["cell_size"]) and e["cell_size"] > 0):
+        raise LogError(path, "map event: cell_size must be > 0", number)
+
+
+def read_log(path: str | Path) -> Session:
+    """Every event of a session log; LogError for a malformed one (its line number)."""
+    path = Path(path)
+    with _open_regular(path) as f:
+        data = f.read(MAX_LOG_BYTES + 1)
+    lines = data.split(b"\n")
+    cut = lines.pop()  # what follows the last newline: empty, or a line cut short
+    session: Session | None = None
+    last_t = 0.0
+    for number, raw in enumerate(lines, 1):
+        if len(raw) > MAX_LINE_BYTES:
+            raise LogError(path, "line too long", number)
+        if not raw.strip():
+            continue
+        event = _parse(path, number, raw)
+        session, last_t = _take(path, number, event, session, last_t)
+    if cut.strip():
+        try:
+            session, last_t = _take(path, len(lines) + 1, _parse(path, len(lines) + 1, cut),
+                                    session, last_t)
+        except LogError:
+            if session is None:
+                raise
+            session.truncated = True  # the line being written when it was cut: dropped
+    if session is None:
+        raise LogError(path, "empty: not a pathbot session log")
+    return session
+
+
+def _take(path: Path, number: int, event: dict[str, Any], session: Session | None,
+          last_t: float) -> tuple[Session, float]:
+    """Add one parsed event to the session (the header starts it)."""
+    if session is None:
+        _check_header(path, event)
+        return Session(path, event), event["t"]
+    if event["t"] < last_t:
+        raise LogError(path, f"time goes back ({event['t']} after {last_t})", number)
+    if event["kind"] == "map":
+        _check_map(path, number, event)
+    session.events.append(event)
+    return session, event["t"]
