@@ -37,6 +37,7 @@ from .history import History
 from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
 from .panel import TURN_SPEED, Panel
+from .recording import SessionControls
 from .robot_link import RobotLinkMixin
 from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
@@ -58,7 +59,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
                  robot_address: tuple[str, int] | None = None, key: bytes | None = None,
-                 ask_on_close: bool = True, lang: str | None = None) -> None:
+                 ask_on_close: bool = True, lang: str | None = None, record: str | None = None,
+                 gif: str | None = None, gif_settings=None) -> None:
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
@@ -76,6 +78,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.status_key: tuple[str, dict] = ("", {})  # a status.* key and its values
         self.status_error = False
         self.status_log: deque[str] = deque(maxlen=64)  # the keys shown, newest last
+        self.session = SessionControls(record, gif, gif_settings, self.set_status)
         self.robot_seen: tuple[str, str] | None = None  # the robot's last mode and state
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
@@ -110,6 +113,10 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.panel.port.set_text(str(robot_address[1]))
         self.robot = DiscRobot()
         self._apply_doc()
+        if record:
+            self.toggle_record()
+        if gif:
+            self.toggle_gif()
 
     # -- map documents ----------------------------------------------------------------------
     def _load(self, path: str | None) -> MapDoc:
@@ -250,6 +257,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             f"inflated cells {opts.inflation!r} {opts.body}", lambda g: inflated_cells(g, work))
         if self.result.found:
             self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
+            if not preview:
+                self.session.recording.on_plan(self.result, self.waypoints, d.cell_size)
             notes = [self.result.note] if self.result.note else []
             if opts.body:  # say which plan is shown: the robot's, or the grid's
                 notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
@@ -321,6 +330,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.status_key = (name, values)
         self.status_error = error
         self.status_log.append(name)
+        self.session.recording.on_status(self.status, error)
 
     @property
     def status(self) -> str:
@@ -352,6 +362,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.update(dt)
         self.update_title()
         self.draw()
+        self.session.after_draw(self.screen, self.view.area, time.monotonic())
         pygame.display.flip()
         self.frame_times.append(time.perf_counter() - t0)
 
@@ -369,10 +380,17 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.set_status("arrived", cells=f"{self.robot.distance:.1f}")
         self.was_simulating = self.robot.running
         self.update_explore(dt)
+        rec = self.session.recording
         for ev in self.link.events():
+            if ev.kind == "telemetry":
+                rec.on_telemetry(ev.data)
+            elif ev.kind == "done" and ev.data["name"] == "send path":
+                rec.on_sent(ev.data["result"])
             self.on_link_event(ev)
         if self.dragging is None:
             self.sync_world()
+            rec.on_map(self.doc)
+        rec.on_disc(self.robot, self.doc.cell_size)
         found = self.finder.update()
         if found:
             name, values = found
@@ -395,6 +413,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.link.call("stop", lambda c: c.stop())
             time.sleep(0.05)
         self.link.close()
+        self.session.close(self.link)
         pygame.quit()
         return ok
 
@@ -461,7 +480,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             p.save_as: lambda: self.open_file_dialog("save as"),
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
-            p.find_robots: self.find_robots,
+            p.find_robots: self.find_robots, p.record: self.toggle_record, p.gif: self.toggle_gif,
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
@@ -509,6 +528,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
                    pygame.K_z: self.redo if shift else self.undo, pygame.K_y: self.redo}
         if event.key in actions:
             actions[event.key]()
+
+    # -- session log and GIF ------------------------------------------------------------------
+    def toggle_record(self) -> None:
+        on = self.session.toggle_record(self.link, self.doc)
+        self.panel.record.set_text(ui("panel.stop_record" if on else "panel.record"))
+
+    def toggle_gif(self) -> None:
+        on = self.session.toggle_gif()
+        self.panel.gif.set_text(ui("panel.stop_gif" if on else "panel.gif"))
 
     # -- simulation -------------------------------------------------------------------------
     def start_simulation(self) -> None:
@@ -593,14 +621,15 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             frame_stats: bool = False, autosave: bool = False, ask: bool = True,
             robot_address: tuple[str, int] | None = None, connect: bool = False,
             key: bytes | None = None, explore=None, untitled: bool = False,
-            lang: str | None = None) -> int:
+            lang: str | None = None, record: str | None = None, gif: str | None = None,
+            gif_settings=None) -> int:
     """Entry point of ``pathbot sim``."""
     if headless:
         os.environ["SDL_VIDEODRIVER"] = "dummy"
         os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
     try:
         app = App(map_path, save_on_close=autosave, robot_address=robot_address, key=key,
-                  ask_on_close=ask, lang=lang)
+                  ask_on_close=ask, lang=lang, record=record, gif=gif, gif_settings=gif_settings)
         if untitled:  # the bundled map: a copy to edit, saved only with Save as
             app.doc.path = None
     except pygame.error as e:
@@ -632,7 +661,12 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
                   f"{app.robot.x:.2f},{app.robot.y:.2f} cells")
         print(f"status: {app.status}")
     finally:
+        recording = app.session.recording.rec
         saved = app.close()
+        if recording is not None:
+            print(f"recorded {recording.lines} events to {recording.path}")
+        if "gif_written" in app.status_log or "gif_failed" in app.status_log:
+            print(f"gif: {app.status}")
     return 0 if saved else 1
 
 

@@ -38,6 +38,7 @@ class ExploreMixin:
     def start_explore(self, start, goal, sensor: SensorSpec, opts: PlanOptions) -> None:
         self.robot.running = False
         self.explorer = Explorer(self.doc.grid, start, goal, opts, sensor, self.doc.cell_size)
+        self.session.recording.on_explore_start(self.explorer, self.doc.cell_size)
         self._explore_carry = 0.0
         self.panel.explore.set_text(ui("panel.end_explore"))
         self.set_status("exploring", rays=sensor.rays, fov=f"{sensor.fov:g}", range=f"{sensor.range_m:g}")

@@ -77,7 +77,7 @@ class RobotLinkMixin:
             return
         points = self.path_metres()
         self.sync_world()
-        self.robot_call("send path", lambda c: c.send_path(points, start=False) or len(points))
+        self.robot_call("send path", lambda c: c.send_path(points, start=False) or points)
 
     def sync_world(self) -> None:
         """robot-sim drives in the map the window shows: after an edit, New or Open, and on
@@ -127,7 +127,7 @@ class RobotLinkMixin:
         elif ev.kind == "done" and ev.data["name"] == "send path":
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
-            self.set_status("path_sent", n=ev.data["result"])
+            self.set_status("path_sent", n=len(ev.data["result"]))
         self._show_telemetry()
 
     def _on_connected(self, data: dict) -> None:

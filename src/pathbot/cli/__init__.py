@@ -195,7 +195,9 @@ def cmd_sim(args: argparse.Namespace) -> int:
                        frames=args.frames, screenshot=args.screenshot,
                        frame_stats=args.frame_stats, autosave=args.autosave and not args.no_save,
                        ask=not args.no_save, untitled=untitled, robot_address=address,
-                       connect=args.connect, key=_link_key(args), lang=args.lang)
+                       connect=args.connect, key=_link_key(args), lang=args.lang,
+                       record=args.record, gif=args.gif,
+                       gif_settings=replay.gif_settings(args) if args.gif else None)
     finally:
         if advert is not None:
             advert.close()
@@ -283,16 +285,31 @@ def cmd_explore(args: argparse.Namespace) -> int:
     opts = options_from_args(args, doc.options, doc.cell_size)
     if args.inflation is None and args.inflate_m is None:  # the robot's body and its clearance
         opts = PlanOptions(**{**opts.__dict__, "inflation": doc.robot.body(doc.cell_size)})
-    if args.robot:
-        from ..link.explore import explore_on_robot
-        return explore_on_robot(doc, start, goal, opts, sensor, args.robot, _link_key(args))
-    if not args.headless:
+    if not args.headless and not args.robot:
         from ..app.app import run_app
-        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False, lang=args.lang)
-    report = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size).run()
-    for line in report.lines(doc.cell_size):
-        print(line)
-    return 0 if report.reached else 1
+        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False, lang=args.lang,
+                       record=args.record)
+    key = _link_key(args) if args.robot else None
+    rec = open_recorder(args, "explore")
+    try:
+        if rec is not None:
+            from ..session import map_event
+            rec.event("map", **map_event(doc))
+        if args.robot:
+            from ..link.explore import explore_on_robot
+            return explore_on_robot(doc, start, goal, opts, sensor, args.robot, key, rec)
+        explorer = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size)
+        if rec is not None:
+            from ..session.events import ExploreEvents
+            ExploreEvents(rec, doc.cell_size).attach(explorer)
+        report = explorer.run()
+        for line in report.lines(doc.cell_size):
+            print(line)
+        return 0 if report.reached else 1
+    finally:
+        if rec is not None:
+            rec.close()
+            print(f"recorded {rec.lines} events to {rec.path}")
 
 
 def _place_robot(port: int, doc) -> None:
@@ -448,6 +465,8 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.add_argument("--key-file", help=KEY_HELP)
     s.add_argument("--lang", choices=tuple(LANGUAGES), help=LANG_HELP)
+    add_record_option(s)
+    replay.add_gif_options(s)
     s.set_defaults(func=cmd_sim)
 
     c = sub.add_parser("compare", help="the seed thesis's experiments in one figure",
@@ -473,6 +492,7 @@ def build_parser() -> argparse.ArgumentParser:
                                                  "(started with --map): its simScan senses")
     x.add_argument("--key-file", help=KEY_HELP)
     x.add_argument("--lang", choices=tuple(LANGUAGES), help=LANG_HELP)
+    add_record_option(x)
     add_planner_options(x)
     x.set_defaults(func=cmd_explore)
 

@@ -72,15 +72,21 @@ class RobotExplorer(Explorer):
 
 
 def explore_on_robot(doc, start: Cell, goal: Cell, opts: PlanOptions, sensor: SensorSpec,
-                     address: tuple[str, int], key: bytes | None) -> int:
-    """Run the exploration against robot-sim; print the report lines; exit status."""
+                     address: tuple[str, int], key: bytes | None, recorder=None) -> int:
+    """Run the exploration against robot-sim; print the report lines; exit status. A session
+    ``recorder`` gets every command and an ``explore`` event per step."""
     host, port = address
+    c = RobotClient(host, port, timeout=5.0, key=key)
+    c.tap = recorder.command if recorder is not None else None
     try:
-        with RobotClient(host, port, timeout=5.0, key=key) as c:
+        with c:
             c.set_mode("auto")
             c.set_pose((start[0] + 0.5) * doc.cell_size, (start[1] + 0.5) * doc.cell_size, 0.0)
             base = int(c.status().get("collisions", "0"))
             e = RobotExplorer(c, doc.grid, start, goal, opts, sensor, doc.cell_size)
+            if recorder is not None:
+                from ..session.events import ExploreEvents
+                ExploreEvents(recorder, doc.cell_size).attach(e)
             report = e.run()
             report.collisions = int(c.status().get("collisions", "0")) - base
     except LinkError as e:

@@ -37,6 +37,19 @@ class LinkWorker:
         self._thread = threading.Thread(target=self._run, name="pathbot-link", daemon=True)
         self._thread.start()
         self.connected = False
+        self._tap = None
+
+    @property
+    def tap(self):
+        """Called as tap(line, reply, error, seconds) for every request (a session log)."""
+        return self._tap
+
+    @tap.setter
+    def tap(self, fn) -> None:
+        self._tap = fn
+        client = self._client
+        if client is not None:
+            client.tap = fn
 
     # -- called from the GUI thread ---------------------------------------------------------
     def connect(self, host: str, port: int, key: bytes | None = None) -> None:
@@ -123,7 +136,9 @@ class LinkWorker:
         if job == "connect":
             self._drop("reconnecting")
             host, port, key = arg
-            self._client = RobotClient(host, port, self.timeout, key=key).connect()
+            client = RobotClient(host, port, self.timeout, key=key)
+            client.tap = self._tap
+            self._client = client.connect()
             self._real_robot = False
             self.connected = True
             self._emit("connected", host=host, port=port, rtt=self._client.ping())

@@ -55,3 +55,28 @@ def telemetry_event(status: dict[str, str], true: tuple[float, float, float] | N
         out["leds"] = [f"{r:02x}{g:02x}{b:02x}" for r, g, b in colours]
         out["pattern"] = pattern
     return out
+
+
+class ExploreEvents:
+    """The ``explore`` events of one exploration: after each step, where the robot is (metres),
+    the walls it learned since the last event, its plan and its counts."""
+
+    def __init__(self, recorder, cell_size: float) -> None:
+        self.recorder, self.cell_size = recorder, cell_size
+        self.known: set[tuple[int, int]] = set()
+
+    def attach(self, explorer) -> ExploreEvents:
+        """Record the explorer's start, then each of its steps."""
+        self(explorer)
+        explorer.on_step = self
+        return self
+
+    def __call__(self, explorer) -> None:
+        walls = set(explorer.known_walls())
+        new, self.known = sorted(walls - self.known), walls
+        r, s = explorer.report, self.cell_size
+        self.recorder.event("explore", x=(explorer.pos[0] + 0.5) * s, y=(explorer.pos[1] + 0.5) * s,
+                            cell=list(explorer.pos), walls=[list(c) for c in new],
+                            path=[list(c) for c in explorer.path], replans=r.replans,
+                            collisions=r.collisions, reached=r.reached, done=explorer.done,
+                            reason=r.reason)

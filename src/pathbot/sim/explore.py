@@ -63,6 +63,7 @@ class Explorer:
         self.report = ExploreReport(False, "", 0.0, None, 0)
         self.done = False
         self.on_replan = None  # called as on_replan(explorer, seconds) after each re-plan
+        self.on_step = None    # called as on_step(explorer) after each step (a session log)
         best = plan(truth, start, goal, options)
         self.report.optimal = best.cost
         self.path, cost, _ = self.planner.plan()
@@ -117,6 +118,12 @@ class Explorer:
         """Sense, re-plan if needed, move one cell; False once the run is over."""
         if self.done:
             return False
+        going = self._step()
+        if self.on_step is not None:
+            self.on_step(self)
+        return going
+
+    def _step(self) -> bool:
         if self.path and len(self.path) > 1:
             n = self.path[1]
             self.heading = math.atan2(n[1] - self.pos[1], n[0] - self.pos[0])
