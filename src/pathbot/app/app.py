@@ -37,7 +37,7 @@ from .history import History
 from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
 from .panel import TURN_SPEED, Panel
-from .recording import SessionControls
+from .recording import SESSION_BUTTONS_W, SessionControls
 from .robot_link import RobotLinkMixin
 from .saving import FILE_PICKED, SavingMixin
 from .view import MapView
@@ -112,6 +112,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.panel.host.set_text(robot_address[0])
             self.panel.port.set_text(str(robot_address[1]))
         self.robot = DiscRobot()
+        self.session.build(self.manager, self.status_rect())
         self._apply_doc()
         if record:
             self.toggle_record()
@@ -165,6 +166,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.view.area = pygame.Rect(0, 0, w - PANEL_W, h - STATUS_H)
         self.view.fit(self.doc.grid)
         self.panel.resize(pygame.Rect(w - PANEL_W, 0, PANEL_W, h))
+        self.session.place(self.status_rect())
 
     def undo(self) -> None:
         if self.history.undo(self.doc):
@@ -480,7 +482,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             p.save_as: lambda: self.open_file_dialog("save as"),
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
-            p.find_robots: self.find_robots, p.record: self.toggle_record, p.gif: self.toggle_gif,
+            p.find_robots: self.find_robots, self.session.record_button: self.toggle_record,
+            self.session.gif_button: self.toggle_gif,
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
@@ -531,12 +534,12 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     # -- session log and GIF ------------------------------------------------------------------
     def toggle_record(self) -> None:
-        on = self.session.toggle_record(self.link, self.doc)
-        self.panel.record.set_text(ui("panel.stop_record" if on else "panel.record"))
+        self.session.toggle_record(self.link, self.doc)
+        self.session.show_state()
 
     def toggle_gif(self) -> None:
-        on = self.session.toggle_gif()
-        self.panel.gif.set_text(ui("panel.stop_gif" if on else "panel.gif"))
+        self.session.toggle_gif()
+        self.session.show_state()
 
     # -- simulation -------------------------------------------------------------------------
     def start_simulation(self) -> None:
@@ -602,14 +605,18 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.draw_status()
         self.manager.draw_ui(self.screen)
 
+    def status_rect(self) -> pygame.Rect:
+        return pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
+
     def draw_status(self) -> pygame.Rect:
-        rect = pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
+        rect = self.status_rect()
         self.screen.fill((28, 28, 32), rect)
         color = (255, 120, 110) if self.status_error else (216, 216, 216)
         mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
         text = f"[{tr('mode.' + mode)}] {self.status}"
         img = self.font.render(text[:150], True, color)
-        self.screen.blit(img, (8, rect.y + 5))
+        room = rect.w - 8 - SESSION_BUTTONS_W  # the Record and GIF buttons on the right
+        self.screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, room, img.get_height()))
         return rect
 
     def screenshot(self, path: str) -> None:

@@ -55,8 +55,6 @@ class Panel:
         self.time_scale = UIDropDownMenu(list(TIME_SCALES), "1x",
                                          pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
                                          self.m, container=self.c)  # the disc's time scale
-        self.section("session")
-        self.record, self.gif = self.buttons("record", "gif")
         self.section("edit")
         self.edit, self.set_start, self.set_goal = self.buttons("edit_on", "set_start", "set_goal")
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(

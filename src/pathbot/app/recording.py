@@ -12,6 +12,7 @@ from ..session import Recorder, map_event, plan_event, telemetry_event
 from ..session.events import ExploreEvents
 
 DISC_INTERVAL = 0.1  # seconds between samples of the simulated disc
+SESSION_BUTTONS_W = 184  # the Record and GIF buttons at the right end of the status line
 
 
 def default_log_name() -> str:
@@ -112,6 +113,31 @@ class SessionControls:
         self.gif_settings = gif_settings
         self.gif = None
         self.status = status
+
+    def build(self, manager, status_rect) -> None:
+        """The Record and GIF buttons, at the right end of the status line."""
+        from pygame_gui.elements import UIButton
+
+        from .lang import ui
+        self.record_button = UIButton(self._rect(status_rect, 1), ui("panel.record"), manager)
+        self.gif_button = UIButton(self._rect(status_rect, 0), ui("panel.gif"), manager)
+
+    @staticmethod
+    def _rect(status_rect, slot: int):
+        import pygame
+        w = (96, 80)[slot]
+        right = status_rect.right - 2 - (0 if slot == 0 else 82)
+        return pygame.Rect(right - w, status_rect.y + 2, w, status_rect.h - 4)
+
+    def place(self, status_rect) -> None:
+        """The window was resized: the buttons follow the status line."""
+        self.record_button.set_relative_position(self._rect(status_rect, 1).topleft)
+        self.gif_button.set_relative_position(self._rect(status_rect, 0).topleft)
+
+    def show_state(self) -> None:
+        from .lang import ui
+        self.record_button.set_text(ui("panel.stop_record" if self.recording.on else "panel.record"))
+        self.gif_button.set_text(ui("panel.stop_gif" if self.gif is not None else "panel.gif"))
 
     def toggle_record(self, link, doc) -> bool:
         """Start or stop the session log; True while it records."""

@@ -20,6 +20,7 @@ from .view import MapView
 SIZE = (1100, 720)
 INFO_W = 300
 BAR_H = 44
+THEME = {"#replay_speed": {"misc": {"expand_direction": "up"}}}  # it sits at the bottom
 SPEEDS = {"0.25x": 0.25, "0.5x": 0.5, "1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0, "16x": 16.0}
 
 
@@ -36,12 +37,14 @@ class Replay:
         self.lang = choose(lang)
         self.manager = pygame_gui.UIManager(SIZE, starting_language=self.lang,
                                             translation_directory_paths=translation_paths())
+        self.manager.get_theme().load_theme(THEME)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - INFO_W, SIZE[1] - BAR_H))
         self.font = pygame.font.Font(None, 20)
         self.clock = pygame.time.Clock()
         self._shown: tuple = (None, None, None)  # the map, plan and explore events drawn
         self._grid: Grid | None = None
         self._build_controls()
+        self._slider_t = 0.0  # the value the slider was last given
 
     def _build_controls(self) -> None:
         y, m = SIZE[1] - BAR_H + 8, self.manager
@@ -54,7 +57,8 @@ class Replay:
         self.clock_label = UILabel(pygame.Rect(SIZE[0] - INFO_W - 170, y, 100, 28), "", m)
         start = next((k for k, v in SPEEDS.items() if v == self.speed), "1x")
         self.speed_menu = UIDropDownMenu(list(SPEEDS), start,
-                                         pygame.Rect(SIZE[0] - INFO_W - 66, y, 60, 28), m)
+                                         pygame.Rect(SIZE[0] - INFO_W - 66, y, 60, 28), m,
+                                         object_id="#replay_speed")
         self.info = [UILabel(pygame.Rect(SIZE[0] - INFO_W + 8, 8 + 20 * i, INFO_W - 16, 20), "", m)
                      for i in range(30)]
 
@@ -105,8 +109,13 @@ class Replay:
             if self.t >= self.tl.duration:
                 self.playing = False
         self.play.set_text(ui("replay.pause" if self.playing else "replay.play"))
-        if abs(float(self.slider.get_current_value()) - self.t) > 1e-6:
+        value = float(self.slider.get_current_value())
+        if abs(value - self._slider_t) > 1e-9:  # the user moved it (dragged, or its arrows)
+            self.playing = False
+            self.seek(value)
+        elif abs(value - self.t) > 1e-9:
             self.slider.set_current_value(self.t)
+        self._slider_t = float(self.slider.get_current_value())
 
     def frame(self, dt: float | None = None) -> None:
         real = self.clock.tick(60) / 1000.0

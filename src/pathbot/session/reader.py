@@ -86,11 +86,15 @@ def _parse(path: Path, number: int, raw: bytes) -> dict[str, Any]:
         raise LogError(path, "'t' must be seconds >= 0", number)
     if not isinstance(kind, str):
         raise LogError(path, "'kind' must be a string", number)
+    return event
+
+
+def _check_fields(path: Path, number: int, event: dict[str, Any]) -> None:
+    kind = event["kind"]
     for name, types in REQUIRED.get(kind, {}).items():
         value = event.get(name)
         if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
             raise LogError(path, f"{kind} event: '{name}' missing or of the wrong type", number)
-    return event
 
 
 def _check_header(path: Path, event: dict[str, Any]) -> None:
@@ -151,6 +155,7 @@ def _take(path: Path, number: int, event: dict[str, Any], session: Session | Non
         return Session(path, event), event["t"]
     if event["t"] < last_t:
         raise LogError(path, f"time goes back ({event['t']} after {last_t})", number)
+    _check_fields(path, number, event)
     if event["kind"] == "map":
         _check_map(path, number, event)
     session.events.append(event)
