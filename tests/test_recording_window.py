@@ -116,3 +116,56 @@ def test_sim_record_and_gif_from_the_command_line(tmp_path):
         assert im.size == (200, 125)  # the whole 1280x800 window
     s = read_log(log)
     assert s.of("map") and s.of("plan") and s.of("disc")
+
+
+def test_a_killed_window_leaves_a_log_that_reads_to_its_last_whole_line(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    log = tmp_path / "killed.jsonl"
+    p = subprocess.Popen([sys.executable, "-m", "pathbot.cli", "sim", M02, "--headless",
+                          "--simulate", "--frames", "1000000", "--no-save", "--record", str(log)],
+                         cwd=tmp_path, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    def discs() -> int:
+        return log.read_bytes().count(b'"kind":"disc"') if log.exists() else 0
+    try:
+        end = time.monotonic() + 60
+        while time.monotonic() < end and discs() < 5:
+            time.sleep(0.05)
+    finally:
+        os.kill(p.pid, signal.SIGKILL)
+        p.wait(10)
+    s = read_log(log)
+    assert s.of("map") and s.of("plan") and len(s.of("disc")) >= 5
+    assert not s.of("end")  # it never closed; what it wrote is all there
+    # and every byte of it is whole lines, or a cut last line the reader dropped
+    assert log.read_bytes().endswith(b"\n") or s.truncated
+
+
+def test_the_replay_window_shows_an_exploration_with_the_walls_it_learned(tmp_path):
+    import subprocess
+    import sys
+
+    import pygame
+
+    from pathbot.app import colors as C
+    from pathbot.app.replay import Replay
+    log = tmp_path / "ex.jsonl"
+    subprocess.run([sys.executable, "-m", "pathbot.cli", "explore", M02, "--headless", "--record",
+                    str(log)], check=True, capture_output=True, timeout=120)
+    tl = Timeline(read_log(log))
+    r = Replay(tl)
+    try:
+        r.seek(tl.duration)
+        r.draw()
+        learned = {tuple(c) for e in tl.kind("explore") for c in e["walls"]}
+        assert learned
+        w = r.view.index_w
+        for x, y in learned:
+            assert r.view.index[y * w + x] == C.I_WALL  # the known walls solid
+        unseen = [(x, y) for y, row in enumerate(tl.kind("map")[0]["rows"])
+                  for x, c in enumerate(row) if c == "#" and (x, y) not in learned]
+        assert unseen and all(r.view.index[y * w + x] == C.I_FAINT for x, y in unseen)
+    finally:
+        pygame.quit()

@@ -87,6 +87,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.was_simulating = False
         self.running = True
         self.frame_times: list[float] = []
+        self.clock_s = 0.0  # the sum of the frames' dt: a GIF's clock
         self.result: PlanResult | None = None
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
@@ -364,7 +365,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.update(dt)
         self.update_title()
         self.draw()
-        self.session.after_draw(self.screen, self.view.area, time.monotonic())
+        self.clock_s += dt
+        self.session.after_draw(self.screen, self.view.area, self.clock_s)
         pygame.display.flip()
         self.frame_times.append(time.perf_counter() - t0)
 

@@ -118,6 +118,16 @@ class GifRecorder:
 
 
 def _encode(frames: list, interval: float) -> bytes:
+    """One shared palette without dithering: a frame then differs from the one before only
+    where the picture changed, and the GIF stores only that part."""
+    from PIL import Image
+    picks = frames[::max(1, len(frames) // 8)][:8] + [frames[-1]]  # colours from the whole run
+    w, h = picks[0].size
+    sheet = Image.new("RGB", (w, h * len(picks)))
+    for i, f in enumerate(picks):
+        sheet.paste(f, (0, i * h))
+    palette = sheet.quantize(colors=255, dither=Image.Dither.NONE)
+    frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
     buf = io.BytesIO()
     frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:],
                    duration=max(20, round(interval * 1000)), loop=0, optimize=False)
