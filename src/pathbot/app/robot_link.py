@@ -9,6 +9,7 @@ from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
 from ..link.stops import REASONS
 from ..planning import nearest_wall_point, to_metres
+from ..session.timeline import distance_to_polyline
 from ..sim.world import walls_of
 from .colors import CONTACT
 from .lang import tr, ui, word
@@ -328,20 +329,10 @@ class RobotLinkMixin:
         if len(self.sent_path) < 2 or not self.reported_trail:
             return None
         pts = [(x + 0.5, y + 0.5) for x, y in self.sent_path]
-        return max(_dist_to_polyline(p, pts) for p in self.reported_trail)
+        return max(distance_to_polyline(p, pts) for p in self.reported_trail)
 
 
 def _visible(rgb: tuple[int, int, int]) -> tuple[int, int, int]:
     """An LED colour as a person sees it: the robot drives them dim; scale up to full."""
     peak = max(rgb)
     return (40, 40, 40) if peak == 0 else tuple(min(255, round(c * 255 / peak)) for c in rgb)
-
-
-def _dist_to_polyline(p, pts) -> float:
-    best = math.inf
-    for (ax, ay), (bx, by) in zip(pts, pts[1:]):
-        vx, vy = bx - ax, by - ay
-        L = vx * vx + vy * vy
-        t = 0.0 if L == 0 else max(0.0, min(1.0, ((p[0] - ax) * vx + (p[1] - ay) * vy) / L))
-        best = min(best, math.hypot(p[0] - ax - t * vx, p[1] - ay - t * vy))
-    return best

@@ -66,13 +66,16 @@ def options_from_args(args: argparse.Namespace, base: PlanOptions | None = None,
     return PlanOptions(**fields)
 
 
-def _query(args: argparse.Namespace, doc) -> tuple[tuple[int, int], tuple[int, int]] | None:
-    """--start and --goal, else the map's; None (the error printed) when either is missing."""
+def _map_query(args: argparse.Namespace):
+    """The map of args.map and its query: --start and --goal, else the map's; None (the error
+    printed) when either is missing."""
+    from ..maps.loader import load_any
+    doc = load_any(args.map)
     start, goal = args.start or doc.start, args.goal or doc.goal
     if start is None or goal is None:
         print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
         return None
-    return start, goal
+    return doc, start, goal
 
 
 def _timeout_ok(args: argparse.Namespace) -> bool:
@@ -84,12 +87,10 @@ def _timeout_ok(args: argparse.Namespace) -> bool:
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
-    from ..maps.loader import load_any
-    loaded = load_any(args.map)
-    query = _query(args, loaded)
+    query = _map_query(args)
     if query is None:
         return 2
-    start, goal = query
+    loaded, start, goal = query
     cell_size = args.cell_size or (loaded.cell_size if loaded.source in ("pathbot", "thesis", "ros")
                                    else None)
     opts = options_from_args(args, loaded.options, cell_size)
@@ -267,14 +268,12 @@ def _advertise_robot_sim(port: int):
 
 
 def cmd_explore(args: argparse.Namespace) -> int:
-    from ..maps.loader import load_any
     from ..sim.explore import Explorer
     from ..sim.rangefinder import SensorSpec
-    doc = load_any(args.map)
-    query = _query(args, doc)
+    query = _map_query(args)
     if query is None:
         return 2
-    start, goal = query
+    doc, start, goal = query
     for name, cell in (("start", start), ("goal", goal)):
         if not doc.grid.is_free(*cell):
             print(f"error: the {name} {cell[0]},{cell[1]} is not a free cell of the map", file=sys.stderr)
