@@ -20,7 +20,8 @@ from .view import MapView
 SIZE = (1100, 720)
 INFO_W = 300
 BAR_H = 44
-THEME = {"#replay_speed": {"misc": {"expand_direction": "up"}}}  # it sits at the bottom
+THEME = {"#replay_speed": {"misc": {"expand_direction": "up"}},  # it sits at the bottom
+         "#replay_info": {"misc": {"text_horiz_alignment": "left"}}}
 SPEEDS = {"0.25x": 0.25, "0.5x": 0.5, "1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0, "16x": 16.0}
 
 
@@ -59,8 +60,8 @@ class Replay:
         self.speed_menu = UIDropDownMenu(list(SPEEDS), start,
                                          pygame.Rect(SIZE[0] - INFO_W - 66, y, 60, 28), m,
                                          object_id="#replay_speed")
-        self.info = [UILabel(pygame.Rect(SIZE[0] - INFO_W + 8, 8 + 20 * i, INFO_W - 16, 20), "", m)
-                     for i in range(30)]
+        self.info = [UILabel(pygame.Rect(SIZE[0] - INFO_W + 8, 8 + 20 * i, INFO_W - 16, 20), "", m,
+                             object_id="#replay_info") for i in range(30)]
 
     # -- control ------------------------------------------------------------------------
     def seek(self, t: float) -> None:
@@ -235,7 +236,7 @@ class Replay:
         if m.status:
             lines.append(m.status[:44])
         lines.append("")
-        lines += [f"> {c['line'][:22]}  {str(c.get('reply') or c.get('error'))[:16]}"
+        lines += [f"> {c['line'][:20]}: {str(c.get('reply') or c.get('error'))[:22]}"
                   for c in m.commands]
         for label, text in zip(self.info, lines + [""] * len(self.info)):
             if label.text != text:
