@@ -122,12 +122,16 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     # -- map documents ----------------------------------------------------------------------
     def _load(self, path: str | None) -> MapDoc:
+        """The map at ``path``; a file that cannot be read gives a blank map (never saved over
+        it) and ``load_error``, which the status line keeps until the user acts."""
+        self.load_error: MapError | None = None
         if path:
             try:
                 return load_any(path)
             except MapError as e:
+                self.load_error = e
                 self.set_status("load_failed", error=True, why=e)
-        return MapDoc(grid=Grid(35, 35), start=(1, 1), goal=(33, 33))  # no path: never saved over
+        return MapDoc(grid=Grid(35, 35), start=(1, 1), goal=(33, 33))
 
     def _apply_doc(self) -> None:
         d = self.doc
@@ -136,7 +140,26 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.robot.tolerance = d.robot.tolerance
         self.clear_plan()
         self.view.fit(d.grid)
+        self.history.mark_saved(d)
         self._title = ""
+
+    def reset_for_new_map(self, options: PlanOptions | None = None) -> None:
+        """Another map (Open, New): the last one's robot trail and sent path go; Open also
+        shows the opened map's planner options in the panel."""
+        self.reported_trail = []
+        self.sent_path = []
+        if options is not None:
+            self.rebuild_panel(options)
+
+    def rebuild_panel(self, options: PlanOptions) -> None:
+        """The panel again, for other planner options; the robot fields keep what they hold."""
+        old = self.panel
+        keep = [(name, getattr(old, name).get_text()) for name in ("host", "port", "key", "new_w", "new_h")]
+        old.c.kill()
+        self.panel = Panel(self.manager, old.rect, options)
+        for name, text in keep:
+            getattr(self.panel, name).set_text(text)
+        self.animate = False
 
     def save(self, path: Path | None = None) -> bool:
         """Save the map where it came from, or to ``path`` (Save as); False on failure,
@@ -153,6 +176,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             return False
         self.doc.path = Path(target)
         self.dirty_map = False
+        self.history.mark_saved(self.doc)
         self.set_status("saved", path=target)
         return True
 
@@ -182,10 +206,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.set_status("nothing_to_redo")
 
     def _after_history(self, what: str) -> None:
-        self.dirty_map = True
+        """After undo or redo: unsaved only if the map differs from the one last saved (or
+        opened), and re-planned at once, so the path never goes missing."""
+        self.dirty_map = self.history.differs_from_saved(self.doc)
         if self.doc.grid.width * self.doc.grid.height != self.view_cells():
             self.view.fit(self.doc.grid)
-        self.clear_plan()
+        if self.doc.start and self.doc.goal and self.result is not None:
+            self.find_path()
+        else:
+            self.clear_plan()
         self.set_status(what)
 
     def view_cells(self) -> int:
@@ -650,7 +679,9 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
             app.toggle_connect()
         if explore is not None:
             app.start_explore(*explore)
-        if app.doc.start is not None and app.doc.goal is not None and explore is None:
+        if app.load_error is not None:
+            print(f"error: {app.status}", file=sys.stderr)  # and the window says it too
+        elif app.doc.start is not None and app.doc.goal is not None and explore is None:
             app.find_path()  # plan at start-up
         if simulate:
             app.start_simulation()

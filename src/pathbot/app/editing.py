@@ -130,11 +130,15 @@ class EditMixin:
             self.set_status("bad_new_size", error=True)
             return
         self.history.record(self.doc)
-        self.doc.grid = Grid(w, h)
-        self.doc.start, self.doc.goal = (0, 0), (w - 1, h - 1)
+        d = self.doc
+        d.grid = Grid(w, h)
+        d.start, d.goal = (0, 0), (w - 1, h - 1)
+        # a new map has no file: Save asks where, and never writes over the old one
+        d.path, d.grid_name, d.source, d.original = None, None, "pathbot", None
         self.dirty_map = True
+        self.reset_for_new_map()
         self.clear_plan()
-        self.view.fit(self.doc.grid)
+        self.view.fit(d.grid)
         self.set_status("new_map", w=w, h=h)
 
 

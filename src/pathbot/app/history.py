@@ -18,15 +18,19 @@ class Snapshot:
     cells: bytes
     start: tuple[int, int] | None
     goal: tuple[int, int] | None
+    file: tuple = ()  # where the map is saved (New drops it; its undo brings it back)
 
     @classmethod
     def of(cls, doc: MapDoc) -> Snapshot:
         g = doc.grid
-        return cls(g.width, g.height, bytes(g.cells), doc.start, doc.goal)
+        return cls(g.width, g.height, bytes(g.cells), doc.start, doc.goal,
+                   (doc.path, doc.grid_name, doc.source, id(doc.original)))
 
-    def apply(self, doc: MapDoc) -> None:
+    def apply(self, doc: MapDoc, originals: dict) -> None:
         doc.grid = Grid(self.width, self.height, bytearray(self.cells))
         doc.start, doc.goal = self.start, self.goal
+        doc.path, doc.grid_name, doc.source = self.file[:3]
+        doc.original = originals.get(self.file[3])
 
 
 class History:
@@ -35,9 +39,24 @@ class History:
     def __init__(self) -> None:
         self.undos: list[Snapshot] = []
         self.redos: list[Snapshot] = []
+        self.saved: Snapshot | None = None  # the map as last saved or opened
+        self.originals: dict = {}  # a thesis map's JSON as read, by id, for undoing New
+
+    def mark_saved(self, doc: MapDoc) -> None:
+        self.saved = Snapshot.of(doc)
+
+    def differs_from_saved(self, doc: MapDoc) -> bool:
+        """True if the map is not the one last saved or opened (so there is work to lose)."""
+        return self.saved is None or Snapshot.of(doc) != self.saved
+
+    def clear(self) -> None:
+        self.undos.clear()
+        self.redos.clear()
+        self.originals.clear()
 
     def record(self, doc: MapDoc) -> None:
         snap = Snapshot.of(doc)
+        self.originals[id(doc.original)] = doc.original
         if self.undos and self.undos[-1] == snap:
             return
         self.undos.append(snap)
@@ -50,13 +69,13 @@ class History:
     def redo(self, doc: MapDoc) -> bool:
         return self._swap(doc, self.redos, self.undos)
 
-    @staticmethod
-    def _swap(doc: MapDoc, source: list[Snapshot], target: list[Snapshot]) -> bool:
+    def _swap(self, doc: MapDoc, source: list[Snapshot], target: list[Snapshot]) -> bool:
         now = Snapshot.of(doc)
+        self.originals[id(doc.original)] = doc.original
         while source and source[-1] == now:  # a recorded edit that changed nothing
             source.pop()
         if not source:
             return False
         target.append(now)
-        source.pop().apply(doc)
+        source.pop().apply(doc, self.originals)
         return True

@@ -23,6 +23,7 @@ class SavingMixin:
     prompt: UIWindow | None = None
     prompt_buttons: dict | None = None
     _title = ""
+    close_after_save = False  # the close prompt's Save on an untitled map: close once saved
 
     def update_title(self) -> None:
         d = self.doc
@@ -51,7 +52,9 @@ class SavingMixin:
     def on_file_picked(self, path: str) -> None:
         action, self.file_dialog, self.file_action = self.file_action, None, None
         if action == "save as":
-            self.save(Path(path))
+            if self.save(Path(path)) and self.close_after_save:
+                self.running = False
+            self.close_after_save = False
         elif action == "open":
             self.open_map(path)
 
@@ -65,17 +68,19 @@ class SavingMixin:
             self.set_status("open_failed", error=True, why=e)
             return
         self.doc = doc
-        self.history.undos.clear()
-        self.history.redos.clear()
+        self.history.clear()
         self.dirty_map = False
+        self.load_error = None
         self._apply_doc()
+        self.reset_for_new_map(doc.options)
         self.find_path()
         self.set_status("opened", path=path)
 
     # -- closing ------------------------------------------------------------------------------
     def request_close(self) -> None:
-        """The window's close button: ask first if there are unsaved edits."""
-        if not self.unsaved() or not self.ask_on_close:
+        """The window's close button: ask first if there are unsaved edits (with --autosave
+        they are saved on close without asking)."""
+        if not self.unsaved() or not self.ask_on_close or self.save_on_close:
             self.running = False
             return
         if self.prompt is not None:
@@ -100,10 +105,12 @@ class SavingMixin:
         self.prompt.kill()
         self.prompt, self.prompt_buttons = None, None
         if choice == "Discard":
+            self.save_on_close = False  # discarded means discarded, --autosave or not
             self.running = False
         elif choice == "Save":
-            if self.doc.path is None:
-                self.set_status("no_file", error=True)
+            if self.doc.path is None:  # an untitled map: choose where, then close
+                self.close_after_save = True
+                self.open_file_dialog("save as")
             elif self.save():
                 self.running = False
             # a failed save has said why in the status line; the window and the edits stay
@@ -116,6 +123,7 @@ class SavingMixin:
             self.prompt, self.prompt_buttons = None, None
         if window is self.file_dialog:
             self.file_dialog, self.file_action = None, None
+            self.close_after_save = False
 
 
 FILE_PICKED = pygame_gui.UI_FILE_DIALOG_PATH_PICKED
