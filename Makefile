@@ -22,7 +22,8 @@ sysdeps:
 	if [ -n "$$missing" ]; then \
 	  echo "installing system packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing; \
+	  LOCK="-o DPkg::Lock::Timeout=600"; \
+	  $$SUDO apt-get $$LOCK update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get $$LOCK install -y -qq $$missing; \
 	fi
 
 venv: $(VENV)/.installed

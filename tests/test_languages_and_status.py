@@ -91,15 +91,18 @@ def test_the_polish_window_through_real_events(tmp_path):
         d.frames(2)
         texts = [shown(w) for w in widgets(app)]
         assert not [t for t in texts if t.startswith("pathbot.")]  # every key has its text
-        assert "Znajdź trasę" in texts and "Połącz" in texts and "— Planer —" in texts
+        assert "Znajdź trasę" not in texts  # the thesis's own words for its buttons:
+        for word in ("Wyznacz ścieżkę", "Połącz robota", "Ustaw koniec", "Skok po przekątnych",
+                     "Korekcja przekątnych", "Wyślij dane do robota", "Robot start", "— Planer —"):
+            assert word in texts, word
         d.click(app.panel.find)
         assert app.status.startswith("znaleziono ścieżkę")
         assert shown(app.panel.readout[0]) == "koszt 56.314 pól = 5.631 m"  # the robot's plan
-        assert shown(app.panel.edit) == "Edycja: wł."
+        assert shown(app.panel.edit) == "Edytuj: wł."
         d.click(app.panel.edit)
-        assert shown(app.panel.edit) == "Edycja: wył." and app.status.startswith("podgląd:")
+        assert shown(app.panel.edit) == "Edytuj: wył." and app.status.startswith("podgląd:")
         d.key(pygame.K_e)
-        assert shown(app.panel.edit) == "Edycja: wł." and app.status.startswith("edycja:")
+        assert shown(app.panel.edit) == "Edytuj: wł." and app.status.startswith("edycja:")
         d.drag(d.cell_pos(20, 3), d.cell_pos(24, 3))  # a wall stroke, re-planned at once
         assert app.status.startswith("znaleziono ścieżkę")
         assert pygame.display.get_caption()[0] == "pathbot — m02.json *"

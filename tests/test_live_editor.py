@@ -71,12 +71,16 @@ def test_legend_markers_and_l_toggles_the_legend():
     try:
         d.frames(2)
         area = app.view.area
-        assert app.show_legend
+        assert not app.show_legend  # it starts closed: nothing of the map is hidden
         corner = app.screen.get_at((area.x + 20, area.bottom - 20))[:3]
-        d.key(pygame.K_l)
-        assert not app.show_legend
+        d.click(app.legend_button)  # the Legend button in the status line opens it
+        assert app.show_legend and shown(app.legend_button) == "Legend ×"
         d.frames(1)
         assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] != corner
+        d.key(pygame.K_l)  # and L still toggles it
+        assert not app.show_legend
+        d.frames(1)
+        assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] == corner
         # campus256 cells are ~3 px here: the start marker stays at least 9 px wide
         assert app.view.scale < 4
         sx, sy = app.view.to_screen(app.doc.start[0] + 0.5, app.doc.start[1] + 0.5)

@@ -4,7 +4,9 @@
 Usage: drive.py [HOST[:PORT]] [--key-file PATH] [--lang en|pl]. As in the thesis's manual window, the host
 and port fields and the Connect button at the top connect to another robot at any time.
 Holding a key repeats its command every 150 ms (the robot's deadman stops it 500 ms after
-the last one); releasing it sends noMovment. English or Polish, from --lang or the locale.
+the last one); releasing it sends noMovment. A and D turn at the Turn slider's wheel speed
+(as the simulator's window does), W and S at the Speed slider's. Esc is the emergency stop.
+English or Polish, from --lang or the locale.
 """
 
 from __future__ import annotations
@@ -21,7 +23,7 @@ KEYS = {"w": "forward", "s": "backwards", "a": "turnLeft", "d": "turnRight"}
 
 
 class DriveWindow:
-    """A 420x340 window; ``frame()`` runs one loop iteration (tests call it)."""
+    """A 420x390 window; ``frame()`` runs one loop iteration (tests call it)."""
 
     def __init__(self, host: str, port: int, key: bytes | None = None, lang: str | None = None) -> None:
         import pygame
@@ -35,8 +37,9 @@ class DriveWindow:
         pygame.display.init()
         pygame.font.init()
         self.pg, self.gui = pygame, pygame_gui
-        self.screen = pygame.display.set_mode((420, 340))
-        self.manager = pygame_gui.UIManager((420, 340), starting_language=choose(lang),
+        from pathbot.app.panel import TURN_SPEED
+        self.screen = pygame.display.set_mode((420, 390))
+        self.manager = pygame_gui.UIManager((420, 390), starting_language=choose(lang),
                                             translation_directory_paths=translation_paths())
         pygame.display.set_caption(tr("drive.caption", where=format_address(host, port)))
         self.clock = pygame.time.Clock()
@@ -59,8 +62,13 @@ class DriveWindow:
         self.slider = UIHorizontalSlider(R(50, top + 170, 320, 26), 6.0, (0.0, 15.0), m)
         self.speed_label = UILabel(R(50, top + 196, 320, 20), ui("drive.speed"), m,
                                    text_kwargs={"v": "6.0"})
-        self.state = UILabel(R(10, top + 226, 400, 20), ui("drive.connecting"), m)
-        self.wheels = UILabel(R(10, top + 250, 400, 20), "", m)
+        start, low, high = TURN_SPEED
+        self.turn_slider = UIHorizontalSlider(R(50, top + 220, 320, 26), start, (low, high), m)
+        self.turn_label = UILabel(R(50, top + 246, 320, 20), ui("drive.turn"), m,
+                                  text_kwargs={"v": f"{start:.1f}"})
+        self.turn_speed = start
+        self.state = UILabel(R(10, top + 276, 400, 20), ui("drive.connecting"), m)
+        self.wheels = UILabel(R(10, top + 300, 400, 20), "", m)
         self.link = LinkWorker(poll_interval=0.25)
         self.link.connect(host, port, key)
         self.held = HeldDrive()
@@ -83,7 +91,14 @@ class DriveWindow:
 
     def send(self, cmd: str) -> None:
         self.held.sent(time.monotonic())
-        self.link.call(cmd, lambda c: c.drive_manual(cmd))
+        turn = self.turn_speed if cmd in ("turnLeft", "turnRight") else None
+        self.link.call(cmd, lambda c: c.drive_manual(cmd, turn_speed=turn))
+
+    def emergency_stop(self) -> None:
+        """Esc: ``stop`` at once; a held key no longer repeats."""
+        self.held.cmd = None
+        self.link.call("stop", lambda c: c.stop())
+        self.state.set_text(self.ui("drive.stopped"))
 
     def frame(self, dt: float = 1 / 60) -> None:
         pg, gui = self.pg, self.gui
@@ -98,10 +113,15 @@ class DriveWindow:
                 cmd = next((k for k, b in self.buttons.items() if b is e.ui_element), None)
                 if cmd:
                     self.send(cmd)
+            elif e.type == gui.UI_HORIZONTAL_SLIDER_MOVED and e.ui_element is self.turn_slider:
+                self.turn_speed = round(float(self.turn_slider.get_current_value()), 1)
+                self.turn_label.set_text(self.ui("drive.turn"), text_kwargs={"v": f"{self.turn_speed:.1f}"})
             elif e.type == gui.UI_HORIZONTAL_SLIDER_MOVED:
                 v = round(float(self.slider.get_current_value()), 1)
                 self.speed_label.set_text(self.ui("drive.speed"), text_kwargs={"v": f"{v:.1f}"})
                 self.link.call("speed", lambda c, v=v: c.set_wheel_speed(v))
+            elif e.type == pg.KEYDOWN and e.key == pg.K_ESCAPE:
+                self.emergency_stop()
             elif e.type in (pg.KEYDOWN, pg.KEYUP) and pg.key.name(e.key) in KEYS:
                 cmd = KEYS[pg.key.name(e.key)]
                 send = self.held.press(cmd) if e.type == pg.KEYDOWN else self.held.release(cmd)

@@ -23,15 +23,19 @@ class AnimationMixin:
     def toggle_animation(self) -> None:
         self.animate = not self.animate
         self.panel.animate.set_text(ui("panel.animate_on" if self.animate else "panel.animate_off"))
+        if self.animate:  # the keys, where they can be seen
+            self.set_status("anim_keys", speed=SPEEDS[self.anim_speed])
         if self.animate and self.result is not None:
             self.start_animation()
         elif not self.animate:
             self.stop_animation()
 
     def start_animation(self) -> None:
-        """Play the last result's explored order from the start."""
+        """Play the last result's explored order from the start; the readout waits for its end."""
         self.animating, self.anim_paused, self.anim_index, self.anim_carry = True, False, 0, 0.0
         self.view.rebuild(self.doc.grid, self.inflated, [], [])
+        for label in self.panel.readout:
+            label.set_text("")
         self.set_status("anim_start", speed=SPEEDS[self.anim_speed])
 
     def stop_animation(self) -> None:
@@ -57,11 +61,16 @@ class AnimationMixin:
         if nxt >= len(explored):
             self.animating = False
             self._rebuild()  # the whole result, path included
+            self._update_readout()
             self.set_status("anim_done_path" if self.result.found else "anim_done_none",
                             n=len(explored))
 
     def animation_key(self, key: str) -> bool:
-        """P, N, [ and ] while animating; True if handled."""
+        """P and N while animating, [ and ] (the speed) whenever Animate is on; True if handled."""
+        if key in ("[", "]") and (self.animating or self.animate):
+            self.anim_speed = max(0, min(len(SPEEDS) - 1, self.anim_speed + (1 if key == "]" else -1)))
+            self.set_status("anim_speed", speed=SPEEDS[self.anim_speed])
+            return True
         if not self.animating:
             return False
         if key == "p":
@@ -70,9 +79,6 @@ class AnimationMixin:
         elif key == "n":
             self.anim_paused = True
             self._advance(1)
-        elif key in "[]":
-            self.anim_speed = max(0, min(len(SPEEDS) - 1, self.anim_speed + (1 if key == "]" else -1)))
-            self.set_status("anim_speed", speed=SPEEDS[self.anim_speed])
         else:
             return False
         return True

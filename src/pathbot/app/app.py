@@ -12,6 +12,7 @@ from pathlib import Path
 
 import pygame
 import pygame_gui
+from pygame_gui.elements import UIButton
 
 from ..link import HeldDrive, LinkWorker
 from ..maps import MapError
@@ -49,6 +50,7 @@ THEME = {  # the emergency stop is big and red
                            "normal_text": "#ffffff", "hovered_text": "#ffffff"}},
 }
 PANEL_W = 330
+LEGEND_W = 84  # the Legend button in the status line
 STATUS_H = 26
 DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
               pygame.K_d: "turnRight"}
@@ -83,7 +85,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self.history = History()
-        self.show_legend = True
+        self.show_legend = False  # the Legend button (or L) opens it over the map's corner
+        self.follow = False       # C: the view keeps the robot in its centre
         self.was_simulating = False
         self.running = True
         self.frame_times: list[float] = []
@@ -114,6 +117,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.panel.port.set_text(str(robot_address[1]))
         self.robot = DiscRobot()
         self.session.build(self.manager, self.status_rect())
+        self.legend_button = UIButton(self.legend_rect(), ui("panel.legend"), self.manager)
         self._apply_doc()
         if record:
             self.toggle_record()
@@ -192,6 +196,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.view.fit(self.doc.grid)
         self.panel.resize(pygame.Rect(w - PANEL_W, 0, PANEL_W, h))
         self.session.place(self.status_rect())
+        self.legend_button.set_relative_position(self.legend_rect().topleft)
 
     def undo(self) -> None:
         if self.history.undo(self.doc):
@@ -408,6 +413,8 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
 
     def update(self, dt: float) -> None:
         self.robot.step(dt * self.panel.time_scale_value())
+        if self.follow:
+            self.follow_robot()
         self.update_animation(dt)
         if self.was_simulating and self.robot.arrived:
             self.set_status("arrived", cells=f"{self.robot.distance:.1f}")
@@ -432,6 +439,22 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         if again:
             self.send_drive(again)
         self.light_drive_buttons()
+
+    def follow_robot(self) -> None:
+        """Centre the view on the robot: its reported pose when connected, else the disc."""
+        t = self.telemetry
+        if t and self.pose_reported():
+            x, y = t["x"] / self.doc.cell_size, t["y"] / self.doc.cell_size
+        elif self.explorer is not None:
+            x, y = self.explorer.pos[0] + 0.5, self.explorer.pos[1] + 0.5
+        elif self.robot.waypoints:
+            x, y = self.robot.x, self.robot.y
+        else:
+            return
+        v = self.view
+        ox, oy = v.area.centerx - x * v.scale, v.area.centery - y * v.scale
+        if abs(ox - v.ox) > 0.5 or abs(oy - v.oy) > 0.5:
+            v.pan(ox - v.ox, oy - v.oy)
 
     def close(self) -> bool:
         """Save if --autosave (never otherwise), stop the robot link and leave pygame; False
@@ -472,6 +495,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in (
                 self.panel.gain, self.panel.d1, self.panel.d2):
             self.on_option_changed(event.ui_element)
+        elif event.type == pygame_gui.UI_TEXT_ENTRY_CHANGED and event.ui_element in (
+                self.panel.gain, self.panel.d1, self.panel.d2) and _number_ok(event.text):
+            self.on_option_changed(event.ui_element)  # as typed: no Enter needed
         elif event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED:
             self.on_slider(event.ui_element)
         elif event.type == pygame_gui.UI_SELECTION_LIST_NEW_SELECTION:
@@ -514,7 +540,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
             p.find_robots: self.find_robots, self.session.record_button: self.toggle_record,
-            self.session.gif_button: self.toggle_gif,
+            self.session.gif_button: self.toggle_gif, self.legend_button: self.toggle_legend,
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
@@ -550,9 +576,13 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
                 self.placing = None
                 self.emergency_stop()
             elif event.key == pygame.K_l:
-                self.show_legend = not self.show_legend
+                self.toggle_legend()
             elif event.key == pygame.K_f:
+                self.follow = False
                 self.view.fit(self.doc.grid)
+            elif event.key == pygame.K_c:
+                self.follow = not self.follow
+                self.set_status("follow_on" if self.follow else "follow_off")
 
     def on_shortcut(self, event: pygame.event.Event) -> None:
         """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
@@ -580,14 +610,22 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.robot.load(self.waypoints)
         self.robot.running = True
         self.set_status("simulating")
+        self.show_pause()
 
     def pause_simulation(self) -> None:
+        """Pause, or resume a paused drive (the button says which it will do)."""
         self.robot.running = not self.robot.running and not self.robot.arrived
         self.set_status("simulating" if self.robot.running else "paused")
+        self.show_pause()
+
+    def show_pause(self) -> None:
+        paused = not self.robot.running and not self.robot.arrived and len(self.robot.trail) > 1
+        self.panel.sim_pause.set_text(ui("panel.resume" if paused else "panel.pause"))
 
     def reset_simulation(self) -> None:
         self.robot.load(self.waypoints or ([self.doc.start] if self.doc.start else []))
         self.set_status("sim_reset")
+        self.show_pause()
 
     # -- drawing ------------------------------------------------------------------------------
     def draw(self) -> None:
@@ -596,7 +634,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         clip = self.screen.get_clip()
         self.screen.set_clip(self.view.area)
         s = self.view.scale
-        if len(self.waypoints) > 1 and self.panel.show_path.get_state():
+        if len(self.waypoints) > 1 and self.panel.show_path.get_state() and self.explorer is None:
             pts = [self.view.to_screen(x + 0.5, y + 0.5) for x, y in self.waypoints]
             pygame.draw.lines(self.screen, C.WAYPOINT, False, pts, max(1, int(s / 6)))
             for p in pts:
@@ -636,6 +674,15 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.draw_status()
         self.manager.draw_ui(self.screen)
 
+    def legend_rect(self) -> pygame.Rect:
+        """The Legend button: in the status line, left of Record and GIF."""
+        r = self.status_rect()
+        return pygame.Rect(r.right - SESSION_BUTTONS_W - LEGEND_W, r.y + 2, LEGEND_W - 4, r.h - 4)
+
+    def toggle_legend(self) -> None:
+        self.show_legend = not self.show_legend
+        self.legend_button.set_text(ui("panel.legend_close" if self.show_legend else "panel.legend"))
+
     def status_rect(self) -> pygame.Rect:
         return pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
 
@@ -646,9 +693,25 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
         text = f"[{tr('mode.' + mode)}] {self.status}"
         img = self.font.render(text[:150], True, color)
-        room = rect.w - 8 - SESSION_BUTTONS_W  # the Record and GIF buttons on the right
-        self.screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, room, img.get_height()))
+        right = rect.w - SESSION_BUTTONS_W - LEGEND_W  # the buttons on the right
+        cursor = self.cursor_text()
+        if cursor:
+            c = self.small_font.render(cursor, True, (160, 160, 170))
+            right -= c.get_width() + 12
+            self.screen.blit(c, (right + 6, rect.y + 8))
+        self.screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, right - 14, img.get_height()))
         return rect
+
+    def cursor_text(self) -> str:
+        """The cell under the mouse, and its centre in metres; empty off the map."""
+        pos = pygame.mouse.get_pos()
+        if not self.view.area.collidepoint(pos):
+            return ""
+        x, y = self.view.to_cell(pos)
+        if not self.doc.grid.in_bounds(x, y):
+            return ""
+        size = self.doc.cell_size
+        return tr("readout.cursor", x=x, y=y, mx=f"{(x + 0.5) * size:.2f}", my=f"{(y + 0.5) * size:.2f}")
 
     def screenshot(self, path: str) -> None:
         pygame.image.save(self.screen, path)
@@ -674,6 +737,11 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
         print(f"error: cannot open a window ({e}); without a display use --headless "
               "or run under xvfb-run", file=sys.stderr)
         return 2
+    if not headless and pygame.display.get_driver() in ("offscreen", "dummy"):
+        print("note: no display: the window runs but cannot be seen (SDL chose its "
+              f"'{pygame.display.get_driver()}' driver). Run it on a desktop, or under Xvfb "
+              "(xvfb-run -s '-screen 0 1400x900x24' make run) and look with a VNC viewer or "
+              "`import -window root shot.png`", file=sys.stderr)
     try:
         if connect:
             app.toggle_connect()
@@ -708,6 +776,15 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
         if "gif_written" in app.status_log or "gif_failed" in app.status_log:
             print(f"gif: {app.status}")
     return 0 if saved else 1
+
+
+def _number_ok(text: str) -> bool:
+    """A finite number >= 0: what Gain K, D1 and D2 take (anything else waits for Enter)."""
+    try:
+        v = float(text)
+    except ValueError:
+        return False
+    return math.isfinite(v) and v >= 0
 
 
 def reason_text(reason) -> str:

@@ -24,8 +24,8 @@ class EditMixin:
             cell = self.view.to_cell(event.pos)
             if event.button == 1 and self.placing:
                 self.history.record(self.doc)
-                self.place_marker(self.placing, cell)
-                self.placing = None
+                if self.place_marker(self.placing, cell):
+                    self.placing = None  # on a wall or off the map: click again
             elif event.button == 1 and cell in (self.doc.start, self.doc.goal):
                 self.history.record(self.doc)  # the markers drag in any mode
                 self.dragging = "start" if cell == self.doc.start else "goal"
@@ -53,30 +53,34 @@ class EditMixin:
             was = self.dragging
             self.dragging = None
             self.last_cell = None
-            if was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
+            if self.explorer is not None:
+                pass  # Explore re-plans by itself when it senses the new walls
+            elif was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
                 self.find_path()  # after every stroke: the old path never lingers
             if was in ("start", "goal"):
                 self.check_drop(was, self.view.to_cell(event.pos))  # after the plan's own line
 
-    def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> None:
+    def place_marker(self, which: str, cell: tuple[int, int], quiet: bool = False) -> bool:
+        """Put the start or goal on ``cell``; False (and why, unless quiet) if it cannot go there."""
         g = self.doc.grid
         if not g.in_bounds(*cell):
             if not quiet:
                 self.set_status("off_map", error=True, which=tr("marker." + which))
-            return
+            return False
         if not g.is_free(*cell):
             if not quiet:
                 self.set_status("on_wall", error=True, which=tr("marker." + which))
-            return
+            return False
         setattr(self.doc, which, cell)
         self.dirty_map = True
         if self.doc.start and self.doc.goal:
             self.find_path(preview=self.dragging in ("start", "goal"))  # live while dragged
             if not self.result.found:
-                return
+                return True
         else:
             self.robot.load([self.doc.start] if self.doc.start else [])
         self.set_status("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])
+        return True
 
     def check_drop(self, which: str, cell: tuple[int, int]) -> None:
         """A marker let go over a wall stays on the last free cell it passed; say so."""

@@ -70,7 +70,7 @@ class ExploreMixin:
                                 replans=r.replans, collisions=r.collisions)
             else:
                 self.set_status("explore_failed", error=True, reason=r.reason)
-            self.panel.explore.set_text(ui("panel.explore"))
+            # the mode stays [explore] (its result on screen) until End exploration is pressed
 
     def painted_while_exploring(self) -> None:
         if self.explorer is not None:

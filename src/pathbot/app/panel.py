@@ -40,23 +40,26 @@ class Panel:
         self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "heuristic")
         self.gain, self.d1, self.d2 = self.entries((ui("panel.gain"), f"{opts.weight:g}"),
                                                    ("D1", f"{opts.d1:.6g}"), ("D2", f"{opts.d2:.6g}"))
-        self.diagonal, self.correction = self.checks(("diagonal", opts.diagonal),
-                                                     ("correction", opts.corner_correction))
+        # the long labels (the thesis's own words in Polish) in the wider left column
+        self.diagonal, self.shortcut = self.checks(("diagonal", opts.diagonal), ("shortcut", False),
+                                                   split=172)
         # on: the robot's plan (its body plus clearance off the walls); off: the grid plan
-        self.inflate, self.shortcut = self.checks(("inflation", True), ("shortcut", False))
+        self.correction, self.inflate = self.checks(("correction", opts.corner_correction),
+                                                    ("inflation", True), split=172)
         self.show_path, self.show_explored = self.checks(("show_path", True),
                                                          ("show_explored", True))
         self.find, self.clear_path, self.animate = self.buttons("find_path", "clear_path",
-                                                                "animate_off", weights=(6, 5, 6))
+                                                                "animate_off", weights=(8, 5, 6))
         self.readout = [self.label("") for _ in range(3)]
         self.section("simulation")
         self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(
-            "start", "pause", "reset", "explore", reserve=62, weights=(4, 4, 4, 5))
+            "start", "pause", "reset", "explore", reserve=62, weights=(7, 4, 4, 6))
         self.time_scale = UIDropDownMenu(list(TIME_SCALES), "1x",
                                          pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
                                          self.m, container=self.c)  # the disc's time scale
         self.section("edit")
-        self.edit, self.set_start, self.set_goal = self.buttons("edit_on", "set_start", "set_goal")
+        self.edit, self.set_start, self.set_goal = self.buttons("edit_on", "set_start", "set_goal",
+                                                                weights=(10, 10, 12))
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
             "clear_walls", "save", "save_as", "open", weights=(6, 4, 5, 4))
         self.new_w, self.new_h, self.new_map = self.new_map_row()
@@ -64,11 +67,13 @@ class Panel:
         self.host, self.port, self.connect = self.address_row()
         self.key, self.find_robots = self.key_row()
         self.send_path, self.robot_start, self.robot_stop = self.buttons(
-            "send_path", "start", "stop")
+            "send_path", "robot_start", "stop", weights=(9, 5, 3))
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
             "W", "S", "A", "D", "halt")
         self.speed, self.turn, self.estop = self.teleop_rows()
-        self.link_state = self.label(ui("link.not_connected"))
+        self.link_state = UILabel(pygame.Rect(self.x + 18, self.y - 1, self.w - 18, 20),
+                                  ui("link.not_connected"), self.m, container=self.c)
+        self.y += 18  # the link's coloured dot is drawn left of the label, never under it
         self.telemetry = [self.label("") for _ in range(2)]
         self.leds_anchor = UILabel(pygame.Rect(self.x, self.y + 2, self.w, 22), "", self.m,
                                    container=self.c)  # the LEDs and battery are drawn over it
@@ -120,11 +125,13 @@ class Panel:
     def time_scale_value(self) -> float:
         return TIME_SCALES[_selected(self.time_scale)]
 
-    def checks(self, *items: tuple[str, bool]) -> list[UICheckBox]:
+    def checks(self, *items: tuple[str, bool], split: int | None = None) -> list[UICheckBox]:
+        """Checkboxes side by side; ``split``: where the second column starts (px)."""
         out = []
         col = self.w // len(items)
         for i, (text, on) in enumerate(items):
-            out.append(UICheckBox(pygame.Rect(self.x + i * col, self.y + 3, 18, 18),
+            x = self.x + (i * col if split is None else i * split)
+            out.append(UICheckBox(pygame.Rect(x, self.y + 3, 18, 18),
                                   ui("panel." + text), self.m, container=self.c, initial_state=on))
         self.y += 26
         return out

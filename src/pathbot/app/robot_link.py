@@ -305,7 +305,7 @@ class RobotLinkMixin:
 
     def _draw_lights(self, pygame) -> None:
         lab = self.panel.link_state.rect
-        pygame.draw.circle(self.screen, self.link_colour(), (lab.x + 8, lab.centery), 6)
+        pygame.draw.circle(self.screen, self.link_colour(), (lab.x - 10, lab.centery), 6)
         rect = self.panel.leds_rect
         t = self.telemetry
         leds = t.get("leds") if t else None

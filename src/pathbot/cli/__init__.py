@@ -286,8 +286,9 @@ def cmd_explore(args: argparse.Namespace) -> int:
         opts = PlanOptions(**{**opts.__dict__, "inflation": doc.robot.body(doc.cell_size)})
     if not args.headless and not args.robot:
         from ..app.app import run_app
-        return run_app(args.map, explore=(start, goal, sensor, opts), ask=False, lang=args.lang,
-                       record=args.record)
+        # walls painted while exploring are edits: closing asks before they are lost
+        return run_app(args.map, explore=(start, goal, sensor, opts), lang=args.lang,
+                       record=args.record, untitled=getattr(args, "untitled", False))
     key = _link_key(args) if args.robot else None
     rec = open_recorder(args, "explore")
     try:
@@ -337,6 +338,7 @@ def cmd_robots(args: argparse.Namespace) -> int:
 
 def cmd_compare(args: argparse.Namespace) -> int:
     from ..app.compare import compare
+    Path(args.out).parent.mkdir(parents=True, exist_ok=True)  # out/compare.png: out/ is made
     for line in compare(args.map, args.out):
         print(line)
     print(f"wrote {args.out}")
@@ -404,6 +406,7 @@ def _default_maps(args: argparse.Namespace) -> None:
     if getattr(args, "map", "") is None and args.func is not cmd_sim:
         from ..maps.bundled import bundled_map
         args.map = str(bundled_map())
+        args.untitled = True  # the bundled map: never saved over
 
 
 FORMATS_CHOICES = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")

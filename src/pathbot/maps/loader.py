@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..planning import PlanOptions
 from .digits import format_digits, looks_like_digits, parse_digits
 from .errors import MapError, decode, parse_json, read_bytes
 from .image import image_bytes, image_kind, load_image
@@ -58,7 +59,9 @@ def load_any(path: str | Path) -> MapDoc:
         return MapDoc(grid=parse_map(text.splitlines(), path), path=path, source="movingai")
     if kind == "digits":
         grid, start, goal = parse_digits(text, path)
-        return MapDoc(grid=grid, start=start, goal=goal, path=path, source="digits")
+        # a thesis digit grid plans as the thesis's JSON maps do: A* with the Euclidean heuristic
+        return MapDoc(grid=grid, start=start, goal=goal, path=path, source="digits",
+                      options=PlanOptions(algorithm="astar", heuristic="euclidean"))
     return MapDoc(grid=parse_grid_text(text, path), path=path, source="grid")
 
 
@@ -105,6 +108,10 @@ def output_format(doc: MapDoc, path: Path, fmt: str | None) -> str:
 def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
     """Write ``doc`` to ``path`` (see output_format), crash-safe."""
     path = Path(path)
+    folder = path.parent
+    if not folder.is_dir():
+        raise MapError(path, f"no folder {folder}: create it first" if not folder.exists()
+                       else f"{folder} is not a folder")
     kind = output_format(doc, path, fmt)
     if kind == "pathbot":
         save_json_map(doc, path)
