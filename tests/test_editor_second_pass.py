@@ -142,3 +142,245 @@ def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(tmp_path):
     d.frames(3)
     assert target.exists() and not app.running
     app.close()
+
+
+# 7 -------------------------------------------------------------------------------------
+def test_explore_keeps_its_plan_and_status_while_walls_are_painted(m02):
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        d.click(app.panel.explore)
+        assert app.explorer is not None
+        d.frames(5, dt=0.1)
+        status = app.status
+        assert app.result is None
+        stroke(d, (25, 20), (28, 20))  # walls in front of it: edits it must discover
+        assert app.result is None and app.waypoints == []  # no grid plan drawn over its own
+        assert app.status == status  # the planner did not take over the status line
+        assert app.unsaved()
+        d.quit()
+        assert app.prompt is not None  # painted walls are edits: closing asks
+        cancel = next(b for b, c in app.prompt_buttons.items() if c == "Cancel")
+        d.click(cancel)
+        for _ in range(600):
+            if app.explorer.done:
+                break
+            d.frames(1, dt=0.2)
+        assert app.explorer.done and app.status.startswith("explore:")
+        from gui import shown
+        assert shown(app.panel.explore) == "End exp."  # the mode is still explore: they agree
+        d.click(app.panel.explore)
+        assert app.explorer is None and shown(app.panel.explore) == "Explore"
+    finally:
+        app.save_on_close = False
+        app.close()
+
+
+def test_explore_window_asks_before_losing_painted_walls(monkeypatch, m02):
+    import pathbot.app.app as appmod
+    from pathbot import cli
+    seen = {}
+    monkeypatch.setattr(appmod, "run_app", lambda *a, **kw: seen.update(kw) or 0)
+    assert cli.main(["explore", str(m02)]) == 0
+    assert seen.get("ask", True) is True and not seen.get("untitled")
+    assert cli.main(["explore"]) == 0
+    assert seen["untitled"] is True  # the bundled map: never saved over
+
+
+# 9 -------------------------------------------------------------------------------------
+def test_set_start_on_a_wall_waits_for_the_next_click(m02):
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        wall = next(c for c in app.doc.grid.blocked_cells() if 0 < c[0] < 30 and 0 < c[1] < 30)
+        d.click(app.panel.set_start)
+        d.click_at(d.cell_pos(*wall))
+        assert "wall" in app.status and app.placing == "start"
+        d.click_at(d.cell_pos(20, 5))
+        assert app.doc.start == (20, 5) and app.doc.grid.is_free(20, 5)
+        assert app.placing is None
+    finally:
+        app.close()
+
+
+def test_pause_becomes_resume(m02):
+    from gui import shown
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        d.click(app.panel.sim_start)
+        d.frames(10, dt=0.05)
+        d.click(app.panel.sim_pause)
+        assert not app.robot.running and shown(app.panel.sim_pause) == "Resume"
+        d.click(app.panel.sim_pause)
+        assert app.robot.running and shown(app.panel.sim_pause) == "Pause"
+    finally:
+        app.close()
+
+
+def test_gain_k_replans_as_it_is_typed(m02):
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        d.key(pygame.K_SPACE)
+        assert app.result.options.weight == 1
+        d.click(app.panel.gain)
+        d.key(pygame.K_END)
+        for _ in range(4):
+            d.key(pygame.K_BACKSPACE)
+        pygame.event.post(pygame.event.Event(pygame.TEXTINPUT, text="3"))
+        d.frames(3)  # no Enter
+        assert app.result.options.weight == 3 and not app.result.admissible
+    finally:
+        app.close()
+
+
+def test_the_reported_trail_is_not_the_waypoints_colour():
+    from pathbot.app import colors as C
+    for reported in (C.REPORTED, C.REPORTED_TRAIL):
+        assert sum(abs(a - b) for a, b in zip(reported, C.WAYPOINT)) > 150
+
+
+def test_the_cell_under_the_cursor_and_follow_the_robot(m02):
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        d.move(d.cell_pos(7, 9))
+        assert app.cursor_text() == "cell 7,9 = 0.75, 0.95 m"
+        d.move((app.view.area.right + 20, 10))
+        assert app.cursor_text() == ""
+        app.view.zoom(3.0, app.view.area.center)
+        d.key(pygame.K_c)
+        assert app.follow and "follows the robot" in app.status
+        d.click(app.panel.sim_start)
+        for _ in range(20):
+            d.frames(1, dt=0.1)
+            cx, cy = app.view.to_screen(app.robot.x, app.robot.y)
+            assert abs(cx - app.view.area.centerx) < 1 and abs(cy - app.view.area.centery) < 1
+        d.key(pygame.K_c)
+        assert not app.follow
+    finally:
+        app.close()
+
+
+def test_open_takes_the_maps_planner_options_and_drops_the_old_trail(m02, tmp_path):
+    import json
+    data = json.loads(m02.read_text())
+    data["planner"]["heuristic"] = "manhattan"
+    data["planner"]["diagonal"] = False
+    other = tmp_path / "other.json"
+    other.write_text(json.dumps(data))
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        app.reported_trail = [(1.0, 1.0), (2.0, 2.0)]
+        app.open_map(str(other))
+        assert app.panel.heuristic_name() == "manhattan" and not app.panel.diagonal.get_state()
+        assert app.result.options.heuristic == "manhattan" and app.reported_trail == []
+    finally:
+        app.close()
+
+
+def test_the_link_dot_sits_left_of_the_link_text():
+    app = make_app(ROOT / "maps" / "m02.json", lang="pl")
+    try:
+        d = Driver(app)
+        d.frames(2)
+        app.show_link("connecting", where="[fd00:1234:5678:9abc::17]:3333")  # a long line
+        d.frames(1)
+        lab = app.panel.link_state.rect
+        text = app.screen.subsurface(lab).copy()  # where the label drew its letters
+        bg = text.get_at((0, 0))
+        xs = [x for x in range(lab.w) for y in range(lab.h) if text.get_at((x, y)) != bg]
+        dot_right = max(x for x in range(lab.x - 30, lab.x + 30)
+                        if app.screen.get_at((x, lab.centery)) == app.link_colour())
+        assert xs and dot_right < lab.x + min(xs)  # the dot ends before the first letter
+    finally:
+        app.close()
+
+
+def test_animation_speed_keys_work_before_it_plays_and_the_readout_waits(m02):
+    from pathbot.app.animation import SPEEDS
+    app = make_app(m02)
+    d = Driver(app)
+    try:
+        d.frames(2)
+        d.click(app.panel.animate)
+        assert "[ ]" in app.status  # the keys are shown
+        speed = app.anim_speed
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_RIGHTBRACKET, mod=0,
+                                             unicode="]", scancode=0))
+        d.frames(2)
+        assert app.anim_speed == speed + 1 and str(SPEEDS[speed + 1]) in app.status
+        d.key(pygame.K_SPACE)
+        d.frames(2)
+        assert app.animating and all(lab.text == "" for lab in app.panel.readout)
+        while app.animating:
+            d.frames(1, dt=0.1)
+        assert app.panel.readout[0].text != ""
+    finally:
+        app.close()
+
+
+def test_drive_tool_turns_at_the_turn_speed_and_esc_stops(robot_sim):
+    import time
+    sys.path.insert(0, str(ROOT / "tools"))
+    import drive
+    w = drive.DriveWindow(robot_sim.host, robot_sim.port)
+    sent: list[str] = []
+    w.link.tap = lambda line, reply, error, s: sent.append(line)
+    try:
+        end = time.monotonic() + 5
+        while time.monotonic() < end and not w.link.connected:
+            w.frame()
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_d, mod=0, unicode="d",
+                                             scancode=0))
+        end = time.monotonic() + 3
+        while time.monotonic() < end and not any(x.startswith("setSpeed") for x in sent):
+            w.frame()
+        assert "setSpeed 1.500000 -1.500000" in sent and "turnRight" not in sent
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_ESCAPE, mod=0,
+                                             unicode="", scancode=0))
+        end = time.monotonic() + 3
+        while time.monotonic() < end and "stop" not in sent:
+            w.frame()
+        assert "stop" in sent and w.held.cmd is None
+    finally:
+        w.close()
+
+
+# 10 ------------------------------------------------------------------------------------
+def test_without_a_display_the_window_says_so(tmp_path):
+    import os
+    env = {**os.environ, "SDL_VIDEODRIVER": "offscreen"}
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "sim", "--frames", "2", "--no-save"],
+                       capture_output=True, text=True, timeout=60, env=env, cwd=tmp_path)
+    assert p.returncode == 0 and "no display" in p.stderr and "Xvfb" in p.stderr
+
+
+def test_convert_and_compare_into_folders(tmp_path):
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "convert", str(ROOT / "maps" / "m02.json"),
+                        str(tmp_path / "no" / "such" / "x.json")], capture_output=True, text=True,
+                       timeout=60)
+    assert p.returncode == 2 and p.stderr.count("\n") == 1
+    assert "no folder" in p.stderr and "Errno" not in p.stderr
+    out = tmp_path / "new" / "compare.png"
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "compare", str(ROOT / "maps" / "m02.json"),
+                        "--out", str(out)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and out.exists(), p.stderr
+
+
+def test_a_thesis_digit_grid_plans_as_its_json_does(tmp_path):
+    from pathbot.maps.digits import format_digits
+    from pathbot.maps.loader import load_any
+    from pathbot.planning import Grid
+    grid = tmp_path / "map.txt"
+    grid.write_text(format_digits(Grid.from_rows(["....", ".##.", "...."]), (0, 0), (3, 2)))
+    doc = load_any(grid)
+    assert doc.options.heuristic == "euclidean" and doc.options.algorithm == "astar"
