@@ -384,3 +384,34 @@ def test_a_thesis_digit_grid_plans_as_its_json_does(tmp_path):
     grid.write_text(format_digits(Grid.from_rows(["....", ".##.", "...."]), (0, 0), (3, 2)))
     doc = load_any(grid)
     assert doc.options.heuristic == "euclidean" and doc.options.algorithm == "astar"
+
+
+# 8 -------------------------------------------------------------------------------------
+def test_the_panel_survives_shrinking_and_growing(m02):
+    app = make_app(m02)
+    d = Driver(app)
+
+    def resize(w, h):
+        pygame.event.post(pygame.event.Event(pygame.VIDEORESIZE, w=w, h=h, size=(w, h)))
+        d.frames(3)
+
+    try:
+        d.frames(3)
+        top = app.panel.find.rect.y - app.panel.rect.y  # the Find path row, unscrolled
+        for size in [(960, 600), (1280, 800), (1000, 650), (960, 600), (1400, 900), (960, 600),
+                     (1100, 700)]:
+            resize(*size)
+            assert app.panel.find.rect.y - app.panel.rect.y == top, size  # not half empty
+        resize(960, 600)
+        over = app.panel.rect.center
+        d.move(over)
+        for _ in range(10):  # scroll the panel down, as a user reaching the robot rows
+            pygame.event.post(pygame.event.Event(pygame.MOUSEWHEEL, x=0, y=-1, flipped=False))
+            d.frames(2)
+        d.frames(30, dt=0.05)
+        assert app.panel.find.rect.y - app.panel.rect.y < top  # it scrolled
+        resize(1400, 900)  # tall enough for the whole column: no scroll bar, nothing hidden
+        d.frames(3)
+        assert app.panel.find.rect.y - app.panel.rect.y == top
+    finally:
+        app.close()

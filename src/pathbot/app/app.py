@@ -396,6 +396,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         for event in pygame.event.get():
             self.handle(event)
         self.manager.update(dt)
+        self.panel.settle()
         self.update(dt)
         self.update_title()
         self.draw()

@@ -78,6 +78,7 @@ class Panel:
         self.leds_anchor = UILabel(pygame.Rect(self.x, self.y + 2, self.w, 22), "", self.m,
                                    container=self.c)  # the LEDs and battery are drawn over it
         self.y += 24
+        self.content_h = self.y
         self.c.set_scrollable_area_dimensions((rect.w - 24, self.y))
 
     @property
@@ -89,6 +90,22 @@ class Panel:
         self.rect = rect
         self.c.set_relative_position(rect.topleft)
         self.c.set_dimensions(rect.size)
+        self.settle()
+
+    def settle(self) -> None:
+        """Keep the column's scroll in range (each frame): pygame_gui's scrolling container
+        can be left scrolled past its top after a shrink (the panel half empty), or scrolled
+        when the window has grown tall enough for all of it (the Planner rows hidden)."""
+        inner, bar = self.c.scrollable_container, self.c.vert_scroll_bar
+        y, lowest = inner.relative_rect.y, min(0, self.rect.h - self.content_h)
+        if lowest <= y <= 0:
+            return
+        if bar is None:
+            inner.set_relative_position((inner.relative_rect.x, min(0, max(lowest, y))))
+        elif y > 0 or lowest == 0:
+            bar.set_scroll_from_start_percentage(0.0)  # the container follows on its update
+        else:
+            bar.set_scroll_from_start_percentage(1.0)
 
     # -- layout helpers -------------------------------------------------------------------
     def section(self, title: str) -> None:
