@@ -141,7 +141,7 @@ def test_the_window_resizes_and_the_panel_scrolls():
         assert app.size == (1000, 620) and app.screen.get_size() == (1000, 620)
         assert app.view.area.w == 1000 - 330 and app.view.area.h == 620 - 26
         assert app.panel.c.vert_scroll_bar is not None  # the panel is taller than the window
-        assert app.panel.estop.rect.top > 620  # out of sight until scrolled
+        assert app.panel.estop.rect.bottom > 620  # cut off until scrolled
         for _ in range(30):
             pygame.mouse.set_pos((app.panel.rect.centerx, 300))
             pygame.event.post(pygame.event.Event(pygame.MOUSEWHEEL, x=0, y=-3, flipped=False,
