@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import time
 
 os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
 os.environ.setdefault("SDL_AUDIODRIVER", "dummy")
@@ -25,6 +26,16 @@ class Driver:
     def frames(self, n: int = 1, dt: float = 1 / 60) -> None:
         for _ in range(n):
             self.app.frame(dt)
+        self.settle()
+
+    def settle(self, seconds: float = 120) -> None:
+        """Wait for a plan the window asked its worker for (it plans off the frame loop), as a
+        user waits for the path to appear: frames that advance no simulated time."""
+        planner = getattr(self.app, "planner", None)
+        end = time.monotonic() + seconds
+        while planner is not None and planner.pending and time.monotonic() < end:
+            time.sleep(0.002)
+            self.app.frame(0.0)
 
     def move(self, pos, buttons=(0, 0, 0), rel=(0, 0)) -> None:
         pygame.mouse.set_pos(pos)

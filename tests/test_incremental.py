@@ -6,8 +6,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from pathbot.planning import Grid, PlanOptions, plan
+from pathbot.planning.grid import changed_indices
 from pathbot.planning.gridindex import jump_index
-from pathbot.planning.incremental import apply_cells, changed_indices
+from pathbot.planning.incremental import apply_cells
 from pathbot.planning.inflate import inflate
 from pathbot.planning.planner import inflated_grid
 

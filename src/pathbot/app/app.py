@@ -23,10 +23,6 @@ from ..planning import (
     PlanOptions,
     PlanResult,
     body_options,
-    inflated_cells,
-    plan,
-    plan_body,
-    plan_waypoints,
 )
 from ..sim import DiscRobot
 from . import colors as C
@@ -38,6 +34,7 @@ from .history import History
 from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
 from .panel import TURN_SPEED, Panel
+from .plan_worker import PlanJob, PlanWorker
 from .recording import SESSION_BUTTONS_W, SessionControls
 from .robot_link import RobotLinkMixin
 from .saving import FILE_PICKED, SavingMixin
@@ -51,6 +48,9 @@ THEME = {  # the emergency stop is big and red
 }
 PANEL_W = 330
 LEGEND_W = 84  # the Legend button in the status line
+INLINE_WAIT_S = 0.004  # a re-plan done this fast is shown in the frame that asked for it
+IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
+IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 STATUS_H = 26
 DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
               pygame.K_d: "turnRight"}
@@ -91,6 +91,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.running = True
         self.frame_times: list[float] = []
         self.clock_s = 0.0  # the sum of the frames' dt: a GIF's clock
+        self.busy = True    # the last frame changed something: the next one runs at full rate
+        self._scene: tuple = ()
+        self._drawn_at = 0.0
         self.result: PlanResult | None = None
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
@@ -101,6 +104,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.dirty_map = False
         self.option_warning: tuple[str, dict] | None = None
         self.link = LinkWorker()
+        self.planner = PlanWorker()  # plans off the frame loop
         self.link_state = "not connected"  # or connecting, connected, lost
         self.telemetry: dict = {}
         self.reported_trail: list[tuple[float, float]] = []
@@ -217,7 +221,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         if self.doc.grid.width * self.doc.grid.height != self.view_cells():
             self.view.fit(self.doc.grid)
         if self.doc.start and self.doc.goal and self.result is not None:
-            self.find_path()
+            self.request_plan()
         else:
             self.clear_plan()
         self.set_status(what)
@@ -274,52 +278,72 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         return out[0], out[1]
 
     def find_path(self, preview: bool = False) -> PlanResult | None:
-        """Plan with the panel's options; ``preview`` (a marker being dragged) plans with JPS,
-        which finds an equally short path several times faster, so the drag stays smooth."""
+        """Plan with the panel's options and wait for it (start-up, Send path, scripts); the
+        window's own re-plans use ``request_plan``, which never waits."""
+        if not self.request_plan(preview, wait=False):
+            return None
+        done = self.planner.wait(600)
+        if done is not None:
+            self._install(done)
+        return self.result
+
+    def request_plan(self, preview: bool = False, wait: bool = True) -> bool:
+        """Plan off the frame loop: the plan shown stays until the new one is ready (a newer
+        request drops an older one), and the status line says ``planning…`` meanwhile.
+        ``preview`` (a marker being dragged) plans with JPS, as short and faster. With ``wait``,
+        a plan that is done within a few milliseconds is shown in this same frame."""
         d = self.doc
         if d.start is None or d.goal is None:
             self.set_status("need_markers", error=True)
-            return None
+            return False
         opts = self.options()
-        if not preview:
-            self.show_planning()
         if preview and opts.diagonal and opts.corner_correction:
             opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
-        if opts.body:
-            self.result = plan_body(d.grid, d.start, d.goal, opts, opts.inflation, diagnose=not preview)
-        else:
-            self.result = plan(d.grid, d.start, d.goal, opts)
-        work = self.result.grid
-        self.inflated = [] if opts.inflation <= 0 or work is None else d.grid.derived(
-            f"inflated cells {opts.inflation!r} {opts.body}", lambda g: inflated_cells(g, work))
-        if self.result.found:
-            self.waypoints = plan_waypoints(self.result, self.panel.shortcut.get_state())
+        p = self.panel
+        self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
+                                    d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
+                                    p.show_explored.get_state(), preview))
+        if not preview:
+            self.set_status("planning")
+        if wait:
+            done = self.planner.wait(INLINE_WAIT_S)
+            if done is not None:
+                self._install(done)
+        return True
+
+    def _install(self, done) -> None:
+        """Show a finished plan: result, waypoints, inflated cells, status, readout, image."""
+        d, r, preview = self.doc, done.result, done.job.preview
+        opts = r.options
+        if (d.grid.width, d.grid.height) != (done.job.width, done.job.height):
+            return  # planned for a map that has since been replaced
+        self.result, self.inflated = r, done.inflated
+        self.waypoints = done.waypoints
+        if r.found:
             if not preview:
-                self.session.recording.on_plan(self.result, self.waypoints, d.cell_size)
-            notes = [self.result.note] if self.result.note else []
-            if opts.body:  # say which plan is shown: the robot's, or the grid's
-                notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
-            self.set_status("path_found", n=len(self.waypoints),
-                            note=f" ({'; '.join(notes)})" if notes else "")
-        elif self.result.narrow:
-            (x, y), width = self.result.narrow
+                self.session.recording.on_plan(r, self.waypoints, d.cell_size)
+                notes = [r.note] if r.note else []
+                if opts.body:  # say which plan is shown: the robot's, or the grid's
+                    notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
+                self.set_status("path_found", n=len(self.waypoints),
+                                note=f" ({'; '.join(notes)})" if notes else "")
+        elif r.narrow:
+            (x, y), width = r.narrow
             size = d.cell_size
-            self.waypoints = []
             self.set_status("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
                             need=f"{2 * opts.inflation * size:.2f}")
         else:
-            self.waypoints = []
-            self.set_status("no_path", error=True, reason=reason_text(self.result.reason))
+            self.set_status("no_path", error=True, reason=reason_text(r.reason))
         if self.option_warning:
             self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
-        if self.animate and self.dragging is None:
+        if self.animate and self.dragging is None and not preview:
             self.start_animation()  # a drag re-plans live: no replay until it ends
         else:
             self.animating = False
-            self._rebuild()
-        return self.result
+            if self.explorer is None:
+                self.view.show_index(done.index, d.grid.width)
 
     def clear_plan(self) -> None:
         self.result = None
@@ -375,12 +399,6 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         name, values = self.status_key
         return tr("status." + name, **values) if name else ""
 
-    def show_planning(self) -> None:
-        """"planning…" on screen at once: the plan that follows may take a while on a big map."""
-        self.set_status("planning")
-        if pygame.display.get_surface() is not None:
-            pygame.display.update(self.draw_status())
-
     # -- the loop -----------------------------------------------------------------------------
     def run(self, frames: int | None = None) -> None:
         n = 0
@@ -389,21 +407,44 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             n += 1
 
     def frame(self, dt: float | None = None) -> None:
-        """One frame: events, update, draw. dt defaults to the real frame time."""
-        real = self.clock.tick(self.fps) / 1000.0
+        """One frame: events, update, draw. dt defaults to the real frame time. With nothing
+        changing, nothing is drawn (a redraw twice a second) and the loop slows to IDLE_FPS."""
+        real = self.clock.tick(self.fps if self.busy else IDLE_FPS) / 1000.0
         t0 = time.perf_counter()
         dt = real if dt is None else dt
-        for event in pygame.event.get():
+        events = pygame.event.get()
+        for event in events:
             self.handle(event)
         self.manager.update(dt)
         self.panel.settle()
         self.update(dt)
         self.update_title()
-        self.draw()
-        self.clock_s += dt
-        self.session.after_draw(self.screen, self.view.area, self.clock_s)
-        pygame.display.flip()
+        scene = self.scene()
+        now = time.monotonic()
+        self.busy = bool(events) or scene != self._scene or self.moving()
+        if self.busy or now - self._drawn_at >= IDLE_REDRAW_S:
+            self.draw()
+            self.clock_s += dt
+            self.session.after_draw(self.screen, self.view.area, self.clock_s)
+            pygame.display.flip()
+            self._drawn_at, self._scene = now, scene
         self.frame_times.append(time.perf_counter() - t0)
+
+    def moving(self) -> bool:
+        """Something changes by itself from frame to frame: draw every frame."""
+        e = self.explorer
+        return (self.robot.running or self.animating or (e is not None and not e.done)
+                or self.dragging is not None or self.held.cmd is not None
+                or self.session.gif is not None or self.planner.pending or self.typing()
+                or self.prompt is not None or self.file_dialog is not None)
+
+    def scene(self) -> tuple:
+        """What the picture depends on that can change without an event: a new status,
+        plan, telemetry, view, legend or cursor cell means a redraw."""
+        v = self.view
+        return (self.status_key, self.status_error, id(self.result), id(self.telemetry),
+                len(self.reported_trail), v.ox, v.oy, v.scale, id(v.image), v.dirty,
+                self.show_legend, self.cursor_text(), self.link_state, self.size)
 
     def frame_stats(self) -> tuple[float, float]:
         """Median and 95th percentile of the frame work time, in ms (first frames skipped)."""
@@ -413,6 +454,9 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         return statistics.median(ts) * 1000, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000
 
     def update(self, dt: float) -> None:
+        done = self.planner.take()  # a plan the worker finished since the last frame
+        if done is not None:
+            self._install(done)
         self.robot.step(dt * self.panel.time_scale_value())
         if self.follow:
             self.follow_robot()
@@ -470,6 +514,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             self.link.call("stop", lambda c: c.stop())
             time.sleep(0.05)
         self.link.close()
+        self.planner.close()
         self.session.close(self.link)
         pygame.quit()
         return ok
@@ -525,12 +570,12 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         if element in (p.show_path, p.show_explored):
             self._rebuild()
         elif self.result is not None:
-            self.find_path()  # re-plan so the change shows at once
+            self.request_plan()  # re-plan so the change shows at once
 
     def on_button(self, b) -> None:
         p = self.panel
         actions = {
-            p.find: self.find_path, p.clear_path: self.clear_plan, p.animate: self.toggle_animation,
+            p.find: self.request_plan, p.clear_path: self.clear_plan, p.animate: self.toggle_animation,
             p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
             p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
             p.explore: self.toggle_explore,
@@ -570,7 +615,7 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
             return
         elif event.type == pygame.KEYDOWN:
             if event.key == pygame.K_SPACE:
-                self.find_path()
+                self.request_plan()
             elif event.key == pygame.K_e:
                 self.toggle_edit()
             elif event.key == pygame.K_ESCAPE:  # the emergency stop

@@ -56,7 +56,7 @@ class EditMixin:
             if self.explorer is not None:
                 pass  # Explore re-plans by itself when it senses the new walls
             elif was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
-                self.find_path()  # after every stroke: the old path never lingers
+                self.request_plan()  # after every stroke: the old path never lingers
             if was in ("start", "goal"):
                 self.check_drop(was, self.view.to_cell(event.pos))  # after the plan's own line
 
@@ -74,9 +74,9 @@ class EditMixin:
         setattr(self.doc, which, cell)
         self.dirty_map = True
         if self.doc.start and self.doc.goal:
-            self.find_path(preview=self.dragging in ("start", "goal"))  # live while dragged
-            if not self.result.found:
-                return True
+            self.request_plan(preview=self.dragging in ("start", "goal"))  # live while dragged
+            if self.result is not None and not self.result.found and self.dragging is None:
+                return True  # the status says why there is no path
         else:
             self.robot.load([self.doc.start] if self.doc.start else [])
         self.set_status("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])

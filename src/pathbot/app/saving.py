@@ -73,7 +73,7 @@ class SavingMixin:
         self.load_error = None
         self._apply_doc()
         self.reset_for_new_map(doc.options)
-        self.find_path()
+        self.find_path()  # the new map's plan, at once
         self.set_status("opened", path=path)
 
     # -- closing ------------------------------------------------------------------------------

@@ -8,6 +8,7 @@ import pygame
 
 from ..planning import Grid
 from . import colors as C
+from .layers import compose_index
 
 
 class MapView:
@@ -71,20 +72,12 @@ class MapView:
                                          (known_walls, C.I_WALL)))
 
     def _compose(self, grid: Grid, wall: int, layers) -> None:
-        """The grid's cells as palette indices (walls as ``wall``), then each (cells, index)
-        layer in order on top."""
-        w, h = grid.width, grid.height
-        index = bytearray(w * h)
-        table = bytes.maketrans(b"\x00\x01", bytes([wall, C.I_FREE]))
-        cells, stride = grid.cells, grid.stride
-        for y in range(h):
-            start = (y + 1) * stride + 1
-            index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
-        for layer, value in layers:
-            for x, y in layer:
-                index[y * w + x] = value
+        self.show_index(compose_index(grid, wall, layers), grid.width)
+
+    def show_index(self, index: bytearray, w: int) -> None:
+        """Show palette indices composed elsewhere (the planning worker's)."""
         self.index, self.index_w = index, w
-        self._image_from_index(w, h)
+        self._image_from_index(w, len(index) // w)
 
     def paint(self, cells: list, value: int) -> None:
         """Colour a few more cells of the last rebuild (the animated search, frame by frame)."""

@@ -4,4 +4,5 @@ import sys
 
 from . import main
 
-sys.exit(main())
+if __name__ == "__main__":  # the planning process imports this module too: it must not run
+    sys.exit(main())

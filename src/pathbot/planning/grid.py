@@ -115,3 +115,19 @@ class Grid:
 
     def __repr__(self) -> str:
         return f"Grid({self.width}x{self.height})"
+
+
+_NONZERO = bytes([0] + [1] * 255)
+
+
+def changed_indices(old: bytes | bytearray, new: bytes | bytearray) -> list[int]:
+    """Indices where two byte buffers of one length differ (whole-buffer integer arithmetic,
+    then ``bytes.find``: fast when few differ)."""
+    n = len(old)
+    diff = (int.from_bytes(old, "little") ^ int.from_bytes(new, "little")).to_bytes(n, "little")
+    marks = diff.translate(_NONZERO)
+    out, i = [], marks.find(1)
+    while i >= 0:
+        out.append(i)
+        i = marks.find(1, i + 1)
+    return out

@@ -7,27 +7,12 @@ from __future__ import annotations
 
 import math
 
-from .grid import Grid
+from .grid import Grid, changed_indices
 from .gridindex import neighbourhood, stop_rows
 from .inflate import inflate
 
 # Past this share of changed cells a rebuild is as fast as the splices: drop instead.
 MAX_SHARE = 0.02
-
-
-def changed_indices(old: bytes | bytearray, new: bytes | bytearray) -> list[int]:
-    """Padded indices where two cell buffers of one grid differ."""
-    n = len(old)
-    diff = (int.from_bytes(old, "little") ^ int.from_bytes(new, "little")).to_bytes(n, "little")
-    marks = diff.translate(_NONZERO)
-    out, i = [], marks.find(1)
-    while i >= 0:
-        out.append(i)
-        i = marks.find(1, i + 1)
-    return out
-
-
-_NONZERO = bytes([0] + [1] * 255)
 
 
 def apply_cells(grid: Grid, cells: bytes | bytearray) -> list[int]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 
-from .grid import Grid
+from .grid import Grid, changed_indices
 
 
 def disk_offsets(radius: float) -> list[tuple[int, int]]:
@@ -171,5 +171,5 @@ def inflated_cells(grid: Grid, radius: float | Grid) -> list[tuple[int, int]]:
     ``radius`` may also be the already inflated grid (a PlanResult's ``grid``).
     """
     inflated = radius if isinstance(radius, Grid) else inflate(grid, radius)
-    return [(x, y) for y in range(grid.height) for x in range(grid.width)
-            if grid.is_free(x, y) and not inflated.is_free(x, y)]
+    s = grid.stride  # inflation only blocks: the cells that differ are the inflated ones
+    return [(i % s - 1, i // s - 1) for i in changed_indices(grid.cells, inflated.cells)]

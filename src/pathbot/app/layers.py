@@ -1,0 +1,58 @@
+"""The map image's palette indices and compact cell lists; no pygame (the planning process
+composes the image it sends back)."""
+
+from __future__ import annotations
+
+from array import array
+from collections.abc import Iterator, Sequence
+
+from ..planning import Grid
+from . import colors as C
+
+
+def compose_index(grid: Grid, wall: int, layers) -> bytearray:
+    """The grid's cells as palette indices (walls as ``wall``), then each (cells, index)
+    layer in order on top."""
+    w, h = grid.width, grid.height
+    index = bytearray(w * h)
+    table = bytes.maketrans(b"\x00\x01", bytes([wall, C.I_FREE]))
+    cells, stride = grid.cells, grid.stride
+    for y in range(h):
+        start = (y + 1) * stride + 1
+        index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
+    for layer, value in layers:
+        if isinstance(layer, CellList):
+            for i in layer.flat:
+                index[i] = value
+            continue
+        for x, y in layer:
+            index[y * w + x] = value
+    return index
+
+
+class CellList(Sequence):
+    """A list of (x, y) cells stored as flat indices in an array: pickles in a millisecond
+    where a list of 200,000 tuples takes tens (the planning process sends these)."""
+
+    __slots__ = ("flat", "width")
+
+    def __init__(self, cells, width: int) -> None:
+        self.width = width
+        self.flat = array("i", (y * width + x for x, y in cells))
+
+    def __len__(self) -> int:
+        return len(self.flat)
+
+    def __getitem__(self, i):
+        w = self.width
+        if isinstance(i, slice):
+            return [(v % w, v // w) for v in self.flat[i]]
+        v = self.flat[i]
+        return v % w, v // w
+
+    def __iter__(self) -> Iterator[tuple[int, int]]:
+        w = self.width
+        return ((v % w, v // w) for v in self.flat)
+
+    def __eq__(self, other: object) -> bool:
+        return list(self) == list(other) if isinstance(other, (list, CellList)) else NotImplemented
