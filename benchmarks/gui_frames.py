@@ -6,6 +6,12 @@ Runs ``pathbot sim MAP --plan --simulate --frames N --frame-stats`` in a subproc
 Then, in this process, on the largest map: the animated search playing (default speed) and a
 live marker drag (the goal dragged a cell a frame, re-planning on every move), with real
 pygame events. Target: p95 at or under 16.7 ms on all four.
+
+Then on MovingAI's maze512-32-9 (from ../shared; skipped without it) a paint stroke, with
+JPS and with A*: the time from the mouse release to the frame that shows the new plan
+(target 100 ms with JPS) and the frame p95 meanwhile (target 16.7 ms while A* runs); what the
+incremental update of JPS's index and the inflated grid saves over rebuilding them; and the
+idle main-thread CPU of the window with nothing changing (target 5 % of a core).
 """
 
 from __future__ import annotations
@@ -90,6 +96,104 @@ def interactive(map_path: Path) -> list[tuple[str, float, float]]:
     return out
 
 
+MAZE = ROOT.parent / "shared" / "benchmarks" / "movingai" / "maze512-32-9.map"
+
+
+def stroke(algorithm: str) -> tuple[float, float, int]:
+    """Release-to-plan ms, frame p95 ms meanwhile, and frames meanwhile, for a six-cell
+    stroke on the maze with ``algorithm`` (the query: its last scenario)."""
+    import time
+
+    import pygame
+
+    from pathbot.app.app import App
+    from pathbot.maps.movingai import load_scenarios
+    app = App(str(MAZE), save_on_close=False, ask_on_close=False)
+    try:
+        s = load_scenarios(str(MAZE) + ".scen")[-1]
+        app.doc.start, app.doc.goal = s.start, s.goal
+        if algorithm == "jps":
+            app.panel.algorithm.selected_option = ("JPS", "JPS")
+        app.find_path()
+        for _ in range(5):
+            app.frame()
+        y = 256
+        free = [(x, y) for x in range(200, 320) if app.doc.grid.is_free(x, y)][:6]
+
+        def at(c):
+            sx, sy = app.view.to_screen(c[0] + 0.5, c[1] + 0.5)
+            return int(sx), int(sy)
+        pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONDOWN, pos=at(free[0]), button=1))
+        app.frame()
+        for c in free[1:]:
+            pygame.event.post(pygame.event.Event(pygame.MOUSEMOTION, pos=at(c), rel=(1, 0),
+                                                 buttons=(1, 0, 0)))
+            app.frame()
+        pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(free[-1]), button=1))
+        gen0 = app.planner.generation
+        t0 = time.perf_counter()
+        app.frame_times.clear()
+        while True:  # the release's frame asks for the plan; then frames until it is shown
+            app.frame()
+            if app.planner.generation > gen0 and not app.planner.pending and app.result:
+                break
+            if time.perf_counter() - t0 > 60:
+                raise RuntimeError("no plan after 60 s")
+        shown = (time.perf_counter() - t0) * 1000
+        ts = sorted(app.frame_times)
+        return shown, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000, len(ts)
+    finally:
+        app.close()
+
+
+def incremental_saving() -> tuple[float, float]:
+    """ms to bring JPS's index and the robot's inflated grid up to date after a stroke on the
+    maze: incrementally, and rebuilt."""
+    import time
+
+    from pathbot.maps.loader import load_any
+    from pathbot.planning.gridindex import jump_index
+    from pathbot.planning.incremental import apply_cells
+    from pathbot.planning.planner import inflated_grid
+    doc = load_any(MAZE)
+    g, radius = doc.grid, doc.robot.body(doc.cell_size) + 0.6  # a body that blocks cells
+    jump_index(inflated_grid(g, radius, True))
+    jump_index(g)
+    new = g.copy()
+    for x in range(200, 320):
+        if new.is_free(x, 256):
+            new.set_blocked(x, 256)
+            break
+    t0 = time.perf_counter()
+    apply_cells(g, new.cells)
+    jump_index(inflated_grid(g, radius, True))
+    jump_index(g)
+    inc = (time.perf_counter() - t0) * 1000
+    fresh = new.copy()
+    t0 = time.perf_counter()
+    jump_index(inflated_grid(fresh, radius, True))
+    jump_index(fresh)
+    return inc, (time.perf_counter() - t0) * 1000
+
+
+def idle_cpu(map_path: Path, seconds: float = 5.0) -> float:
+    """Percent of a core the window's main thread uses with nothing changing."""
+    import time
+
+    from pathbot.app.app import App
+    app = App(str(map_path), save_on_close=False, ask_on_close=False)
+    try:
+        app.find_path()
+        for _ in range(30):
+            app.frame()
+        c0, t0 = time.thread_time(), time.monotonic()
+        while time.monotonic() - t0 < seconds:
+            app.frame()
+        return (time.thread_time() - c0) / (time.monotonic() - t0) * 100
+    finally:
+        app.close()
+
+
 def main() -> int:
     ok = True
     for path in (ROOT / "maps" / "m02.json", largest_map()):
@@ -102,6 +206,23 @@ def main() -> int:
         ok &= p95 <= TARGET_MS
         print(f"{largest_map().name:16} {what}: median {med:.2f} ms, p95 {p95:.2f} ms  [{verdict}]")
     print("target p95 <= 16.7 ms: " + ("met" if ok else "MISSED"))
+    if MAZE.exists():
+        for algorithm, target in (("jps", 100.0), ("astar", None)):
+            shown, p95, n = stroke(algorithm)
+            fine = p95 <= TARGET_MS and (target is None or shown <= target)
+            ok &= fine
+            limit = f", target {target:.0f} ms" if target else ""
+            print(f"maze512-32-9 stroke, {algorithm}: new plan drawn {shown:.0f} ms after the release"
+                  f"{limit}; {n} frames meanwhile, p95 {p95:.2f} ms  [{'ok' if fine else 'OVER'}]")
+        inc, full = incremental_saving()
+        print(f"maze512-32-9 stroke: JPS index and inflated grid updated in {inc:.2f} ms, "
+              f"rebuilt in {full:.2f} ms ({full / max(inc, 1e-6):.1f}x)")
+    else:
+        print(f"skipped the maze stroke: {MAZE} is not there")
+    cpu = idle_cpu(ROOT / "maps" / "m02.json")
+    ok &= cpu <= 5.0
+    print(f"m02 idle: main thread {cpu:.1f} % of a core, target 5 %  [{'ok' if cpu <= 5 else 'OVER'}]")
+    print("all targets: " + ("met" if ok else "MISSED"))
     return 0 if ok else 1
 
 
