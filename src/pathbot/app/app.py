@@ -22,7 +22,6 @@ from ..planning import (
     Grid,
     PlanOptions,
     PlanResult,
-    body_options,
 )
 from ..sim import DiscRobot
 from . import colors as C
@@ -31,13 +30,16 @@ from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .history import History
+from .input import InputMixin
 from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
-from .panel import TURN_SPEED, Panel
-from .plan_worker import PlanJob, PlanWorker
-from .recording import SESSION_BUTTONS_W, SessionControls
+from .panel import PANEL_W, TURN_SPEED, Panel
+from .plan_worker import PlanWorker
+from .recording import SessionControls
+from .replanning import PlanningMixin
 from .robot_link import RobotLinkMixin
-from .saving import FILE_PICKED, SavingMixin
+from .saving import SavingMixin
+from .status_line import STATUS_H, StatusLineMixin
 from .view import MapView
 
 SIZE = (1280, 800)
@@ -46,17 +48,12 @@ THEME = {  # the emergency stop is big and red
     "#estop": {"colours": {"normal_bg": "#b3261e", "hovered_bg": "#d93025", "active_bg": "#7f1d1d",
                            "normal_text": "#ffffff", "hovered_text": "#ffffff"}},
 }
-PANEL_W = 330
-LEGEND_W = 84  # the Legend button in the status line
-INLINE_WAIT_S = 0.004  # a re-plan done this fast is shown in the frame that asked for it
 IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
-STATUS_H = 26
-DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
-              pygame.K_d: "turnRight"}
 
 
-class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
+class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin,
+          AnimationMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -230,158 +227,6 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         img = self.view.image
         return img.get_width() * img.get_height() if img is not None else 0
 
-    # -- planning ---------------------------------------------------------------------------
-    def options(self) -> PlanOptions:
-        p = self.panel
-        try:
-            k = float(p.gain.get_text())
-        except ValueError:
-            k = -1.0
-        self.option_warning = None
-        if not (math.isfinite(k) and k >= 0):
-            self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
-            k = 1.0
-        d1, d2 = self._octile_costs()
-        opts = PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
-                           diagonal=p.diagonal.get_state(),
-                           corner_correction=p.correction.get_state(), d1=d1, d2=d2)
-        if p.inflate.get_state():  # the robot's plan: its body and clearance off the walls
-            opts = body_options(opts, self.doc.robot.body(self.doc.cell_size))
-        return opts
-
-    def robot_plan(self) -> bool:
-        """Make sure the plan shown is the robot's (Send path and Start drive only that one):
-        tick Robot's body and re-plan if the grid plan was shown; False if there is no path."""
-        if not self.panel.inflate.get_state():
-            self.panel.inflate.set_state(True)
-            self.find_path()
-        elif not self.waypoints:
-            self.find_path()
-        return bool(self.waypoints)
-
-    def _octile_costs(self) -> tuple[float, float]:
-        """The panel's D1 and D2 (the octile heuristic's straight and diagonal costs)."""
-        out = []
-        for entry, default in ((self.panel.d1, self.doc.options.d1), (self.panel.d2, self.doc.options.d2)):
-            text = entry.get_text().strip()
-            if text == f"{default:.6g}":  # as shown: the exact value (D2 = sqrt 2 by default)
-                out.append(default)
-                continue
-            try:
-                v = float(text)
-            except ValueError:
-                v = -1.0
-            if not (math.isfinite(v) and v >= 0):
-                self.option_warning = ("bad_octile", {"text": repr(entry.get_text())})
-                v = default
-            out.append(v)
-        return out[0], out[1]
-
-    def find_path(self, preview: bool = False) -> PlanResult | None:
-        """Plan with the panel's options and wait for it (start-up, Send path, scripts); the
-        window's own re-plans use ``request_plan``, which never waits."""
-        if not self.request_plan(preview, wait=False):
-            return None
-        done = self.planner.wait(600)
-        if done is not None:
-            self._install(done)
-        return self.result
-
-    def request_plan(self, preview: bool = False, wait: bool = True) -> bool:
-        """Plan off the frame loop: the plan shown stays until the new one is ready (a newer
-        request drops an older one), and the status line says ``planning…`` meanwhile.
-        ``preview`` (a marker being dragged) plans with JPS, as short and faster. With ``wait``,
-        a plan that is done within a few milliseconds is shown in this same frame."""
-        d = self.doc
-        if d.start is None or d.goal is None:
-            self.set_status("need_markers", error=True)
-            return False
-        opts = self.options()
-        if preview and opts.diagonal and opts.corner_correction:
-            opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
-        p = self.panel
-        self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
-                                    d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
-                                    p.show_explored.get_state(), preview))
-        if not preview:
-            self.set_status("planning")
-        if wait:
-            done = self.planner.wait(INLINE_WAIT_S)
-            if done is not None:
-                self._install(done)
-        return True
-
-    def _install(self, done) -> None:
-        """Show a finished plan: result, waypoints, inflated cells, status, readout, image."""
-        d, r, preview = self.doc, done.result, done.job.preview
-        opts = r.options
-        if (d.grid.width, d.grid.height) != (done.job.width, done.job.height):
-            return  # planned for a map that has since been replaced
-        self.result, self.inflated = r, done.inflated
-        self.waypoints = done.waypoints
-        if r.found:
-            if not preview:
-                self.session.recording.on_plan(r, self.waypoints, d.cell_size)
-                notes = [r.note] if r.note else []
-                if opts.body:  # say which plan is shown: the robot's, or the grid's
-                    notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
-                self.set_status("path_found", n=len(self.waypoints),
-                                note=f" ({'; '.join(notes)})" if notes else "")
-        elif r.narrow:
-            (x, y), width = r.narrow
-            size = d.cell_size
-            self.set_status("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
-                            need=f"{2 * opts.inflation * size:.2f}")
-        else:
-            self.set_status("no_path", error=True, reason=reason_text(r.reason))
-        if self.option_warning:
-            self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
-        self.robot.load(self.waypoints or ([d.start] if d.start else []))
-        self._update_readout()
-        if self.animate and self.dragging is None and not preview:
-            self.start_animation()  # a drag re-plans live: no replay until it ends
-        else:
-            self.animating = False
-            if self.explorer is None:
-                self.view.show_index(done.index, d.grid.width)
-
-    def clear_plan(self) -> None:
-        self.result = None
-        self.waypoints = []
-        self.inflated = []
-        self.robot.load([self.doc.start] if self.doc.start else [])
-        self._update_readout()
-        self._rebuild()
-
-    def _update_readout(self) -> None:
-        r = self.result
-        lines: list[tuple[str, dict]] = [("", {})] * 3
-        if r is not None and r.found:
-            line = ""
-            if self.panel.shortcut.get_state() and len(self.waypoints) > 1:
-                drive = sum(math.dist(a, b) for a, b in zip(self.waypoints, self.waypoints[1:]))
-                line = tr("readout.line", length=f"{drive:.2f}")
-            lines = [("readout.cost", {"cells": f"{r.cost:.3f}", "line": line,
-                                       "metres": f"{r.cost * self.doc.cell_size:.3f}"}),
-                     ("readout.work", {"n": r.expanded, "ms": f"{r.elapsed_s * 1000:.2f}",
-                                       "algorithm": r.algorithm}),
-                     ("readout.optimal" if r.admissible else "readout.not_optimal", {})]
-        elif r is not None:
-            lines = [("readout.no_path", {}), ("reason." + r.reason.name.lower(), {}),
-                     ("readout.expanded", {"n": r.expanded})]
-        for lab, (name, values) in zip(self.panel.readout, lines):
-            lab.set_text(ui(name) if name else "",
-                         text_kwargs={k: str(v) for k, v in values.items()})
-
-    def _rebuild(self) -> None:
-        if self.explorer is not None:
-            self.rebuild_explore()
-            return
-        r = self.result
-        explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
-        path = r.path if r is not None and self.panel.show_path.get_state() else []
-        self.view.rebuild(self.doc.grid, self.inflated, explored, path)
-
     # -- status -----------------------------------------------------------------------------
     def set_status(self, name: str, /, error: bool = False, **values: object) -> None:
         """Show the message ``status.<name>`` (translated when drawn), until the next one;
@@ -519,126 +364,6 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         pygame.quit()
         return ok
 
-    # -- events -----------------------------------------------------------------------------
-    def handle(self, event: pygame.event.Event) -> None:
-        if event.type == pygame.QUIT:
-            self.request_close()
-            return
-        if event.type == pygame.VIDEORESIZE:
-            self.resize(event.w, event.h)
-        consumed = self.manager.process_events(event)
-        if event.type == pygame_gui.UI_BUTTON_PRESSED:
-            if not self.on_prompt_button(event.ui_element):
-                self.on_button(event.ui_element)
-        elif event.type == FILE_PICKED:
-            self.on_file_picked(event.text)
-        elif event.type == pygame_gui.UI_WINDOW_CLOSE:
-            self.on_window_closed(event.ui_element)
-        elif event.type in (pygame_gui.UI_CHECK_BOX_CHECKED, pygame_gui.UI_CHECK_BOX_UNCHECKED):
-            self.on_option_changed(event.ui_element)
-        elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
-            self.on_option_changed(event.ui_element)
-        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in (
-                self.panel.gain, self.panel.d1, self.panel.d2):
-            self.on_option_changed(event.ui_element)
-        elif event.type == pygame_gui.UI_TEXT_ENTRY_CHANGED and event.ui_element in (
-                self.panel.gain, self.panel.d1, self.panel.d2) and _number_ok(event.text):
-            self.on_option_changed(event.ui_element)  # as typed: no Enter needed
-        elif event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED:
-            self.on_slider(event.ui_element)
-        elif event.type == pygame_gui.UI_SELECTION_LIST_NEW_SELECTION:
-            self.on_robot_picked(self.finder.pick(event))
-        if consumed:
-            return
-        if event.type in (pygame.KEYDOWN, pygame.KEYUP):
-            self.on_key(event)
-        elif event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP, pygame.MOUSEMOTION,
-                            pygame.MOUSEWHEEL):
-            self.on_mouse(event)
-
-    def on_slider(self, slider) -> None:
-        if slider is self.panel.speed:
-            self.set_manual_speed(self.panel.show_value(slider))
-        elif slider is self.panel.turn:
-            self.set_turn_speed(self.panel.show_value(slider))
-
-    def on_option_changed(self, element) -> None:
-        p = self.panel
-        if element is p.time_scale:
-            self.set_status("time_scale", scale=f"{p.time_scale_value():g}")
-            return
-        if element in (p.show_path, p.show_explored):
-            self._rebuild()
-        elif self.result is not None:
-            self.request_plan()  # re-plan so the change shows at once
-
-    def on_button(self, b) -> None:
-        p = self.panel
-        actions = {
-            p.find: self.request_plan, p.clear_path: self.clear_plan, p.animate: self.toggle_animation,
-            p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
-            p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
-            p.explore: self.toggle_explore,
-            p.set_start: lambda: self.begin_placing("start"),
-            p.set_goal: lambda: self.begin_placing("goal"),
-            p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
-            p.save_as: lambda: self.open_file_dialog("save as"),
-            p.open: lambda: self.open_file_dialog("open"),
-            p.connect: self.toggle_connect, p.send_path: self.send_path,
-            p.find_robots: self.find_robots, self.session.record_button: self.toggle_record,
-            self.session.gif_button: self.toggle_gif, self.legend_button: self.toggle_legend,
-            p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
-            p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
-            p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
-            p.fwd: lambda: self.send_drive("forward"), p.back: lambda: self.send_drive("backwards"),
-            p.left: lambda: self.send_drive("turnLeft"), p.right: lambda: self.send_drive("turnRight"),
-        }
-        if b in actions:
-            actions[b]()
-
-    def typing(self) -> bool:
-        focus = self.manager.get_focus_set() or set()
-        return any(isinstance(e, pygame_gui.elements.UITextEntryLine) for e in focus)
-
-    def on_key(self, event: pygame.event.Event) -> None:
-        if event.type == pygame.KEYDOWN and event.mod & pygame.KMOD_CTRL:
-            self.on_shortcut(event)
-            return
-        if self.typing():
-            return
-        if event.key in DRIVE_KEYS:
-            cmd = DRIVE_KEYS[event.key]
-            send = self.held.press(cmd) if event.type == pygame.KEYDOWN else self.held.release(cmd)
-            if send:
-                self.send_drive(send)
-        elif event.type == pygame.KEYDOWN and self.animation_key(event.unicode or pygame.key.name(event.key)):
-            return
-        elif event.type == pygame.KEYDOWN:
-            if event.key == pygame.K_SPACE:
-                self.request_plan()
-            elif event.key == pygame.K_e:
-                self.toggle_edit()
-            elif event.key == pygame.K_ESCAPE:  # the emergency stop
-                self.placing = None
-                self.emergency_stop()
-            elif event.key == pygame.K_l:
-                self.toggle_legend()
-            elif event.key == pygame.K_f:
-                self.follow = False
-                self.view.fit(self.doc.grid)
-            elif event.key == pygame.K_c:
-                self.follow = not self.follow
-                self.set_status("follow_on" if self.follow else "follow_off")
-
-    def on_shortcut(self, event: pygame.event.Event) -> None:
-        """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
-        shift = event.mod & pygame.KMOD_SHIFT
-        actions = {pygame.K_s: (lambda: self.open_file_dialog("save as")) if shift else self.save,
-                   pygame.K_o: lambda: self.open_file_dialog("open"),
-                   pygame.K_z: self.redo if shift else self.undo, pygame.K_y: self.redo}
-        if event.key in actions:
-            actions[event.key]()
-
     # -- session log and GIF ------------------------------------------------------------------
     def toggle_record(self) -> None:
         self.session.toggle_record(self.link, self.doc)
@@ -720,45 +445,6 @@ class App(EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin, AnimationMixin):
         self.draw_status()
         self.manager.draw_ui(self.screen)
 
-    def legend_rect(self) -> pygame.Rect:
-        """The Legend button: in the status line, left of Record and GIF."""
-        r = self.status_rect()
-        return pygame.Rect(r.right - SESSION_BUTTONS_W - LEGEND_W, r.y + 2, LEGEND_W - 4, r.h - 4)
-
-    def toggle_legend(self) -> None:
-        self.show_legend = not self.show_legend
-        self.legend_button.set_text(ui("panel.legend_close" if self.show_legend else "panel.legend"))
-
-    def status_rect(self) -> pygame.Rect:
-        return pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
-
-    def draw_status(self) -> pygame.Rect:
-        rect = self.status_rect()
-        self.screen.fill((28, 28, 32), rect)
-        color = (255, 120, 110) if self.status_error else (216, 216, 216)
-        mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
-        text = f"[{tr('mode.' + mode)}] {self.status}"
-        img = self.font.render(text[:150], True, color)
-        right = rect.w - SESSION_BUTTONS_W - LEGEND_W  # the buttons on the right
-        cursor = self.cursor_text()
-        if cursor:
-            c = self.small_font.render(cursor, True, (160, 160, 170))
-            right -= c.get_width() + 12
-            self.screen.blit(c, (right + 6, rect.y + 8))
-        self.screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, right - 14, img.get_height()))
-        return rect
-
-    def cursor_text(self) -> str:
-        """The cell under the mouse, and its centre in metres; empty off the map."""
-        pos = pygame.mouse.get_pos()
-        if not self.view.area.collidepoint(pos):
-            return ""
-        x, y = self.view.to_cell(pos)
-        if not self.doc.grid.in_bounds(x, y):
-            return ""
-        size = self.doc.cell_size
-        return tr("readout.cursor", x=x, y=y, mx=f"{(x + 0.5) * size:.2f}", my=f"{(y + 0.5) * size:.2f}")
-
     def screenshot(self, path: str) -> None:
         pygame.image.save(self.screen, path)
 
@@ -822,17 +508,3 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
         if "gif_written" in app.status_log or "gif_failed" in app.status_log:
             print(f"gif: {app.status}")
     return 0 if saved else 1
-
-
-def _number_ok(text: str) -> bool:
-    """A finite number >= 0: what Gain K, D1 and D2 take (anything else waits for Enter)."""
-    try:
-        v = float(text)
-    except ValueError:
-        return False
-    return math.isfinite(v) and v >= 0
-
-
-def reason_text(reason) -> str:
-    """Why there is no path, in the window's language."""
-    return tr("reason." + reason.name.lower())

@@ -22,6 +22,7 @@ TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc
 HEURISTICS = {ui("heuristic." + h): h for h in ("euclidean", "manhattan", "octile", "chebyshev")}
 MANUAL_SPEED = (6.0, 0.5, 15.0)  # setWheelRadialSpeed, rad/s: the thesis's default, min, max
 TURN_SPEED = (1.5, 0.2, 6.0)     # wheel speed of A/D turns, rad/s: small corrections
+PANEL_W = 330                    # the panel's width in the window
 
 
 class Panel:

@@ -1,0 +1,181 @@
+"""The planner panel's work in the window: the options it shows, plans asked of the planning
+process and shown when they are ready, the readout, and the map image's layers."""
+
+from __future__ import annotations
+
+import math
+
+from ..planning import PlanOptions, PlanResult, body_options
+from .lang import tr, ui
+from .plan_worker import PlanJob
+
+INLINE_WAIT_S = 0.004  # a re-plan done this fast is shown in the frame that asked for it
+
+
+class PlanningMixin:
+    """Planning state and actions of :class:`pathbot.app.app.App`."""
+
+    def options(self) -> PlanOptions:
+        p = self.panel
+        try:
+            k = float(p.gain.get_text())
+        except ValueError:
+            k = -1.0
+        self.option_warning = None
+        if not (math.isfinite(k) and k >= 0):
+            self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
+            k = 1.0
+        d1, d2 = self._octile_costs()
+        opts = PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
+                           diagonal=p.diagonal.get_state(),
+                           corner_correction=p.correction.get_state(), d1=d1, d2=d2)
+        if p.inflate.get_state():  # the robot's plan: its body and clearance off the walls
+            opts = body_options(opts, self.doc.robot.body(self.doc.cell_size))
+        return opts
+
+    def robot_plan(self) -> bool:
+        """Make sure the plan shown is the robot's (Send path and Start drive only that one):
+        tick Robot's body and re-plan if the grid plan was shown; False if there is no path."""
+        if not self.panel.inflate.get_state():
+            self.panel.inflate.set_state(True)
+            self.find_path()
+        elif not self.waypoints:
+            self.find_path()
+        return bool(self.waypoints)
+
+    def _octile_costs(self) -> tuple[float, float]:
+        """The panel's D1 and D2 (the octile heuristic's straight and diagonal costs)."""
+        out = []
+        for entry, default in ((self.panel.d1, self.doc.options.d1), (self.panel.d2, self.doc.options.d2)):
+            text = entry.get_text().strip()
+            if text == f"{default:.6g}":  # as shown: the exact value (D2 = sqrt 2 by default)
+                out.append(default)
+                continue
+            try:
+                v = float(text)
+            except ValueError:
+                v = -1.0
+            if not (math.isfinite(v) and v >= 0):
+                self.option_warning = ("bad_octile", {"text": repr(entry.get_text())})
+                v = default
+            out.append(v)
+        return out[0], out[1]
+
+    def find_path(self, preview: bool = False) -> PlanResult | None:
+        """Plan with the panel's options and wait for it (start-up, Send path, scripts); the
+        window's own re-plans use ``request_plan``, which never waits."""
+        if not self.request_plan(preview, wait=False):
+            return None
+        done = self.planner.wait(600)
+        if done is not None:
+            self._install(done)
+        return self.result
+
+    def request_plan(self, preview: bool = False, wait: bool = True) -> bool:
+        """Plan off the frame loop: the plan shown stays until the new one is ready (a newer
+        request drops an older one), and the status line says ``planning…`` meanwhile.
+        ``preview`` (a marker being dragged) plans with JPS, as short and faster. With ``wait``,
+        a plan that is done within a few milliseconds is shown in this same frame."""
+        d = self.doc
+        if d.start is None or d.goal is None:
+            self.set_status("need_markers", error=True)
+            return False
+        opts = self.options()
+        if preview and opts.diagonal and opts.corner_correction:
+            opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
+        p = self.panel
+        self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
+                                    d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
+                                    p.show_explored.get_state(), preview))
+        if not preview:
+            self.set_status("planning")
+        if wait:
+            done = self.planner.wait(INLINE_WAIT_S)
+            if done is not None:
+                self._install(done)
+        return True
+
+    def _install(self, done) -> None:
+        """Show a finished plan: result, waypoints, inflated cells, status, readout, image."""
+        d, r, preview = self.doc, done.result, done.job.preview
+        opts = r.options
+        if (d.grid.width, d.grid.height) != (done.job.width, done.job.height):
+            return  # planned for a map that has since been replaced
+        self.result, self.inflated = r, done.inflated
+        self.waypoints = done.waypoints
+        if r.found:
+            if not preview:
+                self.session.recording.on_plan(r, self.waypoints, d.cell_size)
+                notes = [r.note] if r.note else []
+                if opts.body:  # say which plan is shown: the robot's, or the grid's
+                    notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
+                self.set_status("path_found", n=len(self.waypoints),
+                                note=f" ({'; '.join(notes)})" if notes else "")
+        elif r.narrow:
+            (x, y), width = r.narrow
+            size = d.cell_size
+            self.set_status("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
+                            need=f"{2 * opts.inflation * size:.2f}")
+        else:
+            self.set_status("no_path", error=True, reason=reason_text(r.reason))
+        if self.option_warning:
+            self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
+        self.robot.load(self.waypoints or ([d.start] if d.start else []))
+        self._update_readout()
+        if self.animate and self.dragging is None and not preview:
+            self.start_animation()  # a drag re-plans live: no replay until it ends
+        else:
+            self.animating = False
+            if self.explorer is None:
+                self.view.show_index(done.index, d.grid.width)
+
+    def clear_plan(self) -> None:
+        self.result = None
+        self.waypoints = []
+        self.inflated = []
+        self.robot.load([self.doc.start] if self.doc.start else [])
+        self._update_readout()
+        self._rebuild()
+
+    def _update_readout(self) -> None:
+        r = self.result
+        lines: list[tuple[str, dict]] = [("", {})] * 3
+        if r is not None and r.found:
+            line = ""
+            if self.panel.shortcut.get_state() and len(self.waypoints) > 1:
+                drive = sum(math.dist(a, b) for a, b in zip(self.waypoints, self.waypoints[1:]))
+                line = tr("readout.line", length=f"{drive:.2f}")
+            lines = [("readout.cost", {"cells": f"{r.cost:.3f}", "line": line,
+                                       "metres": f"{r.cost * self.doc.cell_size:.3f}"}),
+                     ("readout.work", {"n": r.expanded, "ms": f"{r.elapsed_s * 1000:.2f}",
+                                       "algorithm": r.algorithm}),
+                     ("readout.optimal" if r.admissible else "readout.not_optimal", {})]
+        elif r is not None:
+            lines = [("readout.no_path", {}), ("reason." + r.reason.name.lower(), {}),
+                     ("readout.expanded", {"n": r.expanded})]
+        for lab, (name, values) in zip(self.panel.readout, lines):
+            lab.set_text(ui(name) if name else "",
+                         text_kwargs={k: str(v) for k, v in values.items()})
+
+    def _rebuild(self) -> None:
+        if self.explorer is not None:
+            self.rebuild_explore()
+            return
+        r = self.result
+        explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
+        path = r.path if r is not None and self.panel.show_path.get_state() else []
+        self.view.rebuild(self.doc.grid, self.inflated, explored, path)
+
+
+def _number_ok(text: str) -> bool:
+    """A finite number >= 0: what Gain K, D1 and D2 take (anything else waits for Enter)."""
+    try:
+        v = float(text)
+    except ValueError:
+        return False
+    return math.isfinite(v) and v >= 0
+
+
+def reason_text(reason) -> str:
+    """Why there is no path, in the window's language."""
+    return tr("reason." + reason.name.lower())
