@@ -135,7 +135,7 @@ def test_key_files(tmp_path, monkeypatch):
         p.write_bytes(bad)
         with pytest.raises(KeyFileError, match=str(p)):
             read_key_file(str(p))
-    with pytest.raises(KeyFileError, match="No such file"):
+    with pytest.raises(KeyFileError, match="file not found"):
         read_key_file(str(tmp_path / "missing"))
 
 

@@ -1,5 +1,7 @@
 #include "key_file.hpp"
 
+#include "input_file.hpp"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -13,11 +15,13 @@ constexpr std::size_t kMaxKeyBytes = 4096;
 }
 
 std::string read_key_file(const std::string& path) {
-    std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "rb"), std::fclose);
-    if (!f) throw std::runtime_error(path + ": " + std::strerror(errno));
-    std::string text(kMaxKeyBytes + 3, '\0');
-    text.resize(std::fread(text.data(), 1, text.size(), f.get()));
-    if (std::ferror(f.get())) throw std::runtime_error(path + ": read error");
+    std::string text;
+    try {
+        text = read_input_file(path, kMaxKeyBytes + 2);
+    } catch (const std::runtime_error& e) {
+        if (std::string(e.what()).find("larger than") == std::string::npos) throw;
+        throw std::runtime_error(path + ": key longer than 4096 bytes");
+    }
     if (!text.empty() && text.back() == '\n') text.pop_back();
     if (!text.empty() && text.back() == '\r') text.pop_back();
     if (text.size() > kMaxKeyBytes) throw std::runtime_error(path + ": key longer than 4096 bytes");

@@ -269,6 +269,10 @@ int main(int argc, char** argv) {
             return true;
         }
         if (w[0] == "simStats") {
+            if (w.size() > 2 || (w.size() == 2 && w[1] != "reset")) {
+                r = robot::Reply::error("out of range: simStats takes nothing or reset");
+                return true;
+            }
             const double mean = stats.count ? stats.sum / stats.count : 0.0;
             r = {"steps=" + std::to_string(stats.count) + " period_ms_mean=" + robot::fmt(mean) +
                  " period_ms_min=" + robot::fmt(stats.count ? stats.min : 0.0) +

@@ -1,9 +1,12 @@
 #include "world_map.hpp"
 
+#include <string_view>
+
+#include "input_file.hpp"
+
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 namespace sim {
@@ -13,22 +16,26 @@ namespace {
 constexpr std::size_t kMaxBytes = 64u << 20;
 constexpr long kMaxCells = 25'000'000;
 
-std::vector<std::string> read_lines(const std::string& path) {
-    std::ifstream f(path, std::ios::binary);
-    if (!f) throw std::runtime_error(path + ": cannot open");
-    std::string text(kMaxBytes + 1, '\0');
-    f.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<std::size_t>(f.gcount()));
-    if (text.size() > kMaxBytes) throw std::runtime_error(path + ": larger than 64 MiB");
-    std::vector<std::string> lines;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        lines.push_back(line);
+// The lines of `text` one at a time, as views into it ('\r' dropped): nothing is kept per
+// line, so a 64 MiB file of empty lines costs no more than its bytes.
+struct Lines {
+    const std::string& text;
+    std::size_t at = 0;
+    std::size_t number = 0;  // of the line last returned, from 1
+    bool next(std::string_view& out) {
+        if (at >= text.size()) return false;
+        std::size_t end = text.find('\n', at);
+        if (end == std::string::npos) end = text.size();
+        out = std::string_view(text.data() + at, end - at);
+        if (!out.empty() && out.back() == '\r') out.remove_suffix(1);
+        at = end + 1;
+        ++number;
+        return true;
     }
-    while (!lines.empty() && lines.back().empty()) lines.pop_back();
-    return lines;
-}
+    bool rest_blank() const {
+        return at >= text.size() || text.find_first_not_of("\r\n", at) == std::string::npos;
+    }
+};
 
 }  // namespace
 
@@ -37,31 +44,35 @@ WorldMap::WorldMap(int width, int height, double cell_size)
 
 WorldMap WorldMap::load(const std::string& path, double cell_size) {
     if (!(cell_size > 0 && cell_size < 1000)) throw std::runtime_error("--cell-size must be in (0, 1000) m");
-    std::vector<std::string> lines = read_lines(path);
-    std::size_t first = 0;
-    if (!lines.empty() && lines[0].rfind("type", 0) == 0) {  // MovingAI header
-        while (first < lines.size() && lines[first] != "map") ++first;
-        if (first == lines.size()) throw std::runtime_error(path + ": MovingAI header without a 'map' line");
-        ++first;
+    const std::string text = read_input_file(path, kMaxBytes);
+    auto where = [&](std::size_t line) { return path + ":" + std::to_string(line) + ": "; };
+    Lines lines{text};
+    std::string_view row;
+    bool have = lines.next(row);
+    if (have && row.rfind("type", 0) == 0) {  // MovingAI header
+        while (have && row != "map") have = lines.next(row);
+        if (!have) throw std::runtime_error(path + ": MovingAI header without a 'map' line");
+        have = lines.next(row);
     }
-    if (first >= lines.size()) throw std::runtime_error(path + ": no grid rows");
-    const std::size_t width = lines[first].size();
-    const std::size_t height = lines.size() - first;
-    if (width == 0 || static_cast<long>(width * height) > kMaxCells)
-        throw std::runtime_error(path + ": bad grid size");
-    WorldMap m(static_cast<int>(width), static_cast<int>(height), cell_size);
-    for (std::size_t r = 0; r < height; ++r) {
-        const std::string& row = lines[first + r];
-        if (row.size() != width)
-            throw std::runtime_error(path + ":" + std::to_string(first + r + 1) + ": rows differ in length");
-        for (std::size_t c = 0; c < width; ++c) {
-            const char ch = row[c];
+    if (!have || (row.empty() && lines.rest_blank())) throw std::runtime_error(path + ": no grid rows");
+    const std::size_t width = row.size();
+    if (width == 0 || static_cast<long>(width) > kMaxCells) throw std::runtime_error(path + ": bad grid size");
+    std::vector<std::uint8_t> cells;
+    std::size_t height = 0;
+    for (; have; have = lines.next(row)) {
+        if (row.empty() && lines.rest_blank()) break;  // blank lines at the end
+        if (row.size() != width) throw std::runtime_error(where(lines.number) + "rows differ in length");
+        if (static_cast<long>((height + 1) * width) > kMaxCells) throw std::runtime_error(path + ": bad grid size");
+        for (const char ch : row) {
             const bool wall = ch == '@' || ch == 'O' || ch == 'T' || ch == 'W' || ch == '#';
             if (!wall && ch != '.' && ch != 'G' && ch != 'S')
-                throw std::runtime_error(path + ":" + std::to_string(first + r + 1) + ": unknown cell character");
-            m.cells_[r * width + c] = wall ? 1 : 0;
+                throw std::runtime_error(where(lines.number) + "unknown cell character");
+            cells.push_back(wall ? 1 : 0);
         }
+        ++height;
     }
+    WorldMap m(static_cast<int>(width), static_cast<int>(height), cell_size);
+    m.cells_ = std::move(cells);
     return m;
 }
 

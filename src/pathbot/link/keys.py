@@ -7,6 +7,8 @@ import hashlib
 import hmac
 import os
 
+from ..inputs import InputError, read_input
+
 KEY_ENV = "PATHBOT_KEY_FILE"
 MAX_KEY_BYTES = 4096
 
@@ -18,10 +20,10 @@ class KeyFileError(ValueError):
 def read_key_file(path: str) -> bytes:
     """The key in ``path``: its one line's bytes without the line end."""
     try:
-        with open(path, "rb") as f:
-            data = f.read(MAX_KEY_BYTES + 3)
-    except OSError as e:
-        raise KeyFileError(f"{path}: {e.strerror or e}") from None
+        data = read_input(path, MAX_KEY_BYTES + 2)
+    except InputError as e:
+        raise KeyFileError(str(e) if "larger" not in e.reason
+                           else f"{path}: key longer than {MAX_KEY_BYTES} bytes") from None
     if data.endswith(b"\n"):
         data = data[:-1]
     if data.endswith(b"\r"):

@@ -39,22 +39,18 @@ class MapError(Exception):
 
 
 def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
-    """The bytes of a map file, at most ``limit``; any failure is a MapError."""
-    path = Path(path)
+    """The bytes of a map file, at most ``limit``; any failure is a MapError (a FIFO, a
+    device or a folder too, at once: ``pathbot.inputs``)."""
+    from ..inputs import InputError, read_input
     try:
-        with open(path, "rb") as f:
-            data = f.read(limit + 1)
-    except FileNotFoundError:
-        raise MapError(path, "file not found") from None
-    except IsADirectoryError:
-        raise MapError(path, "is a directory, not a map file") from None
-    except ValueError:  # an embedded NUL byte in the path
-        raise MapError(path, "the file name holds a NUL byte") from None
-    except OSError as e:
-        raise MapError(path, e.strerror or str(e)) from None
-    if len(data) > limit:
-        raise MapError(path, f"larger than {limit // (1024 * 1024)} MiB: not a map this tool reads")
-    return data
+        return read_input(path, limit)
+    except InputError as e:
+        reason = e.reason
+        if reason == "is a directory":
+            reason = "is a directory, not a map file"
+        elif reason.startswith("larger than"):
+            reason += ": not a map this tool reads"
+        raise MapError(path, reason) from None
 
 
 def read_text(path: str | Path, encoding: str = "utf-8") -> str:
@@ -101,4 +97,6 @@ def child_path(path: Path, name: str, key: str) -> Path:
 def real_parent(path: Path) -> Path:
     """The folder a map file's relative names start from: a symlink's target's folder."""
     import os
-    return Path(os.path.realpath(path)).parent if path.is_symlink() else path.parent
+    # absolute, so that a name relative to the map's parent folder (the thesis's txtFile,
+    # "maps/data/map02.map") resolves from a map opened as "m02.json" in its own folder
+    return Path(os.path.realpath(path) if path.is_symlink() else os.path.abspath(path)).parent

@@ -39,6 +39,33 @@ def declared_size(path: Path, data: bytes) -> tuple[int, int]:
     return abs(w), abs(h)
 
 
+def check_png(path: Path, data: bytes) -> None:
+    """Every chunk's CRC and the image data's compression, so that a corrupt PNG is one
+    MapError and never reaches libpng (which would print a line of its own)."""
+    import zlib
+    pos, idat = len(PNG_MAGIC), zlib.decompressobj()
+    while True:
+        if pos + 12 > len(data):
+            raise MapError(path, "corrupt PNG: it ends before its IEND chunk")
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if len(body) != length or pos + 12 + length > len(data):
+            raise MapError(path, f"corrupt PNG: chunk {kind.decode('latin-1')!r} is cut short")
+        (crc,) = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])
+        if zlib.crc32(kind + body) != crc:
+            raise MapError(path, f"corrupt PNG: chunk {kind.decode('latin-1')!r} fails its CRC")
+        if kind == b"IDAT":
+            try:
+                while body:  # bounded: at most a chunk's worth of output at a time
+                    idat.decompress(body, 1 << 20)
+                    body = idat.unconsumed_tail
+            except zlib.error:
+                raise MapError(path, "corrupt PNG: its image data does not decompress") from None
+        if kind == b"IEND":
+            return
+        pos += 12 + length
+
+
 def load_image(path: str | Path) -> Grid:
     """The grid of an occupancy image."""
     import pygame
@@ -46,6 +73,8 @@ def load_image(path: str | Path) -> Grid:
     data = read_bytes(path)
     w, h = declared_size(path, data)
     check_size(path, w, h)
+    if image_kind(data) == "png":
+        check_png(path, data)  # else libpng prints its own line before ours
     try:
         surf = pygame.image.load(io.BytesIO(data), f"map.{image_kind(data)}")
     except (pygame.error, ValueError) as e:

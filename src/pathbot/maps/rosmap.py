@@ -92,9 +92,9 @@ def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
             pixels = [int(v) for v in values[:w * h]]
         except ValueError:
             raise MapError(path, "PGM pixel that is not a number") from None
-    bad = next((i for i, v in enumerate(pixels) if v > maxval), None)
+    bad = next((i for i, v in enumerate(pixels) if not 0 <= v <= maxval), None)
     if bad is not None:
-        raise MapError(path, f"pixel {bad % w},{bad // w} is {pixels[bad]}, above maxval {maxval}")
+        raise MapError(path, f"pixel {bad % w},{bad // w} is {pixels[bad]}, not 0..{maxval}")
     return w, h, maxval, pixels
 
 
@@ -127,6 +127,8 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     if not 0.0 <= free <= 1.0:
         raise MapError(path, f"free_thresh must be 0..1, got {free}", fields["free_thresh"][1])
     negate = get("negate", int, 0)
+    if negate not in (0, 1):
+        raise MapError(path, f"negate must be 0 or 1, got {negate}", fields["negate"][1])
     mode = get("mode", str, "trinary")
     if mode not in ("trinary", "scale", "raw"):
         raise MapError(path, f"mode must be trinary, scale or raw, got {quote(mode)}", fields["mode"][1])

@@ -7,7 +7,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import stat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -54,22 +53,16 @@ class Session:
 
 
 def _open_regular(path: Path):
-    """Open for reading without blocking on a FIFO; refuse anything but a regular file."""
+    """Open without blocking on a FIFO; refuse anything but a regular file (pathbot.inputs)."""
+    from ..inputs import InputError, open_input
     try:
-        fd = os.open(path, os.O_RDONLY | os.O_NONBLOCK)
-    except FileNotFoundError:
-        raise LogError(path, "file not found") from None
-    except OSError as e:
-        raise LogError(path, e.strerror or str(e)) from None
-    info = os.fstat(fd)
-    if not stat.S_ISREG(info.st_mode):
-        os.close(fd)
-        raise LogError(path, "not a regular file")
-    if info.st_size > MAX_LOG_BYTES:
-        os.close(fd)
+        f = open_input(path)
+    except InputError as e:
+        raise LogError(path, e.reason) from None
+    if os.fstat(f.fileno()).st_size > MAX_LOG_BYTES:
+        f.close()
         raise LogError(path, f"larger than {MAX_LOG_BYTES >> 20} MiB")
-    os.set_blocking(fd, True)
-    return os.fdopen(fd, "rb")
+    return f
 
 
 def _parse(path: Path, number: int, raw: bytes) -> dict[str, Any]:

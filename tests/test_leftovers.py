@@ -1,0 +1,75 @@
+"""Leftovers of the last red team (issue 20): each a file or a line that used to hurt."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+
+import pytest
+from conftest import ROOT
+
+from pathbot.link import RobotClient, RobotError
+from pathbot.maps import MapError
+from pathbot.maps.loader import load_any, save_any
+
+
+def test_a_thesis_map_opened_from_its_own_folder_loads(tmp_path):
+    maps = tmp_path / "maps"
+    (maps / "data").mkdir(parents=True)
+    (maps / "data" / "map02.map").write_text("1111\n1221\n1111\n")
+    (maps / "m02.json").write_text(json.dumps({
+        "pixelsPerCm": 6, "robot": {"radius": 20, "maxSpeedX": 0.15, "maxSpeedY": 0.15},
+        "map": {"sizeX": 4, "sizeY": 3, "tileSizeX": 10, "tileSizeY": 10,
+                "txtFile": "maps/data/map02.map", "startPosX": 0, "startPosY": 0,
+                "endPosX": 3, "endPosY": 2}}))
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", "m02.json", "--start", "0,0",
+                        "--goal", "3,0"], cwd=maps,
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "map        m02.json (4x3)" in p.stdout
+
+
+@pytest.mark.parametrize("yaml_line, pgm, message", [
+    ("negate: 2", "P2\n2 1\n255\n0 255\n", "negate must be 0 or 1, got 2"),
+    ("negate: 0", "P2\n2 1\n255\n0 -5\n", "pixel 1,0 is -5, not 0..255"),
+])
+def test_ros_maps_refuse_bad_negate_and_negative_pixels(tmp_path, yaml_line, pgm, message):
+    (tmp_path / "a.pgm").write_text(pgm)
+    y = tmp_path / "a.yaml"
+    y.write_text(f"image: a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n{yaml_line}\n"
+                 "occupied_thresh: 0.65\nfree_thresh: 0.2\n")
+    with pytest.raises(MapError, match=message):
+        load_any(y)
+
+
+def test_a_corrupt_png_is_one_line(tmp_path):
+    good = tmp_path / "ok.png"
+    save_any(load_any(ROOT / "maps" / "m02.json"), good)
+    data = bytearray(good.read_bytes())
+    for name, bad in (("crc", data[:30] + bytes([data[30] ^ 0xFF]) + data[31:]),  # IHDR's CRC
+                      ("cut", data[: len(data) // 2])):
+        path = tmp_path / f"{name}.png"
+        path.write_bytes(bytes(bad))
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", str(path), "--start", "1,1",
+                            "--goal", "2,2"], capture_output=True, text=True, timeout=60)
+        assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr  # ours alone, no libpng's
+        assert "corrupt PNG" in p.stderr and "libpng" not in p.stderr
+
+
+def test_sim_stats_checks_its_arguments(robot_sim):
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        assert c.request("simStats").startswith("steps=")
+        assert c.request("simStats reset").startswith("steps=")
+        for bad in ("simStats now", "simStats reset reset"):
+            with pytest.raises(RobotError, match="simStats takes nothing or reset"):
+                c.request(bad)
+
+
+def test_a_relative_thesis_map_still_saves_beside_itself(tmp_path):
+    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m.json")
+    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
+    doc = load_any(tmp_path / "m.json")
+    save_any(doc, tmp_path / "m.json")
+    assert load_any(tmp_path / "m.json").grid == doc.grid
