@@ -2,6 +2,8 @@
 
 #include "input_file.hpp"
 
+#include <sys/stat.h>
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -28,6 +30,13 @@ std::string read_key_file(const std::string& path) {
     if (text.find_first_of("\r\n") != std::string::npos)
         throw std::runtime_error(path + ": a key file holds one line");
     if (text.empty()) throw std::runtime_error(path + ": the key is empty");
+    struct stat st {};
+    if (::stat(path.c_str(), &st) == 0 && (st.st_mode & (S_IRGRP | S_IROTH)))
+        std::fprintf(stderr, "robot-sim: warning: %s can be read by other users: chmod 600 %s\n",
+                     path.c_str(), path.c_str());
+    if (text.size() < 16)
+        std::fprintf(stderr, "robot-sim: warning: %s: a key of %zu bytes can be guessed; make one "
+                     "of 128 bits with: pathbot keygen FILE\n", path.c_str(), text.size());
     return text;
 }
 

@@ -381,6 +381,17 @@ def _link_key(args: argparse.Namespace) -> bytes | None:
         raise SystemExit(2) from None
 
 
+def cmd_keygen(args: argparse.Namespace) -> int:
+    from ..link.keys import KeyFileError, write_key_file
+    try:
+        write_key_file(args.file)
+    except KeyFileError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    print(f"wrote a 128-bit key to {args.file} (mode 0600)")
+    return 0
+
+
 def cmd_send(args: argparse.Namespace) -> int:
     from ..link.send import send_map
     if not _timeout_ok(args):
@@ -536,6 +547,12 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--shortcut", action="store_true", help="line-of-sight shortcut waypoints")
     add_record_option(d)
     d.set_defaults(func=cmd_send)
+    k = sub.add_parser("keygen", help="write a new random link key (128 bits) to a key file",
+                       description="Write 32 random hex digits (128 bits) to FILE with mode 0600, "
+                                   "for robot-sim --key-file, the robot's Kconfig and the clients' "
+                                   "--key-file (docs/SECURITY.md). Never writes over a file.")
+    k.add_argument("file")
+    k.set_defaults(func=cmd_keygen)
     replay.add_parser(sub)
     plot.add_parser(sub)
     return parser

@@ -6,8 +6,10 @@ from __future__ import annotations
 import hashlib
 import hmac
 import os
+import secrets
+import sys
 
-from ..inputs import InputError, read_input
+from ..inputs import InputError, others_can_read, read_input
 
 KEY_ENV = "PATHBOT_KEY_FILE"
 MAX_KEY_BYTES = 4096
@@ -34,7 +36,38 @@ def read_key_file(path: str) -> bytes:
         raise KeyFileError(f"{path}: a key file holds one line")
     if not data:
         raise KeyFileError(f"{path}: the key is empty")
+    for warning in key_warnings(path, data):
+        print(f"warning: {warning}", file=sys.stderr)
     return data
+
+
+MIN_KEY_BYTES = 16  # 128 bits when random, as pathbot keygen writes
+
+
+def key_warnings(path: str, key: bytes) -> list[str]:
+    """What is weak about a key file: others can read it, or the key is short."""
+    out = []
+    if others_can_read(path):
+        out.append(f"{path} can be read by other users: chmod 600 {path}")
+    if len(key) < MIN_KEY_BYTES:
+        out.append(f"{path}: a key of {len(key)} bytes can be guessed; make one of 128 bits "
+                   f"with: pathbot keygen FILE")
+    return out
+
+
+def write_key_file(path: str) -> str:
+    """A new key file: 128 random bits as 32 hex digits, mode 0600; never over another file."""
+    key = secrets.token_hex(16)
+    try:
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+    except FileExistsError:
+        raise KeyFileError(f"{path}: exists already; a new key goes in a new file") from None
+    except OSError as e:
+        raise KeyFileError(f"{path}: {e.strerror or e}") from None
+    with os.fdopen(fd, "w") as f:
+        f.write(key + "\n")
+    os.chmod(path, 0o600)  # whatever the umask
+    return key
 
 
 def resolve_key(key_file: str | None = None) -> bytes | None:
