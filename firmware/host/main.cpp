@@ -32,6 +32,7 @@ struct Options {
     bool quiet = false;
     int max_clients = 4;
     int idle_evict_ms = 10000;
+    int auth_timeout_ms = 5000;
     std::string key_file;
     bool seed_framing = false;
     std::string map;
@@ -44,7 +45,8 @@ struct Options {
 [[noreturn]] void usage(int code) {
     std::fprintf(code ? stderr : stdout,
                  "usage: robot-sim [--port P] [--bind ADDR] [--time-scale N] [--seed S] [--quiet]\n"
-                 "                 [--max-clients N] [--idle-evict-ms MS] [--key-file PATH]\n"
+                 "                 [--max-clients N] [--idle-evict-ms MS] [--auth-timeout-ms MS]\n"
+                 "                 [--key-file PATH]\n"
                  "                 [--seed-framing] [--map FILE [--cell-size M] [--radius M]]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
@@ -52,6 +54,8 @@ struct Options {
                  "  --seed S        seed of the motor and encoder noise (default 1)\n"
                  "  --max-clients N clients served at once (default 4)\n"
                  "  --idle-evict-ms MS  a full server evicts a client silent this long (default 10000)\n"
+                 "  --auth-timeout-ms MS  with a key, a connection not authenticated this\n"
+                 "                  long is closed (default 5000)\n"
                  "  --key-file PATH clients must authenticate with the key in PATH (one line;\n"
                  "                  docs/SECURITY.md); without it the link is open\n"
                  "  --seed-framing  serve the thesis's seed framing even with a key\n"
@@ -83,6 +87,7 @@ Options parse(int argc, char** argv) {
             else if (a == "--quiet") o.quiet = true;
             else if (a == "--max-clients") o.max_clients = std::stoi(value());
             else if (a == "--idle-evict-ms") o.idle_evict_ms = std::stoi(value());
+            else if (a == "--auth-timeout-ms") o.auth_timeout_ms = std::stoi(value());
             else if (a == "--key-file") o.key_file = value();
             else if (a == "--seed-framing") o.seed_framing = true;
             else if (a == "--map") o.map = value();
@@ -98,6 +103,7 @@ Options parse(int argc, char** argv) {
     }
     if (o.port < 0 || o.port > 65535 || !(o.time_scale > 0 && o.time_scale <= 1000) ||
         o.max_clients < 1 || o.max_clients > 64 || o.idle_evict_ms < 0 ||
+        o.auth_timeout_ms < 100 || o.auth_timeout_ms > 600000 ||
         !(o.cell_size > 0 && o.cell_size < 1000) || !(o.radius >= 0 && o.radius < 100) ||
         !(o.fix_interval >= 0 && o.fix_interval <= 3600) || !(o.fix_sigma >= 0 && o.fix_sigma <= 10))
         usage(2);
@@ -148,6 +154,7 @@ int main(int argc, char** argv) {
     robot::RobotConfig cfg;
     cfg.max_clients = opt.max_clients;
     cfg.idle_evict_ms = static_cast<uint32_t>(opt.idle_evict_ms);
+    cfg.auth_timeout_ms = static_cast<uint32_t>(opt.auth_timeout_ms);
     sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed);
     robot::Robot bot(cfg, world.left_motor, world.right_motor, world.left_encoder,
                      world.right_encoder, world.clock);

@@ -60,6 +60,7 @@ robot::RobotConfig make_config() {
     c.port = CONFIG_ROBOT_PORT;
     c.max_clients = CONFIG_ROBOT_MAX_CLIENTS;
     c.idle_evict_ms = CONFIG_ROBOT_IDLE_EVICT_MS;
+    c.auth_timeout_ms = CONFIG_ROBOT_AUTH_TIMEOUT_MS;
     c.seed_pause_ms = CONFIG_ROBOT_SEED_PAUSE_MS;
     c.battery_cells = CONFIG_ROBOT_BATT_CELLS;
     c.battery_low_v = CONFIG_ROBOT_BATT_LOW_MV / 1000.0;

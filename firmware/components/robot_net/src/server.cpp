@@ -1,6 +1,7 @@
 #include "robot_net/server.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -10,9 +11,26 @@ Session::Session(asio::ip::tcp::socket socket, Server& server, int id)
     : socket_(std::move(socket)), server_(server), id_(id),
       framer_(server.cfg_.max_line, server.auth_.key.empty() || server.auth_.seed_allowed),
       gate_(server.auth_.key, server.auth_.crypto), pause_timer_(server.io_),
-      auth_timer_(server.io_), progress_timer_(server.io_), last_rx_(Clock::now()) {}
+      auth_timer_(server.io_), deadline_timer_(server.io_), opened_(Clock::now()),
+      progress_timer_(server.io_), last_rx_(Clock::now()) {}
 
-void Session::start() { read(); }
+void Session::start() {
+    if (gate_.required()) {  // authenticate within auth_timeout_ms, or the slot goes
+        auto self = shared_from_this();
+        deadline_timer_.expires_after(probation_ ? Server::kProbation
+                                                 : std::chrono::milliseconds(server_.cfg_.auth_timeout_ms));
+        deadline_timer_.async_wait([this, self](std::error_code ec) {
+            if (!ec && !closed_ && !gate_.authenticated()) close_with("error auth timeout");
+        });
+    }
+    read();
+}
+
+std::string Session::peer() const {
+    std::error_code ec;
+    const auto ep = socket_.remote_endpoint(ec);
+    return ec ? std::string("?") : ep.address().to_string() + ":" + std::to_string(ep.port());
+}
 
 void Session::read() {
     auto self = shared_from_this();
@@ -54,6 +72,13 @@ void Session::serve(std::string_view line, robot::FrameError err) {
         send(robot::Robot::frame_error(err).text);
         return;
     }
+    if (probation_ && !gate_.authenticated()) {  // only a handshake until it has a slot
+        const std::string_view cmd = line.substr(0, line.find(' '));
+        if (cmd != "hello" && cmd != "auth" && cmd != "close") {
+            close_with("error busy");
+            return;
+        }
+    }
     const robot::AuthGate::Result g = gate_.on_request(line);
     if (g.verdict == robot::AuthGate::Verdict::Reply) {
         send(g.text);
@@ -62,6 +87,14 @@ void Session::serve(std::string_view line, robot::FrameError err) {
     if (g.verdict != robot::AuthGate::Verdict::Serve) {
         delay_failure(g);
         return;
+    }
+    if (gate_.required() && gate_.authenticated() && line.rfind("auth", 0) == 0) {
+        deadline_timer_.cancel();
+        server_.auth_succeeded();
+        if (probation_ && !server_.promote(*this)) {
+            close_with("error busy");  // every slot holds an authenticated client
+            return;
+        }
     }
     robot::Reply r = server_.robot_.handle(id_, line);
     if (r.close) closing_ = true;
@@ -74,7 +107,9 @@ void Session::delay_failure(const robot::AuthGate::Result& result) {
     delaying_ = true;
     auto self = shared_from_this();
     const bool last = result.verdict == robot::AuthGate::Verdict::FailClose;
-    auth_timer_.expires_after(Server::kAuthFailDelay);
+    auth_timer_.expires_at(server_.next_failure_answer());
+    std::fprintf(stderr, "robot_net: authentication failed from %s (%d in a row on the robot)\n",
+                 peer().c_str(), server_.failures_in_a_row_);
     auth_timer_.async_wait([this, self, text = result.text, last](std::error_code ec) {
         if (ec || closed_) return;
         delaying_ = false;
@@ -182,6 +217,7 @@ void Session::close() {
     closed_ = true;
     pause_timer_.cancel();
     auth_timer_.cancel();
+    deadline_timer_.cancel();
     progress_timer_.cancel();
     std::error_code ignored;
     socket_.shutdown(asio::ip::tcp::socket::shutdown_both, ignored);
@@ -228,7 +264,22 @@ void Server::admit(asio::ip::tcp::socket socket) {
     std::error_code ignored;
     socket.set_option(asio::ip::tcp::no_delay(true), ignored);
     enable_keepalive(socket, kKeepIdleS, kKeepIntervalS, kKeepCount);
-    if (static_cast<int>(sessions_.size()) >= cfg_.max_clients && !evict_idle()) {
+    if (!auth_.key.empty()) {
+        // strangers keep to their share of the slots; past it (or on a full server) one of
+        // them makes room, never an authenticated client
+        int strangers = 0, slots = 0;
+        for (auto& [id, s] : sessions_) {
+            if (s->on_probation()) continue;
+            ++slots;
+            strangers += s->authenticated() ? 0 : 1;
+        }
+        const bool full = slots >= cfg_.max_clients;
+        if ((full || strangers >= stranger_slots(cfg_.max_clients)) && !evict_stranger()) {
+            auto s = std::make_shared<Session>(std::move(socket), *this, next_id_++);
+            admit_on_probation(s);
+            return;
+        }
+    } else if (static_cast<int>(sessions_.size()) >= cfg_.max_clients && !evict_idle()) {
         reject_busy(std::move(socket));
         return;
     }
@@ -250,6 +301,73 @@ bool Server::evict_idle() {
     oldest->close_with("error evicted: idle");
     removed(oldest->id());  // its slot is free now; the socket closes once the reply is out
     return true;
+}
+
+// With a key, who gives up a slot for a newcomer: a connection that has failed to
+// authenticate (a guesser), else the oldest one that has not authenticated in its first
+// kStrangerGrace (time enough for a client with the key); never an authenticated client.
+bool Server::evict_stranger(bool any) {
+    const auto now = Clock::now();
+    std::shared_ptr<Session> pick;
+    bool pick_failed = false;
+    for (auto& [id, s] : sessions_) {
+        if (s->authenticated() || s->on_probation()) continue;
+        const bool failed = s->failures() > 0;
+        if (!any && !failed && now - s->opened() < kStrangerGrace) continue;
+        if (!pick || (failed && !pick_failed) ||
+            (failed == pick_failed && s->opened() < pick->opened())) {
+            pick = s;
+            pick_failed = failed;
+        }
+    }
+    if (!pick) return false;
+    pick->close_with("error evicted: not authenticated");
+    removed(pick->id());
+    return true;
+}
+
+// Past the strangers' share: a handshake lane without a slot, so that pinging strangers
+// cannot keep the owner's client from authenticating (the oldest waiting one goes first).
+void Server::admit_on_probation(std::shared_ptr<Session> s) {
+    std::shared_ptr<Session> oldest;
+    int waiting = 0;
+    for (auto& [id, other] : sessions_) {
+        if (!other->on_probation() || other->authenticated()) continue;
+        ++waiting;
+        if (!oldest || other->opened() < oldest->opened()) oldest = other;
+    }
+    if (waiting >= kMaxProbation && oldest) {
+        oldest->close_with("error busy");
+        removed(oldest->id());
+    }
+    s->set_probation();
+    sessions_[s->id()] = s;
+    robot_.set_clients(static_cast<int>(sessions_.size()));
+    s->start();
+}
+
+bool Server::promote(Session& s) {
+    int authenticated = 0, used = 0;
+    for (auto& [id, other] : sessions_) {
+        if (other.get() == &s || other->on_probation()) continue;
+        ++used;
+        authenticated += other->authenticated() ? 1 : 0;
+    }
+    if (authenticated >= cfg_.max_clients) return false;
+    s.clear_probation();
+    if (used >= cfg_.max_clients) evict_stranger(true);  // a client with the key outranks a stranger
+    return true;
+}
+
+Clock::time_point Server::next_failure_answer() {
+    const auto now = Clock::now();
+    if (now - last_failure_answer_ > std::chrono::seconds(60)) failures_in_a_row_ = 0;  // quiet: forgiven
+    // 1 s, 1 s, 2 s, 4 s, 8 s, then 16 s between failures answered, whichever connection
+    const int doublings = std::clamp(failures_in_a_row_ - 1, 0, 4);
+    const auto step = std::min(kMaxAuthDelay, kAuthFailDelay * (1 << doublings));
+    last_failure_answer_ = std::max(now + kAuthFailDelay, last_failure_answer_ + step);
+    ++failures_in_a_row_;
+    return last_failure_answer_;
 }
 
 void Server::reject_busy(asio::ip::tcp::socket socket) {

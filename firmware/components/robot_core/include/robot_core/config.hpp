@@ -57,6 +57,7 @@ struct RobotConfig {
     std::size_t max_line = 256;          // bytes per request line, newline excluded
     std::size_t max_waypoints = 512;
     uint32_t idle_evict_ms = 10000;      // a full server evicts a client silent this long
+    uint32_t auth_timeout_ms = 5000;     // with a key: a connection not authenticated this long closes
     uint32_t seed_pause_ms = 30;         // an unterminated chunk followed by this much silence
 
     // Encoder counts per wheel turn (thesis TICKS_PER_ROTATION_LARGE = 14 / 0.02 = 700).

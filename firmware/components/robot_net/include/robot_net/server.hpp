@@ -39,6 +39,15 @@ public:
     void close_with(const std::string& text);
     int id() const { return id_; }
     Clock::time_point last_request() const { return last_rx_; }
+    Clock::time_point opened() const { return opened_; }
+    bool authenticated() const { return gate_.authenticated(); }
+    int failures() const { return gate_.failures(); }
+    // On probation: admitted past the strangers' share of the slots, this connection may only
+    // authenticate (hello, auth, close) within Server::kProbation, then it gets a slot.
+    bool on_probation() const { return probation_; }
+    void set_probation() { probation_ = true; }
+    void clear_probation() { probation_ = false; }
+    std::string peer() const;
 
 private:
     void read();
@@ -61,6 +70,8 @@ private:
     robot::AuthGate gate_;
     asio::steady_timer pause_timer_;
     asio::steady_timer auth_timer_;
+    asio::steady_timer deadline_timer_;  // with a key: closes a connection not authenticated in time
+    Clock::time_point opened_;
     // Requests that came while a failed auth waits out its delay (at most kMaxHeld).
     std::deque<std::pair<std::string, robot::FrameError>> held_;
     bool delaying_ = false;
@@ -76,6 +87,7 @@ private:
     bool paused_ = false;     // reading stopped until the backlog drains
     bool closing_ = false;    // send what is queued, then shut the connection
     bool closed_ = false;
+    bool probation_ = false;
     char buf_[1024];
 };
 
@@ -100,6 +112,18 @@ public:
     // connection closes).
     static constexpr std::chrono::milliseconds kAuthFailDelay{1000};
     static constexpr std::size_t kMaxHeld = 16;
+    // Failed authentications are answered one at a time across all connections, each
+    // kAuthFailDelay after the last, doubling from the third failure in a row up to
+    // kMaxAuthDelay; a success or a quiet minute starts again. A correct key is answered at
+    // once: parallel connections cannot guess faster, and the owner still gets in.
+    static constexpr std::chrono::milliseconds kMaxAuthDelay{16000};
+    // With a key, unauthenticated connections hold at most this share of the slots; a
+    // newcomer takes the oldest unauthenticated one's slot, never an authenticated one's.
+    static int stranger_slots(int max_clients) { return std::max(1, max_clients / 2); }
+    static constexpr std::chrono::milliseconds kStrangerGrace{2000};
+    // Connections on probation (only a handshake, no slot): this long, at most this many.
+    static constexpr std::chrono::milliseconds kProbation{3000};
+    static constexpr int kMaxProbation = 8;
 
 private:
     friend class Session;
@@ -107,6 +131,12 @@ private:
     void on_accept_error(const std::error_code& ec);
     void admit(asio::ip::tcp::socket socket);
     bool evict_idle();
+    bool evict_stranger(bool any = false);  // any: also one still in its grace period
+    void admit_on_probation(std::shared_ptr<Session> s);
+    bool promote(Session& s);  // a connection on probation authenticated: a slot, or false
+    // When a failed authentication may be answered, and the failures in a row so far.
+    Clock::time_point next_failure_answer();
+    void auth_succeeded() { failures_in_a_row_ = 0; }
     void reject_busy(asio::ip::tcp::socket socket);
     void removed(int id);
 
@@ -119,6 +149,8 @@ private:
     std::chrono::milliseconds backoff_{0};
     std::map<int, std::shared_ptr<Session>> sessions_;
     int next_id_ = 1;
+    Clock::time_point last_failure_answer_{};
+    int failures_in_a_row_ = 0;
 };
 
 // Keepalive with short timers, so a vanished peer frees its slot in seconds.
