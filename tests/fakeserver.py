@@ -47,12 +47,16 @@ class FakeServer:
 
 
 def lines(conn: socket.socket):
-    buf = b""
+    """Request lines; newlines before the first one are skipped, as the robot skips them."""
+    buf, started = b"", False
     while True:
         chunk = conn.recv(4096)
         if not chunk:
             return
         buf += chunk
+        if not started:
+            buf = buf.lstrip(b"\r\n")
+            started = bool(buf)
         while b"\n" in buf:
             line, buf = buf.split(b"\n", 1)
             yield line

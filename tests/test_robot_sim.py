@@ -95,6 +95,7 @@ def test_every_command_and_reply(robot_sim):
 ])
 def test_error_replies(robot_sim, line, reply):
     c = Line(robot_sim.port)
+    assert c.ask("ping") == "pong"  # (newlines before a connection's first command are skipped)
     assert c.ask(line) == reply
     assert c.ask("ping") == "pong"
 

@@ -56,8 +56,8 @@ def test_the_thesis_manual_window_drives_without_reading(robot_sim):
     s = socket.create_connection(("127.0.0.1", robot_sim.port))
     watcher = Line(robot_sim.port)
     try:
-        s.send(b"setMode manual")
-        time.sleep(0.1)
+        s.send(b"setMode manual")  # on Connect; a key is pressed later, as a person presses it
+        time.sleep(0.6)  # (a connection's first seed command ends after 500 ms of silence)
         s.send(b"forward")
         time.sleep(0.3)
         assert float(watcher.ask("getStatus").split("left=")[1].split()[0]) > 0

@@ -62,6 +62,7 @@ robot::RobotConfig make_config() {
     c.idle_evict_ms = CONFIG_ROBOT_IDLE_EVICT_MS;
     c.auth_timeout_ms = CONFIG_ROBOT_AUTH_TIMEOUT_MS;
     c.seed_pause_ms = CONFIG_ROBOT_SEED_PAUSE_MS;
+    c.seed_first_pause_ms = CONFIG_ROBOT_SEED_FIRST_PAUSE_MS;
     c.battery_cells = CONFIG_ROBOT_BATT_CELLS;
     c.battery_low_v = CONFIG_ROBOT_BATT_LOW_MV / 1000.0;
     c.battery_cutoff_v = CONFIG_ROBOT_BATT_CUTOFF_MV / 1000.0;

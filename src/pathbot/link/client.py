@@ -94,6 +94,11 @@ class RobotClient:
             raise LinkRefused(f"cannot reach {self.where}: {e.strerror or e}") from None
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
         self.buf = b""
+        try:  # a newline first: the robot frames this connection by lines from its first byte
+            self.sock.sendall(b"\n")
+        except OSError as e:
+            self.close()
+            raise LinkLost(f"connection lost: {e.strerror or e}") from None
         if self.key is not None:
             self.authenticate(self.key)
         return self

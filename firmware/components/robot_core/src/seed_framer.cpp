@@ -6,6 +6,15 @@
 namespace robot {
 
 bool ConnectionFramer::feed(const char* data, std::size_t len, const LineFramer::Sink& sink) {
+    if (!started_) {  // newlines before the first command: skipped, and they mean line framing
+        std::size_t skip = 0;
+        while (skip < len && (data[skip] == '\n' || data[skip] == '\r')) ++skip;
+        if (skip > 0 && framing_ == Framing::Undecided) framing_ = Framing::Line;
+        data += skip;
+        len -= skip;
+        if (len == 0) return false;
+        started_ = true;
+    }
     if (framing_ == Framing::Line) {
         lines_.feed(data, len, sink);
         return false;

@@ -136,7 +136,11 @@ void Session::resume_reading() {
 
 void Session::arm_pause() {
     auto self = shared_from_this();
-    pause_timer_.expires_after(std::chrono::milliseconds(server_.cfg_.seed_pause_ms));
+    // the first chunk waits longer: a newline client's first line split by the network is
+    // not taken for seed commands unless its pieces are this far apart
+    const bool first = framer_.framing() == robot::Framing::Undecided;
+    pause_timer_.expires_after(std::chrono::milliseconds(first ? server_.cfg_.seed_first_pause_ms
+                                                               : server_.cfg_.seed_pause_ms));
     pause_timer_.async_wait([this, self](std::error_code ec) {
         if (ec || closed_) return;
         framer_.pause([this](std::string_view line, robot::FrameError err) { handle(line, err); });

@@ -59,6 +59,7 @@ struct RobotConfig {
     uint32_t idle_evict_ms = 10000;      // a full server evicts a client silent this long
     uint32_t auth_timeout_ms = 5000;     // with a key: a connection not authenticated this long closes
     uint32_t seed_pause_ms = 30;         // an unterminated chunk followed by this much silence
+    uint32_t seed_first_pause_ms = 500;  // ...and before a connection's first seed command this much
 
     // Encoder counts per wheel turn (thesis TICKS_PER_ROTATION_LARGE = 14 / 0.02 = 700).
     double ticks_per_rev() const { return encoder_pulses / gear_ratio; }

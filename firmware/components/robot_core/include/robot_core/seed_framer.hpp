@@ -1,5 +1,7 @@
 // Framing of one connection, chosen by how the client talks. A client whose first bytes end
-// in a newline is newline-framed (LineFramer). The thesis's clients send one command per TCP
+// in a newline is newline-framed (LineFramer); so is one whose first byte is a newline (pathbot's
+// clients send one before their first line, so that no segmentation of that line can be
+// mistaken for seed commands; newlines before the first command are skipped). The thesis's clients send one command per TCP
 // write with no newline and read whatever one recv returns: a connection whose first bytes
 // stop without a newline and are then followed by a pause is served in seed framing, where
 // each pause-ended chunk is one command and replies carry no newline.
@@ -42,6 +44,7 @@ private:
     // without \n and \r in seed framing; at most max_line_ + 2, overflow_ once more came.
     std::string chunk_;
     bool overflow_ = false;
+    bool started_ = false;  // a byte other than a newline has come
 };
 
 }  // namespace robot
