@@ -219,3 +219,40 @@ def test_accept_failures_back_off_instead_of_spinning():
         for s in conns:
             s.close()
         sim.stop()
+
+
+def test_a_thesis_client_drives_until_nomovment_as_the_thesis_firmware_did(robot_sim):
+    """Seed framing: no deadman (holding W in robot.py drives on), noMovment stops, and a lost
+    connection still stops the robot."""
+    s = socket.create_connection(("127.0.0.1", robot_sim.port))
+    watcher = Line(robot_sim.port)
+    try:
+        s.send(b"setMode manual")
+        time.sleep(0.6)
+        s.send(b"forward")
+        time.sleep(2.0)  # four times the 500 ms deadman
+        st = watcher.ask("getStatus")
+        assert "state=driving" in st and float(st.split("left=")[1].split()[0]) > 0, st
+        s.send(b"noMovment")
+        time.sleep(0.3)
+        assert "state=idle" in watcher.ask("getStatus")
+        s.send(b"forward")
+        time.sleep(0.3)
+        s.close()  # the laptop goes away: the disconnect stop
+        time.sleep(0.3)
+        st = watcher.ask("getStatus")
+        assert "state=stopped" in st and "reason=disconnect" in st, st
+    finally:
+        watcher.close()
+
+
+def test_a_line_client_still_has_the_deadman(robot_sim):
+    c = Line(robot_sim.port)
+    try:
+        assert c.ask("setMode manual") == "ok"
+        assert c.ask("forward") == "ok"
+        time.sleep(1.2)
+        st = c.ask("getStatus")
+        assert "state=stopped" in st and "reason=deadman" in st, st
+    finally:
+        c.close()

@@ -269,6 +269,7 @@ void Robot::collided() {
 }
 
 void Robot::client_disconnected(int client) {
+    seed_clients_.erase(client);
     if (mode_ == Mode::Manual && motion_owner_ == client) {
         left_.stop();
         right_.stop();
@@ -324,6 +325,7 @@ void Robot::control_step() {
                         p.theta + g * normalize_angle(fth - p.theta)});
     }
     if (mode_ == Mode::Manual && state_ == State::Driving && deadman_ms_ > 0 &&
+        seed_clients_.count(motion_owner_) == 0 &&
         now - last_manual_us_ > static_cast<uint64_t>(deadman_ms_) * 1000) {
         left_.stop();
         right_.stop();

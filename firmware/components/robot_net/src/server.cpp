@@ -143,7 +143,10 @@ void Session::arm_pause() {
                                                                : server_.cfg_.seed_pause_ms));
     pause_timer_.async_wait([this, self](std::error_code ec) {
         if (ec || closed_) return;
-        framer_.pause([this](std::string_view line, robot::FrameError err) { handle(line, err); });
+        framer_.pause([this](std::string_view line, robot::FrameError err) {
+            if (framer_.framing() == robot::Framing::Seed) server_.robot_.set_seed_client(id_);
+            handle(line, err);
+        });
     });
 }
 

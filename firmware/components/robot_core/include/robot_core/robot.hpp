@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -42,6 +43,9 @@ public:
     static Reply frame_error(FrameError e);
     void control_step();
     void client_disconnected(int client);
+    // A connection served in the thesis's seed framing: its manual commands drive until
+    // noMovment or stop, as the thesis firmware did (no deadman; a disconnect still stops).
+    void set_seed_client(int client) { seed_clients_.insert(client); }
     void stop_all();                 // every motion stops, the path is dropped
     // The motors were stopped behind the core's back; gap_ms: the time since the step before.
     void watchdog_tripped(uint32_t gap_ms = 0);
@@ -94,6 +98,7 @@ private:
     uint32_t deadman_ms_;
     uint64_t last_manual_us_ = 0;
     int motion_owner_ = -1;          // client whose manual command is moving the robot
+    std::set<int> seed_clients_;     // connections in seed framing: exempt from the deadman
     uint64_t last_step_us_;
     int clients_ = 0;
     bool auth_required_ = false;
