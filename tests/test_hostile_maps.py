@@ -83,7 +83,7 @@ def test_ros_thresholds_and_pgm_values(tmp_path):
     assert_clean_error(r, y, "occupied_thresh must be 0..1")
     y.write_text("image: m.pgm\nresolution: 0.05\n")
     r, _ = plan(y, "--start", "0,0", "--goal", "1,0")
-    assert_clean_error(r, tmp_path / "m.pgm", "above maxval 255")
+    assert_clean_error(r, tmp_path / "m.pgm", "not 0..255")
 
 
 def test_a_nul_byte_in_a_path(tmp_path):

@@ -116,3 +116,27 @@ def test_weak_key_files_are_warned_about(tmp_path, capsys):
         sim.terminate()
         _, err = sim.communicate(timeout=10)
     assert "can be read by other users" in err and "can be guessed" not in err
+
+
+@pytest.mark.parametrize("pose", ["garbage", "1 2", "1 inf 0", "nan 0 0", "1e999 0 0"])
+def test_explore_on_a_robot_with_a_malformed_pose_is_one_line(pose):
+    from fakeserver import line_server
+
+    def robot(conn, line):
+        if line == "simTruePose":
+            conn.sendall(pose.encode() + b"\n")
+        elif line == "getStatus":
+            conn.sendall(b"mode=auto state=idle collisions=0\n")
+        elif line.startswith("simScan"):
+            conn.sendall(b" ".join([b"1.0"] * 31) + b"\n")
+        else:
+            conn.sendall(b"ok\n")
+    s = line_server(robot)
+    try:
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "explore", "maps/m02.json",
+                            "--robot", s.address], cwd=ROOT, capture_output=True, text=True,
+                           timeout=60)
+    finally:
+        s.close()
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
+    assert "malformed reply" in p.stderr and "Traceback" not in p.stderr

@@ -130,3 +130,22 @@ def test_a_failed_save_leaves_the_old_map(tmp_path):
         save_any(MapDoc(grid=Grid(9, 9), start=(0, 0), goal=(8, 8)), path)
     assert load_any(path).grid == Grid(4, 3)
     assert not [p for p in tmp_path.iterdir() if p.name.endswith(".tmp")]  # no litter
+
+
+def test_sigkill_at_any_instant_leaves_the_old_ros_pair_or_the_new(tmp_path):
+    """The YAML and its PGM are one crash-safe pair: never a new grid with an old resolution."""
+    path = tmp_path / "m.yaml"
+    first = versions()[0]
+    save_any(MapDoc(grid=first[0], start=(0, 0), goal=first[1], cell_size=0.05), path, "ros")
+    rng = random.Random(11)
+    good = {(versions()[0][0].width, 0.05), (versions()[1][0].width, 0.06)}
+    for _ in range(40):
+        p = subprocess.Popen([sys.executable, "-c", SAVER, str(path), "ros"], cwd=ROOT,
+                             stdout=subprocess.PIPE, text=True)
+        assert p.stdout.readline().strip() == "ready"
+        time.sleep(rng.uniform(0.0, 0.08))
+        p.send_signal(signal.SIGKILL)
+        p.wait(10)
+        doc = load_any(path)  # never raises
+        assert (doc.grid.width, round(doc.cell_size, 6)) in good
+        assert doc.grid in [g for g, _ in versions()]

@@ -92,6 +92,9 @@ def explore_on_robot(doc, start: Cell, goal: Cell, opts: PlanOptions, sensor: Se
     except LinkError as e:
         print(f"error: {format_address(host, port)}: {e}", file=sys.stderr)
         return 2
+    except (ValueError, OverflowError) as e:  # a reply that is not what robot-sim answers
+        print(f"error: {format_address(host, port)}: malformed reply: {e}", file=sys.stderr)
+        return 2
     for line in report.lines(doc.cell_size):
         print(line)
     return 0 if report.reached else 1

@@ -72,10 +72,17 @@ def number(v: float) -> str:
 
 
 def parse_floats(reply: str, count: int) -> tuple[float, ...]:
+    """``count`` finite numbers; ValueError (with the reply, escaped) for anything else."""
     parts = reply.split()
     if len(parts) != count:
-        raise ValueError(f"expected {count} numbers, got {reply!r}")
-    return tuple(float(p) for p in parts)
+        raise ValueError(f"expected {count} numbers, got {safe_text(reply)[:80]!r}")
+    try:
+        out = tuple(float(p) for p in parts)
+    except ValueError:
+        raise ValueError(f"expected {count} numbers, got {safe_text(reply)[:80]!r}") from None
+    if not all(math.isfinite(v) for v in out):
+        raise ValueError(f"expected {count} finite numbers, got {safe_text(reply)[:80]!r}")
+    return out
 
 
 def parse_status(reply: str) -> dict[str, str]:

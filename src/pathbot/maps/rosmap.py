@@ -12,7 +12,7 @@ from pathlib import Path
 
 from ..planning import Grid
 from .errors import MapError, check_size, child_path, quote, read_bytes, read_text
-from .safe_save import atomic_write
+from .safe_save import read_companion, save_with_companions, sha256
 
 KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
 
@@ -47,9 +47,10 @@ def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
     return out
 
 
-def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
-    """(width, height, maxval, pixels row by row) of a P5 (binary) or P2 (ASCII) PGM file."""
-    data = read_bytes(path)
+def read_pgm(path: Path, expected_sha: str | None = None) -> tuple[int, int, int, list[int]]:
+    """(width, height, maxval, pixels row by row) of a P5 (binary) or P2 (ASCII) PGM file;
+    with the checksum its YAML committed, an interrupted save is finished first."""
+    data = read_companion(path, expected_sha) if expected_sha else read_bytes(path)
     tokens: list[bytes] = []
     pos = 0
     while len(tokens) < 4:
@@ -101,7 +102,10 @@ def read_pgm(path: Path) -> tuple[int, int, int, list[int]]:
 def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     """Read a map_server YAML and its image; returns (grid, resolution in metres per cell)."""
     path = Path(path)
-    fields = parse_yaml(read_text(path), path)
+    text = read_text(path)
+    fields = parse_yaml(text, path)
+    sha = next((line[len(SHA_COMMENT):].strip() for line in text.splitlines()
+                if line.startswith(SHA_COMMENT)), None)
 
     def get(key: str, kind, default=None):
         if key not in fields:
@@ -132,7 +136,7 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     mode = get("mode", str, "trinary")
     if mode not in ("trinary", "scale", "raw"):
         raise MapError(path, f"mode must be trinary, scale or raw, got {quote(mode)}", fields["mode"][1])
-    w, h, maxval, pixels = read_pgm(child_path(path, image, "image"))
+    w, h, maxval, pixels = read_pgm(child_path(path, image, "image"), sha)
     grid = Grid(w, h)
     for i, v in enumerate(pixels):
         if mode == "raw":
@@ -145,13 +149,19 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
     return grid, float(res)
 
 
+SHA_COMMENT = "# pathbot image sha256: "
+
+
 def save_ros_map(grid: Grid, resolution: float, path: str | Path) -> None:
-    """Write ``NAME.yaml`` and ``NAME.pgm`` (P5; 0 occupied, 254 free), both atomically."""
+    """Write ``NAME.yaml`` and ``NAME.pgm`` (P5; 0 occupied, 254 free) as one crash-safe
+    pair (``safe_save``): a kill at any instant leaves the old pair or the new one."""
     path = Path(path)
     pgm = path.with_suffix(".pgm")
     header = f"P5\n# pathbot\n{grid.width} {grid.height}\n255\n".encode("ascii")
     body = bytes(254 if grid.is_free(x, y) else 0 for y in range(grid.height) for x in range(grid.width))
-    atomic_write(pgm, header + body)
+    image = header + body
+    # the image's checksum in a comment (map_server ignores it): the YAML is the commit point
     yaml = (f"image: {pgm.name}\nresolution: {resolution}\norigin: [0.0, 0.0, 0.0]\n"
-            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n")
-    atomic_write(path, yaml.encode("ascii"))
+            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n"
+            f"{SHA_COMMENT}{sha256(image)}\n")
+    save_with_companions(path, yaml.encode("ascii"), [(pgm, image)])
