@@ -70,6 +70,8 @@ def test_sigkill_at_any_instant_leaves_the_old_map_or_the_new(tmp_path, fmt, nam
         doc = load_any(path)  # never raises
         assert (doc.grid, doc.goal) in good
         assert doc.source == fmt
+    save_any(load_any(path), path, fmt)  # the next save clears what the killed ones left
+    assert not list(path.parent.glob(".*.tmp"))
 
 
 def test_a_load_finishes_a_save_cut_after_its_commit(tmp_path, monkeypatch):
@@ -149,3 +151,17 @@ def test_sigkill_at_any_instant_leaves_the_old_ros_pair_or_the_new(tmp_path):
         doc = load_any(path)  # never raises
         assert (doc.grid.width, round(doc.cell_size, 6)) in good
         assert doc.grid in [g for g, _ in versions()]
+
+
+def test_a_save_removes_the_temporary_files_of_interrupted_saves(tmp_path):
+    path = tmp_path / "m.json"
+    save_any(MapDoc(grid=Grid(4, 3), start=(0, 0), goal=(3, 2)), path)
+    dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
+                          capture_output=True, text=True).stdout.strip()
+    stale = [tmp_path / f".m.json.{dead}.abc123.tmp", tmp_path / f".m.txt.{dead}.x.tmp"]
+    live = tmp_path / f".m.json.{os.getpid()}.busy.tmp"  # a save still running here
+    for f in (*stale, live):
+        f.write_bytes(b"half a map")
+    save_any(MapDoc(grid=Grid(5, 3), start=(0, 0), goal=(4, 2)), path)
+    assert not any(f.exists() for f in stale) and live.exists()
+    assert load_any(path).grid == Grid(5, 3)

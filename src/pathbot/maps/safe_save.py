@@ -58,7 +58,8 @@ def _fsync_dir(folder: Path) -> None:
 def _write_new(final: Path, data: bytes, mode_from: Path) -> None:
     """``data`` into a temporary file beside ``final``, flushed, then renamed to ``final``."""
     folder = final.parent
-    fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.", suffix=".tmp", dir=folder)
+    clean_stale_temps(final)
+    fd, tmp = tempfile.mkstemp(prefix=f".{final.name}.{os.getpid()}.", suffix=".tmp", dir=folder)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
@@ -73,6 +74,33 @@ def _write_new(final: Path, data: bytes, mode_from: Path) -> None:
             pass
         raise
     _fsync_dir(folder)
+
+
+def clean_stale_temps(final: Path) -> None:
+    """Remove the temporary files an interrupted save of ``final`` left behind: those whose
+    writer (the pid in their name) is gone."""
+    for tmp in final.parent.glob(f".{glob_escape(final.name)}.*.tmp"):
+        pid = tmp.name[len(final.name) + 2:].split(".", 1)[0]
+        if pid.isdigit() and not _alive(int(pid)):
+            try:
+                tmp.unlink()
+            except OSError:
+                pass
+
+
+def glob_escape(name: str) -> str:
+    import glob
+    return glob.escape(name)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
 
 
 def atomic_write(path: Path, data: bytes) -> None:
