@@ -158,7 +158,7 @@ def test_a_save_removes_the_temporary_files_of_interrupted_saves(tmp_path):
     save_any(MapDoc(grid=Grid(4, 3), start=(0, 0), goal=(3, 2)), path)
     dead = subprocess.run([sys.executable, "-c", "import os; print(os.getpid())"],
                           capture_output=True, text=True).stdout.strip()
-    stale = [tmp_path / f".m.json.{dead}.abc123.tmp", tmp_path / f".m.txt.{dead}.x.tmp"]
+    stale = [tmp_path / f".m.json.{dead}.abc123.tmp", tmp_path / f"..m.txt.pending.{dead}.x.tmp"]
     live = tmp_path / f".m.json.{os.getpid()}.busy.tmp"  # a save still running here
     for f in (*stale, live):
         f.write_bytes(b"half a map")
