@@ -140,3 +140,27 @@ def test_explore_on_a_robot_with_a_malformed_pose_is_one_line(pose):
         s.close()
     assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
     assert "malformed reply" in p.stderr and "Traceback" not in p.stderr
+
+
+def test_a_frozen_robot_sim_stops_its_motors_as_the_task_watchdog_would(robot_sim):
+    """SIGSTOP for 3 s while driving: the ESP32's task watchdog would reset the chip after 1 s;
+    robot-sim models it: the motors stop, the robot reports a fault, and it does not drive on."""
+    import math
+    import os
+    import signal
+    import time
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        c.set_deadman(0)
+        c.set_mode("manual")
+        c.drive("forward")
+        time.sleep(1.0)
+        x0, y0, _ = c.true_pose()
+        os.kill(robot_sim.proc.pid, signal.SIGSTOP)
+        time.sleep(3.0)
+        os.kill(robot_sim.proc.pid, signal.SIGCONT)
+        time.sleep(1.0)
+        st = c.status()
+        x1, y1, _ = c.true_pose()
+    assert st["state"] == "fault" and st["reason"] == "watchdog", st
+    assert int(st["late_ms"]) >= 2500, st
+    assert math.hypot(x1 - x0, y1 - y0) < 0.05  # it stopped (it drove 0.80 m before)

@@ -48,7 +48,17 @@ void LockStep::run() {
     int64_t base_sim = static_cast<int64_t>(world_.clock.now_us());
     uint64_t next_step = world_.clock.now_us() + period_us_;
     const auto period = static_cast<int64_t>(period_us_);
+    auto last_iteration = Clock::now();
     while (running_) {
+        const auto t = Clock::now();
+        const auto gap = std::chrono::duration_cast<std::chrono::milliseconds>(t - last_iteration).count();
+        last_iteration = t;
+        if (gap > kFreezeMs) {  // the whole process was frozen: the chip would have reset
+            world_.left_motor.force_stop();
+            world_.right_motor.force_stop();
+            freeze_ms_ = static_cast<uint64_t>(gap);
+            ++freezes_;
+        }
         const auto now = static_cast<int64_t>(world_.clock.now_us());
         const double real_us = std::chrono::duration<double, std::micro>(Clock::now() - base_real).count();
         const int64_t allowed = base_sim + static_cast<int64_t>(real_us * scale_);

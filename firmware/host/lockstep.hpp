@@ -32,6 +32,12 @@ public:
     double behind_ms() const { return behind_us_.load() / 1000.0; }  // simulated ms lost to load
     uint64_t skipped_steps() const { return skipped_.load(); }
     double real_seconds() const;
+    // A freeze of the whole process longer than kFreezeMs of real time (SIGSTOP, a host that
+    // stopped it) is the ESP32's task watchdog resetting the chip: the motors stop at once,
+    // and the next control step reports it (take_freeze: its length in ms, once).
+    static constexpr int64_t kFreezeMs = 1000;
+    uint64_t take_freeze() { return freeze_ms_.exchange(0); }
+    uint64_t freezes() const { return freezes_.load(); }
 
 private:
     void run();
@@ -47,6 +53,8 @@ private:
     std::atomic<uint64_t> behind_us_{0};
     std::atomic<uint64_t> skipped_{0};
     std::atomic<uint64_t> stall_until_{0};
+    std::atomic<uint64_t> freeze_ms_{0};
+    std::atomic<uint64_t> freezes_{0};
     std::mutex mutex_;
     std::condition_variable cv_;
     uint64_t posted_ = 0, done_ = 0;  // control steps, under mutex_

@@ -181,6 +181,10 @@ int main(int argc, char** argv) {
             ++watchdog_trips;
             bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));  // the gap, in ms
         }
+        if (const uint64_t froze = clock_ptr ? clock_ptr->take_freeze() : 0) {
+            ++watchdog_trips;  // the task watchdog's reset, modelled: motors already stopped
+            bot.watchdog_tripped(static_cast<uint32_t>(froze));
+        }
         bot.control_step();
         xtrack.step(bot, world.true_pose(), now);
     };

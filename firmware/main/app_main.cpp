@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "esp_log.h"
+#include "esp_task_wdt.h"
 #include "esp_timer.h"
 #include "freertos/FreeRTOS.h"
 #include "freertos/task.h"
@@ -80,6 +81,10 @@ robot::Encoder& make_encoder(int gpio_a, int gpio_b) {
 void io_task(void* arg) {
     auto* io = static_cast<asio::io_context*>(arg);
     auto guard = asio::make_work_guard(*io);
+    // The task watchdog (sdkconfig.defaults: 1 s, panic) watches this task; each control step
+    // resets it. A freeze of the controller resets the chip, and a reset leaves the motor pins
+    // as inputs: no PWM reaches the L298N (firmware/README.md, *Watchdogs*).
+    ESP_ERROR_CHECK(esp_task_wdt_add(nullptr));
     io->run();
     vTaskDelete(nullptr);
 }
@@ -154,6 +159,7 @@ extern "C" void app_main() {
             if (watchdog.step_ran(clock.now_us())) bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));
             bot.control_step();
             leds.show(bot.leds());
+            esp_task_wdt_reset();  // on the io task: the control loop is alive
         });
     }, cfg.period_ms * 1000ULL);
     // in the esp_timer task, not the io task: it works while the io task is stalled
