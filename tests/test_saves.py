@@ -52,22 +52,28 @@ def versions():
     return out
 
 
-@pytest.mark.parametrize("fmt,name", [("pathbot", "m.json"), ("thesis", "maps/m.json")])
-def test_sigkill_at_any_instant_leaves_the_old_map_or_the_new(tmp_path, fmt, name):
-    path = tmp_path / name
-    path.parent.mkdir(exist_ok=True)
-    first = versions()[0]
-    save_any(MapDoc(grid=first[0], start=(0, 0), goal=first[1]), path, fmt)
-    rng = random.Random(7)
-    good = versions()
-    for _ in range(40):
+def killed_saves(path, fmt: str, seed: int, times: int = 40):
+    """Start a process that saves ``path`` in a loop, SIGKILL it at a random instant, and
+    load the map (which must never fail); each loaded map, ``times`` times."""
+    rng = random.Random(seed)
+    for _ in range(times):
         p = subprocess.Popen([sys.executable, "-c", SAVER, str(path), fmt], cwd=ROOT,
                              stdout=subprocess.PIPE, text=True)
         assert p.stdout.readline().strip() == "ready"
         time.sleep(rng.uniform(0.0, 0.08))
         p.send_signal(signal.SIGKILL)
         p.wait(10)
-        doc = load_any(path)  # never raises
+        yield load_any(path)  # never raises
+
+
+@pytest.mark.parametrize("fmt,name", [("pathbot", "m.json"), ("thesis", "maps/m.json")])
+def test_sigkill_at_any_instant_leaves_the_old_map_or_the_new(tmp_path, fmt, name):
+    path = tmp_path / name
+    path.parent.mkdir(exist_ok=True)
+    first = versions()[0]
+    save_any(MapDoc(grid=first[0], start=(0, 0), goal=first[1]), path, fmt)
+    good = versions()
+    for doc in killed_saves(path, fmt, seed=7):
         assert (doc.grid, doc.goal) in good
         assert doc.source == fmt
     save_any(load_any(path), path, fmt)  # the next save clears what the killed ones left
@@ -139,16 +145,8 @@ def test_sigkill_at_any_instant_leaves_the_old_ros_pair_or_the_new(tmp_path):
     path = tmp_path / "m.yaml"
     first = versions()[0]
     save_any(MapDoc(grid=first[0], start=(0, 0), goal=first[1], cell_size=0.05), path, "ros")
-    rng = random.Random(11)
     good = {(versions()[0][0].width, 0.05), (versions()[1][0].width, 0.06)}
-    for _ in range(40):
-        p = subprocess.Popen([sys.executable, "-c", SAVER, str(path), "ros"], cwd=ROOT,
-                             stdout=subprocess.PIPE, text=True)
-        assert p.stdout.readline().strip() == "ready"
-        time.sleep(rng.uniform(0.0, 0.08))
-        p.send_signal(signal.SIGKILL)
-        p.wait(10)
-        doc = load_any(path)  # never raises
+    for doc in killed_saves(path, "ros", seed=11):
         assert (doc.grid.width, round(doc.cell_size, 6)) in good
         assert doc.grid in [g for g, _ in versions()]
 
