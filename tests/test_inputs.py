@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import json
 import os
-import resource
 import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -102,9 +102,12 @@ def test_robot_sim_reads_a_64_mib_map_in_bounded_memory(tmp_path):
     big = tmp_path / "lines.map"
     with open(big, "wb") as f:
         f.write(b"\n" * (64 * 1024 * 1024 - 16))
-    before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    p = subprocess.run([robot_sim(), "--port", "0", "--map", str(big)], capture_output=True,
-                       text=True, timeout=60)
-    peak_kb = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    assert p.returncode != 0 and "no grid rows" in p.stderr
-    assert max(peak_kb, before) < 300 * 1024  # KiB: the file's 64 MiB and little more (was 2.2 GB)
+    # a fresh Python whose one child is robot-sim: its children's peak is robot-sim's own
+    probe = ("import resource, subprocess, sys; p = subprocess.run(sys.argv[1:], capture_output=True,"
+             " text=True); print(p.returncode, resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss);"
+             " print(p.stderr)")
+    out = subprocess.run([sys.executable, "-c", probe, robot_sim(), "--port", "0", "--map", str(big)],
+                         capture_output=True, text=True, timeout=60).stdout
+    code, peak_kb = (int(v) for v in out.split("\n", 1)[0].split())
+    assert code != 0 and "no grid rows" in out
+    assert peak_kb < 300 * 1024  # KiB: the file's 64 MiB and little more (was 2.2 GB)
