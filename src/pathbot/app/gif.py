@@ -5,11 +5,12 @@ from __future__ import annotations
 
 import io
 import math
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import pygame
+
+from ..maps.safe_save import atomic_write
 
 MAX_FRAMES = 600  # frames kept in memory; past it every other one goes and the rate halves
 
@@ -104,13 +105,7 @@ class GifRecorder:
                 notes.append(f"over {self.settings.max_mb:g} MB: scaled to {size[0]}x{size[1]}")
             else:
                 raise ValueError(f"cannot fit {self.settings.max_mb:g} MB")
-        tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-        try:
-            tmp.write_bytes(data)
-            os.replace(tmp, path)
-        finally:
-            if tmp.exists():
-                tmp.unlink()
+        atomic_write(path, data)
         written = _frame_count(data)
         if written < len(frames):  # Pillow merges a frame identical to the one before it
             notes.append(f"{len(frames) - written} unchanged frames merged into the one before")

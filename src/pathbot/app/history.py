@@ -24,13 +24,12 @@ class Snapshot:
     def of(cls, doc: MapDoc) -> Snapshot:
         g = doc.grid
         return cls(g.width, g.height, bytes(g.cells), doc.start, doc.goal,
-                   (doc.path, doc.grid_name, doc.source, id(doc.original)))
+                   (doc.path, doc.grid_name, doc.source, doc.original))
 
-    def apply(self, doc: MapDoc, originals: dict) -> None:
+    def apply(self, doc: MapDoc) -> None:
         doc.grid = Grid(self.width, self.height, bytearray(self.cells))
         doc.start, doc.goal = self.start, self.goal
-        doc.path, doc.grid_name, doc.source = self.file[:3]
-        doc.original = originals.get(self.file[3])
+        doc.path, doc.grid_name, doc.source, doc.original = self.file
 
 
 class History:
@@ -40,7 +39,6 @@ class History:
         self.undos: list[Snapshot] = []
         self.redos: list[Snapshot] = []
         self.saved: Snapshot | None = None  # the map as last saved or opened
-        self.originals: dict = {}  # a thesis map's JSON as read, by id, for undoing New
 
     def mark_saved(self, doc: MapDoc) -> None:
         self.saved = Snapshot.of(doc)
@@ -52,11 +50,9 @@ class History:
     def clear(self) -> None:
         self.undos.clear()
         self.redos.clear()
-        self.originals.clear()
 
     def record(self, doc: MapDoc) -> None:
         snap = Snapshot.of(doc)
-        self.originals[id(doc.original)] = doc.original
         if self.undos and self.undos[-1] == snap:
             return
         self.undos.append(snap)
@@ -71,11 +67,10 @@ class History:
 
     def _swap(self, doc: MapDoc, source: list[Snapshot], target: list[Snapshot]) -> bool:
         now = Snapshot.of(doc)
-        self.originals[id(doc.original)] = doc.original
         while source and source[-1] == now:  # a recorded edit that changed nothing
             source.pop()
         if not source:
             return False
         target.append(now)
-        source.pop().apply(doc, self.originals)
+        source.pop().apply(doc)
         return True

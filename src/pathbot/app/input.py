@@ -5,7 +5,7 @@ from __future__ import annotations
 import pygame
 import pygame_gui
 
-from .replanning import _number_ok
+from .replanning import non_negative
 from .saving import FILE_PICKED
 
 DRIVE_KEYS = {pygame.K_w: "forward", pygame.K_s: "backwards", pygame.K_a: "turnLeft",
@@ -37,7 +37,7 @@ class InputMixin:
                 self.panel.gain, self.panel.d1, self.panel.d2):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_TEXT_ENTRY_CHANGED and event.ui_element in (
-                self.panel.gain, self.panel.d1, self.panel.d2) and _number_ok(event.text):
+                self.panel.gain, self.panel.d1, self.panel.d2) and non_negative(event.text) is not None:
             self.on_option_changed(event.ui_element)  # as typed: no Enter needed
         elif event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED:
             self.on_slider(event.ui_element)

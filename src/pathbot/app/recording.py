@@ -57,7 +57,7 @@ class Recording:
         """The map, in full, when its cells, markers or size changed since the last one."""
         if self.rec is None:
             return
-        key = (doc.grid.derived("session map", lambda g: object()), doc.start, doc.goal,
+        key = (doc.grid.content_token(), doc.start, doc.goal,
                doc.cell_size, id(doc))
         if key != self._map_key:
             self._map_key = key

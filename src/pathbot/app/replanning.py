@@ -17,12 +17,9 @@ class PlanningMixin:
 
     def options(self) -> PlanOptions:
         p = self.panel
-        try:
-            k = float(p.gain.get_text())
-        except ValueError:
-            k = -1.0
         self.option_warning = None
-        if not (math.isfinite(k) and k >= 0):
+        k = non_negative(p.gain.get_text())
+        if k is None:
             self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
             k = 1.0
         d1, d2 = self._octile_costs()
@@ -51,11 +48,8 @@ class PlanningMixin:
             if text == f"{default:.6g}":  # as shown: the exact value (D2 = sqrt 2 by default)
                 out.append(default)
                 continue
-            try:
-                v = float(text)
-            except ValueError:
-                v = -1.0
-            if not (math.isfinite(v) and v >= 0):
+            v = non_negative(text)
+            if v is None:
                 self.option_warning = ("bad_octile", {"text": repr(entry.get_text())})
                 v = default
             out.append(v)
@@ -167,13 +161,13 @@ class PlanningMixin:
         self.view.rebuild(self.doc.grid, self.inflated, explored, path)
 
 
-def _number_ok(text: str) -> bool:
-    """A finite number >= 0: what Gain K, D1 and D2 take (anything else waits for Enter)."""
+def non_negative(text: str) -> float | None:
+    """``text`` as a finite number >= 0 (what Gain K, D1 and D2 take), else None."""
     try:
         v = float(text)
     except ValueError:
-        return False
-    return math.isfinite(v) and v >= 0
+        return None
+    return v if math.isfinite(v) and v >= 0 else None
 
 
 def reason_text(reason) -> str:

@@ -165,20 +165,16 @@ class Replay:
         self._text(f"t = {self.t:.2f} s", (self.view.area.x + 8, self.view.area.bottom - 22))
         self.manager.draw_ui(self.screen)
 
-    def _line(self, pts, colour, width: int = 2) -> None:
-        size = self.tl_cell()
+    def _line(self, m: Moment, pts, colour, width: int = 2) -> None:
+        size = m.map["cell_size"]
         if len(pts) > 1:
             pygame.draw.lines(self.screen, colour, False,
                               [self.view.to_screen(x / size, y / size) for x, y in pts], width)
 
-    def tl_cell(self) -> float:
-        m = self.tl.at(self.t).map
-        return m["cell_size"] if m else 1.0
-
-    def _disc(self, x: float, y: float, theta: float | None, colour, ring: bool = False) -> None:
-        size, s = self.tl_cell(), self.view.scale
-        m = self.tl.at(self.t).map
-        radius = max(4.0, ((m["robot"].get("radius") or 0.04) / size) * s) if m else 4.0
+    def _disc(self, m: Moment, x: float, y: float, theta: float | None, colour,
+              ring: bool = False) -> None:
+        size, s = m.map["cell_size"], self.view.scale
+        radius = max(4.0, ((m.map["robot"].get("radius") or 0.04) / size) * s)
         c = self.view.to_screen(x / size, y / size)
         pygame.draw.circle(self.screen, colour, c, radius, 2 if ring else 0)
         if not ring:
@@ -188,28 +184,28 @@ class Replay:
                              (c[0] + radius * math.cos(theta), c[1] + radius * math.sin(theta)), 2)
 
     def _draw_robot(self, m: Moment) -> None:
+        """The path sent (else the plan), markers, trails and poses; only with a map."""
         clip = self.screen.get_clip()
         self.screen.set_clip(self.view.area)
-        sent = [e for e in self.tl.kind("sent") if e["t"] <= m.t]
-        line = sent[-1]["metres"] if sent else (m.plan or {}).get("metres", [])
-        self._line([tuple(p) for p in line], C.WAYPOINT, 2)
+        line = m.sent["metres"] if m.sent else (m.plan or {}).get("metres", [])
+        self._line(m, [tuple(p) for p in line], C.WAYPOINT, 2)
         for which, colour in (("start", C.START), ("goal", C.GOAL)):
             if m.map.get(which):
                 self.view.mark(self.screen, tuple(m.map[which]), colour)
-        self._line(m.disc, C.TRAIL)
-        self._line(m.true, C.TRAIL)
-        self._line(m.reported, C.REPORTED_TRAIL)
+        self._line(m, m.disc, C.TRAIL)
+        self._line(m, m.true, C.TRAIL)
+        self._line(m, m.reported, C.REPORTED_TRAIL)
         if m.disc:
             d = self.tl.kind("disc")[len(m.disc) - 1]
-            self._disc(d["x"], d["y"], d.get("theta"), C.ROBOT)
+            self._disc(m, d["x"], d["y"], d.get("theta"), C.ROBOT)
         if m.explore is not None:
-            self._disc(m.explore["x"], m.explore["y"], None, C.ROBOT)
+            self._disc(m, m.explore["x"], m.explore["y"], None, C.ROBOT)
         tele = m.telemetry
         if tele and tele.get("true"):
             x, y, th = tele["true"][:3]
-            self._disc(x, y, th, C.ROBOT)
+            self._disc(m, x, y, th, C.ROBOT)
         if tele and tele.get("x") is not None:
-            self._disc(tele["x"], tele["y"], tele.get("theta"), C.REPORTED, ring=True)
+            self._disc(m, tele["x"], tele["y"], tele.get("theta"), C.REPORTED, ring=True)
         self.screen.set_clip(clip)
 
     def _draw_info(self, m: Moment) -> None:

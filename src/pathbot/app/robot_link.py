@@ -84,8 +84,7 @@ class RobotLinkMixin:
         """robot-sim drives in the map the window shows: after an edit, New or Open, and on
         connect, its walls go to robot-sim (a real robot declines and is not asked again)."""
         d = self.doc
-        # a token kept with the grid until its cells change (no copy of the cells each frame)
-        world = (d.grid.derived("robot-sim world", lambda g: object()), d.cell_size, d.robot.radius)
+        world = (d.grid.content_token(), d.cell_size, d.robot.radius)
         if not self.link.connected or world == self.world_sent or self.world_sent is False:
             return
         self.world_sent = world

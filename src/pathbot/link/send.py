@@ -53,10 +53,11 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
             print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
             if not wait:
                 return 0
-            _wait_for_end(c, deadline, rec)
+            sampler = TelemetrySampler(c)
+            _wait_for_end(c, deadline, rec, sampler)
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
-                rec.event("telemetry", **TelemetrySampler(c).event(status))
+                rec.event("telemetry", **sampler.event(status))
             x, y, th = _pose_of(status) or c.pose()
     except LinkError as e:
         print(f"error: {e}", file=sys.stderr)
@@ -72,10 +73,9 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     return 0 if state == "arrived" and dist <= tol else 1
 
 
-def _wait_for_end(c: RobotClient, deadline: float, rec=None) -> dict[str, str]:
+def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
     poll is a telemetry sample for the recorder (with robot-sim's true pose)."""
-    sample = TelemetrySampler(c)
     while True:
         status = c.status()
         if rec is not None:

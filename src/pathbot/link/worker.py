@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .client import LinkError, RobotClient, RobotError
+from .telemetry import TelemetrySampler
 
 
 @dataclass
@@ -29,7 +30,7 @@ class LinkWorker:
     def __init__(self, poll_interval: float = 0.25, timeout: float = 2.0) -> None:
         self.poll_interval = poll_interval
         self.timeout = timeout
-        self._real_robot = False  # the robot said it is not robot-sim (no simTruePose)
+        self._sampler: TelemetrySampler | None = None  # asks robot-sim only for its true pose
         self._jobs: queue.Queue = queue.Queue()
         self._events: queue.Queue = queue.Queue()
         self._client: RobotClient | None = None
@@ -113,14 +114,6 @@ class LinkWorker:
         except RobotError:
             return None
 
-    def _true_pose(self, c: RobotClient) -> tuple[float, float, float] | None:
-        """robot-sim's true pose; None from a real robot (asked once per connection)."""
-        if self._real_robot:
-            return None
-        pose = self._optional(c.true_pose)
-        self._real_robot = pose is None
-        return pose
-
     def _safely(self, job: str, arg: Any) -> None:
         """Run one job; failures become error events (and a lost link a disconnect)."""
         try:
@@ -139,7 +132,7 @@ class LinkWorker:
             client = RobotClient(host, port, self.timeout, key=key)
             client.tap = self._tap
             self._client = client.connect()
-            self._real_robot = False
+            self._sampler = TelemetrySampler(self._client)
             self.connected = True
             self._emit("connected", host=host, port=port, rtt=self._client.ping())
         elif job == "disconnect":
@@ -157,4 +150,4 @@ class LinkWorker:
             st = c.status()
             self._emit("telemetry", rtt=rtt, left=left, right=right, x=x, y=y, theta=th, status=st,
                        battery=self._optional(c.battery), leds=self._optional(c.leds),
-                       true=self._true_pose(c))
+                       true=self._sampler.true_pose())

@@ -101,6 +101,10 @@ class Grid:
             cache[1][key] = build(self)
         return cache[1][key]
 
+    def content_token(self) -> object:
+        """An object that stays the same while the cells do: cheap change detection, no copy."""
+        return self.derived("content token", lambda g: object())
+
     def copy(self) -> Grid:
         return Grid(self.width, self.height, bytearray(self.cells))
 

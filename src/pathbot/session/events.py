@@ -21,7 +21,7 @@ def plan_event(result, waypoints: list[tuple[int, int]], cell_size: float) -> di
     """A plan's options, its summary, its path cells and its waypoints (cells and metres)."""
     from ..planning import to_metres
     explored = result.explored if len(result.explored) <= MAX_EXPLORED else []
-    return {"options": {k: v for k, v in asdict(result.options).items()},
+    return {"options": asdict(result.options),
             "found": result.found, "cost": result.cost,
             "cost_m": result.cost_m(cell_size), "expanded": result.expanded,
             "ms": round(result.elapsed_s * 1000, 3), "algorithm": result.algorithm,

@@ -3,11 +3,8 @@
 from __future__ import annotations
 
 import math
-from typing import Any
 
 from .timeline import Timeline, distance_to_polyline
-
-ROBOT_ENDS = ("arrived", "stopped", "blocked", "fault")
 
 
 def _driven(points: list[tuple[float, float]]) -> float:
@@ -18,9 +15,8 @@ def xtrack_series(tl: Timeline) -> list[tuple[float, float]]:
     """(t, metres): the robot's distance (true pose, else reported) from the path it was
     sent, while it drove that path; for the window's simulated disc, from the plan."""
     out = []
-    sent = tl.kind("sent")
     for e in tl.kind("telemetry"):
-        line = _latest(sent, e["t"])
+        line = tl.last("sent", e["t"])
         pose = e.get("true") or ([e["x"], e["y"]] if e.get("x") is not None else None)
         if line is None or pose is None or e.get("mode") != "auto" or e.get("state") not in (
                 "driving", "arrived"):
@@ -28,19 +24,10 @@ def xtrack_series(tl: Timeline) -> list[tuple[float, float]]:
         out.append((e["t"], distance_to_polyline((pose[0], pose[1]),
                                                  [tuple(p) for p in line["metres"]])))
     for e in tl.kind("disc"):
-        plan = _latest(tl.kind("plan"), e["t"])
+        plan = tl.last("plan", e["t"])
         if plan is not None and plan["metres"]:
             out.append((e["t"], distance_to_polyline((e["x"], e["y"]),
                                                      [tuple(p) for p in plan["metres"]])))
-    return out
-
-
-def _latest(events: list[dict[str, Any]], t: float) -> dict[str, Any] | None:
-    out = None
-    for e in events:
-        if e["t"] > t:
-            break
-        out = e
     return out
 
 

@@ -19,6 +19,7 @@ class Moment:
     t: float
     map: dict[str, Any] | None = None
     plan: dict[str, Any] | None = None
+    sent: dict[str, Any] | None = None  # the last path given to the robot
     telemetry: dict[str, Any] | None = None
     reported: list[Point] = field(default_factory=list)
     true: list[Point] = field(default_factory=list)
@@ -52,20 +53,21 @@ class Timeline:
     def _count(self, kind: str, t: float) -> int:
         return bisect.bisect_right(self._times.get(kind, []), t)
 
-    def _last(self, kind: str, t: float) -> dict[str, Any] | None:
+    def last(self, kind: str, t: float) -> dict[str, Any] | None:
+        """The last event of ``kind`` at or before ``t``, or None."""
         n = self._count(kind, t)
         return self.kind(kind)[n - 1] if n else None
 
     def at(self, t: float) -> Moment:
         """The state of the session at ``t`` seconds (clamped to the log's span)."""
         t = min(max(t, 0.0), self.duration)
-        status = self._last("status", t)
+        status = self.last("status", t)
         return Moment(
-            t=t, map=self._last("map", t), plan=self._last("plan", t),
-            telemetry=self._last("telemetry", t),
+            t=t, map=self.last("map", t), plan=self.last("plan", t), sent=self.last("sent", t),
+            telemetry=self.last("telemetry", t),
             reported=self._reported[:bisect.bisect_right(self._reported_t, t)],
             true=self._true[:bisect.bisect_right(self._true_t, t)],
-            disc=self._disc[:self._count("disc", t)], explore=self._last("explore", t),
+            disc=self._disc[:self._count("disc", t)], explore=self.last("explore", t),
             commands=self.kind("command")[max(0, self._count("command", t) - 6):
                                           self._count("command", t)],
             status=status.get("text", "") if status else "")
