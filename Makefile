@@ -74,7 +74,7 @@ fuzz: sysdeps
 	mkdir -p build/fuzz/corpus
 	cmake -S firmware/host -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DROBOT_FUZZ=ON >/dev/null
 	cmake --build build/fuzz --target fuzz_protocol -j2
-	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus
+	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus firmware/test/fuzz/seeds
 
 clean:
 	rm -rf build $(VENV) .pytest_cache .hypothesis

@@ -1,5 +1,6 @@
 """The authenticated link against the real robot-sim with --key-file: no key, wrong key, a
-digest replayed from another connection, the right key, and every client that connects."""
+tag replayed from another connection, the right key, the sealed session, and every client that
+connects. The handshake here is written from docs/SECURITY.md, independent of pathbot.link."""
 
 from __future__ import annotations
 
@@ -35,8 +36,20 @@ def keyed_sim(key_file):
     sim.stop()
 
 
-def digest(key: str, nonce: str) -> str:
-    return hmac.new(key.encode(), nonce.encode(), hashlib.sha256).hexdigest()
+def mac(key: str | bytes, message: str) -> bytes:
+    key = key.encode() if isinstance(key, str) else key
+    return hmac.new(key, message.encode(), hashlib.sha256).digest()
+
+
+def role(key: str, name: str, rn: str, cn: str) -> bytes:
+    return mac(key, f"pathbot-auth1 {name} {rn} {cn}")
+
+
+CN = "0123456789abcdef" * 2
+
+
+def auth_line(key: str, rn: str, cn: str = CN) -> str:
+    return f"auth {cn} {role(key, 'client', rn, cn).hex()}"
 
 
 def nonce(conn: Line) -> str:
@@ -44,6 +57,32 @@ def nonce(conn: Line) -> str:
     assert word == "nonce" and len(value) >= 32 and value == value.lower()
     int(value, 16)
     return value
+
+
+class Sealed:
+    """A sealed session over a raw Line, from the documented format."""
+
+    def __init__(self, conn: Line, key: str = KEY) -> None:
+        self.conn = conn
+        rn = nonce(conn)
+        assert conn.ask(auth_line(key, rn)) == "ok " + role(key, "robot", rn, CN).hex()
+        self.sk = role(key, "session", rn, CN)
+        self.out = self.inn = 0
+
+    def tag(self, d: str, seq: int, body: str) -> str:
+        return mac(self.sk, f"{d} {seq} {body}")[:16].hex()
+
+    def line(self, body: str) -> str:
+        text = f"{self.out} {self.tag('c', self.out, body)} {body}"
+        self.out += 1
+        return text
+
+    def ask(self, body: str) -> str:
+        raw = self.conn.ask(self.line(body))
+        seq, tag, reply = raw.split(" ", 2)
+        assert int(seq) == self.inn and tag == self.tag("r", self.inn, reply), raw
+        self.inn += 1
+        return reply
 
 
 def test_without_a_key_only_greetings_are_served(keyed_sim):
@@ -55,48 +94,79 @@ def test_without_a_key_only_greetings_are_served(keyed_sim):
     assert c.ask("close") == "ok"
 
 
-def test_the_right_key_unlocks_everything(keyed_sim):
-    c = Line(keyed_sim.port)
-    n = nonce(c)
-    assert c.ask(f"auth {digest(KEY, n)}") == "ok"
+def test_the_right_key_unlocks_everything_sealed(keyed_sim):
+    c = Sealed(Line(keyed_sim.port))
     assert "auth=on" in c.ask("getStatus")
     assert c.ask("setMode manual") == "ok"
+    assert c.ask("hello") == "error already authenticated"
+    assert c.ask("x" * 256).startswith("error unknown command")
+    assert c.ask("x" * 257) == "error line too long"
 
 
 def test_a_wrong_key_waits_and_three_failures_close(keyed_sim):
     c = Line(keyed_sim.port)
     t0 = time.monotonic()
-    assert c.ask(f"auth {digest('wrong', nonce(c))}") == "error auth failed"
+    assert c.ask(auth_line("wrong", nonce(c))) == "error auth failed"
     assert time.monotonic() - t0 >= 0.9
     # a request sent during the delay waits behind the failure, in order
-    c.send(b"auth 00\nping\n")
+    c.send(f"auth {CN} 00\nping\n".encode())
     assert c.reply() == "error auth failed"
     assert c.reply() == "pong"
-    assert c.ask(f"auth {digest(KEY, 'not the nonce')}") == "error auth failed"
+    assert c.ask(auth_line(KEY, "not the nonce")) == "error auth failed"
     assert c.sock.recv(100) == b""  # closed after the third failure
 
 
-def test_a_digest_from_another_connection_is_refused(keyed_sim):
+def test_the_one_way_auth_of_protocol_3_is_refused(keyed_sim):
+    c = Line(keyed_sim.port)
+    n = nonce(c)
+    old = hmac.new(KEY.encode(), n.encode(), hashlib.sha256).hexdigest()
+    assert c.ask(f"auth {old}") == "error auth needs mutual authentication: update the client"
+    assert c.ask("getStatus") == "error unauthorized"
+
+
+def test_a_tag_from_another_connection_is_refused(keyed_sim):
     a, b = Line(keyed_sim.port), Line(keyed_sim.port)
     na, nb = nonce(a), nonce(b)
     assert na != nb
-    assert a.ask(f"auth {digest(KEY, na)}") == "ok"
-    # b replays a's (valid, observed) digest: its own nonce differs
-    assert b.ask(f"auth {digest(KEY, na)}") == "error auth failed"
+    assert a.ask(auth_line(KEY, na)).startswith("ok ")
+    # b replays a's (valid, observed) tag: its own nonce differs
+    assert b.ask(auth_line(KEY, na)) == "error auth failed"
     assert b.ask("getStatus") == "error unauthorized"
     # and a nonce is good for one attempt: replaying on the same connection fails too
     a2 = Line(keyed_sim.port)
     n2 = nonce(a2)
-    assert a2.ask(f"auth {digest('x', n2)}") == "error auth failed"
-    assert a2.ask(f"auth {digest(KEY, n2)}") == "error auth failed"
+    assert a2.ask(auth_line("x", n2)) == "error auth failed"
+    assert a2.ask(auth_line(KEY, n2)) == "error auth failed"
+
+
+def test_an_unsealed_or_replayed_line_ends_the_session_and_stops(keyed_sim):
+    owner = Sealed(Line(keyed_sim.port))
+    for cmd in ("setDeadman 10000", "setMode auto", "setPose 0 0 0", "path add 5 0", "path start"):
+        assert owner.ask(cmd) == "ok", cmd
+    watcher = Sealed(Line(keyed_sim.port))
+    assert "state=driving" in watcher.ask("getStatus")
+    replayed = owner.line("getPose")
+    owner.conn.send((replayed + "\n").encode())
+    owner.conn.reply()
+    owner.conn.send((replayed + "\n").encode())  # the same line again
+    assert owner.conn.reply() == "error session broken: a line failed its seal"
+    assert owner.conn.sock.recv(100) == b""
+    status = watcher.ask("getStatus")
+    assert "state=stopped" in status and "reason=stop" in status  # stopped for the broken seal
+    injected = Line(keyed_sim.port)
+    Sealed(injected)
+    assert injected.ask("forward") == "error session broken: a line failed its seal"
 
 
 def test_an_open_robot_says_so(robot_sim):
     c = Line(robot_sim.port)
     assert c.ask("hello") == "open"
     assert "auth=off" in c.ask("getStatus")
-    with RobotClient(robot_sim.host, robot_sim.port, key=b"any") as rc:  # a key does no harm
+    with RobotClient(robot_sim.host, robot_sim.port) as rc:
         assert rc.ping() > 0
+    # a client with a key refuses an open robot: it may be someone posing as yours
+    with pytest.raises(AuthFailed, match="has no key .* but a key was given"):
+        RobotClient(robot_sim.host, robot_sim.port, key=b"any").connect()
 
 
 def test_seed_framing_is_off_while_a_key_is_set(key_file):
@@ -168,3 +238,19 @@ def test_robot_sim_refuses_a_bad_key_file(tmp_path):
     r = subprocess.run([exe, "--port", "0", "--key-file", str(p)], capture_output=True, text=True,
                        timeout=10)
     assert r.returncode == 2 and "empty" in r.stderr
+
+
+def test_the_documented_example_holds():
+    """docs/PROTOCOL.md's example, recomputed from the documented formulas."""
+    text = (ROOT / "docs" / "PROTOCOL.md").read_text()
+    block = text[text.index("->> hello"):text.index("```", text.index("->> hello"))].splitlines()
+    rn = block[1].split()[-1]
+    _, cn, tag = block[2].split()[1:]
+    key = "correct horse battery"
+    assert tag == role(key, "client", rn, cn).hex()
+    assert block[3].split()[-1] == role(key, "robot", rn, cn).hex()
+    sk = role(key, "session", rn, cn)
+    for i, line in enumerate(block[4:8]):
+        seq, t, body = line.split(" ", 1)[1].split(" ", 2)
+        d = "c" if line.startswith("->>") else "r"
+        assert t == mac(sk, f"{d} {seq} {body}")[:16].hex() and int(seq) == i // 2

@@ -169,4 +169,4 @@ def test_make_runs_robot_sim_is_found_over_mdns_for_real(tmp_path):
     assert p.returncode == 0, p.stdout + p.stderr
     lines = [ln for ln in p.stdout.splitlines() if ln.startswith("robot-sim on")]
     assert lines, p.stdout + p.stderr
-    assert "127.0.0.1:3333" in lines[0] and "proto 3" in lines[0]
+    assert "127.0.0.1:3333" in lines[0] and "proto 4" in lines[0]

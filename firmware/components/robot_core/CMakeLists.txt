@@ -1,7 +1,7 @@
 # robot_core: portable C++17, no ESP-IDF and no Asio. Built by ESP-IDF as a component
 # and by firmware/host as a plain static library.
 set(ROBOT_CORE_SRCS
-    src/auth.cpp src/battery.cpp src/bridge.cpp src/status_leds.cpp src/line_framer.cpp src/seed_framer.cpp src/protocol.cpp src/pid.cpp src/odometry.cpp
+    src/auth.cpp src/sealed_channel.cpp src/battery.cpp src/bridge.cpp src/status_leds.cpp src/line_framer.cpp src/seed_framer.cpp src/protocol.cpp src/pid.cpp src/odometry.cpp
     src/follower.cpp src/moves.cpp src/move_commands.cpp src/wheel.cpp src/robot.cpp)
 
 if(ESP_PLATFORM)

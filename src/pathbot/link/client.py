@@ -2,12 +2,15 @@
 
 from __future__ import annotations
 
+import hmac
+import secrets
 import socket
 import time
 from collections.abc import Callable
 
 from . import protocol as P
-from .keys import respond
+from .keys import handshake
+from .sealed import SealedChannel
 
 
 class LinkError(Exception):
@@ -50,6 +53,7 @@ class Unauthorized(RobotError, AuthFailed):
 
 
 MAX_REPLY = 64 * 1024
+MAX_LINE = 256  # the robot's request line limit in bytes (RobotConfig::max_line)
 
 
 class RobotClient:
@@ -64,6 +68,7 @@ class RobotClient:
         self.key, self.deadline = key, deadline
         self.sock: socket.socket | None = None
         self.buf = b""
+        self.channel: SealedChannel | None = None  # the sealed session, once authenticated
         # Called as tap(line, reply, error, seconds) after every request (a session Recorder).
         self.tap: Callable[[str, str | None, str | None, float], None] | None = None
 
@@ -93,7 +98,7 @@ class RobotClient:
         except OSError as e:
             raise LinkRefused(f"cannot reach {self.where}: {e.strerror or e}") from None
         self.sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
-        self.buf = b""
+        self.buf, self.channel = b"", None
         try:  # a newline first: the robot frames this connection by lines from its first byte
             self.sock.sendall(b"\n")
         except OSError as e:
@@ -104,18 +109,29 @@ class RobotClient:
         return self
 
     def authenticate(self, key: bytes) -> None:
-        """hello, then auth with HMAC-SHA256(key, nonce); an open robot needs nothing."""
+        """Mutual authentication: both sides prove the key, then every line is sealed."""
         reply = self.request("hello")
         if reply == "open":
-            return
-        word, _, nonce = reply.partition(" ")
-        if word != "nonce" or not nonce:
+            self.close()  # a robot without a key, or someone posing as one to get past it
+            raise AuthFailed(f"{self.where} has no key (its link is open) but a key was given: "
+                             "refusing (drop --key-file / PATHBOT_KEY_FILE for an open robot)")
+        word, _, robot_nonce = reply.partition(" ")
+        if word != "nonce" or not robot_nonce:
+            self.close()
             raise LinkError(f"hello: expected a nonce, got {P.safe_text(reply)[:80]!r}")
+        client_nonce = secrets.token_hex(16)
+        tag = handshake(key, "client", robot_nonce, client_nonce).hex()
         try:
-            self._ok(f"auth {respond(key, nonce)}")
+            reply = self.request(f"auth {client_nonce} {tag}")
         except RobotError as e:
             self.close()
             raise AuthFailed(f"{self.where} refused the key ({e.reason})") from None
+        expected = "ok " + handshake(key, "robot", robot_nonce, client_nonce).hex()
+        if not hmac.compare_digest(reply.encode(), expected.encode()):
+            self.close()
+            raise AuthFailed(f"{self.where} could not prove that it knows the key: not your robot, "
+                             "or its key differs (or its firmware predates protocol 4)")
+        self.channel = SealedChannel(handshake(key, "session", robot_nonce, client_nonce))
 
     @property
     def connected(self) -> bool:
@@ -126,7 +142,7 @@ class RobotClient:
             try:
                 self.sock.close()
             finally:
-                self.sock = None
+                self.sock, self.channel = None, None
 
     def __enter__(self) -> RobotClient:
         return self if self.connected else self.connect()
@@ -156,9 +172,14 @@ class RobotClient:
             raise LinkLost("not connected")
         if "\n" in line or "\r" in line:
             raise ValueError("a request is one line")
+        data = line.encode("utf-8")
+        if self.channel is not None:
+            if len(data) > MAX_LINE:
+                raise ValueError(f"a request is at most {MAX_LINE} bytes")
+            data = self.channel.seal(data)
         try:
             self.sock.settimeout(self._budget(line))
-            self.sock.sendall(line.encode("utf-8") + b"\n")
+            self.sock.sendall(data + b"\n")
             reply = self._read_line(line)
         except TimeoutError:
             self.close()
@@ -188,7 +209,19 @@ class RobotClient:
                 self.close()
                 raise LinkLost("reply line too long: not a pathbot robot?")
         line, self.buf = self.buf.split(b"\n", 1)
-        return line.decode("utf-8", "backslashreplace").rstrip("\r")
+        line = line.rstrip(b"\r")
+        if self.channel is not None:
+            body = self.channel.open(line)
+            if body is None:
+                self.close()
+                if line.startswith(b"error session broken"):
+                    why = P.safe_text(line[6:].decode("utf-8", "replace"))
+                    raise LinkLost(f"the robot ended the session ({why}): a line was changed on "
+                                   "the way; the robot stopped")
+                raise LinkLost("a reply failed its seal: something between this computer and the "
+                               "robot changed, injected or replayed it; disconnected")
+            line = body
+        return line.decode("utf-8", "backslashreplace")
 
     def _ok(self, line: str) -> None:
         reply = self.request(line)

@@ -1,5 +1,5 @@
-"""The link key (docs/SECURITY.md): one line of text, read from a key file, and the answer to
-the robot's challenge, HMAC-SHA256(key, nonce hex)."""
+"""The link key (docs/SECURITY.md): one line of text, read from a key file, and the
+handshake's proofs, HMAC-SHA256(key, "pathbot-auth1 ROLE ROBOT_NONCE CLIENT_NONCE")."""
 
 from __future__ import annotations
 
@@ -83,6 +83,7 @@ def key_from_text(text: str) -> bytes | None:
     return text.encode("utf-8") or None
 
 
-def respond(key: bytes, nonce_hex: str) -> str:
-    """The ``auth`` argument for a ``nonce`` reply."""
-    return hmac.new(key, nonce_hex.encode("ascii"), hashlib.sha256).hexdigest()
+def handshake(key: bytes, role: str, robot_nonce: str, client_nonce: str) -> bytes:
+    """The handshake's MAC for ``role`` (client, robot or session), as the robot computes it."""
+    message = f"pathbot-auth1 {role} {robot_nonce} {client_nonce}".encode("ascii")
+    return hmac.new(key, message, hashlib.sha256).digest()

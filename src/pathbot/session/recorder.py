@@ -61,8 +61,10 @@ class Recorder:
 
     def command(self, line: str, reply: str | None, error: str | None, seconds: float) -> None:
         """A request to the robot and its reply (or why there was none); the tap of RobotClient."""
-        if line.startswith("auth "):
-            line = "auth <digest>"  # nothing derived from the key goes into a log
+        if line.startswith("auth "):  # nothing derived from the key goes into a log
+            line = "auth <nonce> <tag>"
+            if reply is not None and reply.startswith("ok "):
+                reply = "ok <proof>"
         self.event("command", line=line, reply=reply, error=error, ms=round(seconds * 1000, 3))
 
     def close(self, **summary: Any) -> None:

@@ -16,7 +16,7 @@ constexpr const char* kHelp =
     "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
     "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
-    "getBattery getLeds getVersion hello auth(HEX) help close";
+    "getBattery getLeds getVersion hello auth(CNONCE TAG) help close";
 
 constexpr double kMoveYawRate = 1.5;  // rad/s for the relative turns
 

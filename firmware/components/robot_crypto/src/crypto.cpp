@@ -24,10 +24,12 @@ bool hmac_sha256(std::string_view key, std::string_view message, uint8_t* out) {
                            out) == 0;
 }
 
-bool PlatformCrypto::verify(std::string_view key, std::string_view message, const uint8_t* mac) {
-    uint8_t expected[kMacBytes];
-    if (!hmac_sha256(key, message, expected)) return false;
-    return mbedtls_ct_memcmp(expected, mac, kMacBytes) == 0;
+bool PlatformCrypto::mac(std::string_view key, std::string_view message, uint8_t* out) {
+    return hmac_sha256(key, message, out);
+}
+
+bool PlatformCrypto::equal(const uint8_t* a, const uint8_t* b, std::size_t n) {
+    return mbedtls_ct_memcmp(a, b, n) == 0;
 }
 
 #ifdef ESP_PLATFORM

@@ -9,7 +9,10 @@ namespace robot_net {
 
 Session::Session(asio::ip::tcp::socket socket, Server& server, int id)
     : socket_(std::move(socket)), server_(server), id_(id),
-      framer_(server.cfg_.max_line, server.auth_.key.empty() || server.auth_.seed_allowed),
+      // with a key, a sealed line carries its sequence number and tag on top of the command
+      framer_(server.auth_.key.empty() ? server.cfg_.max_line
+                                       : robot::AuthGate::raw_limit(server.cfg_.max_line),
+              server.auth_.key.empty() || server.auth_.seed_allowed),
       gate_(server.auth_.key, server.auth_.crypto), pause_timer_(server.io_),
       auth_timer_(server.io_), deadline_timer_(server.io_), opened_(Clock::now()),
       progress_timer_(server.io_), last_rx_(Clock::now()) {}
@@ -69,36 +72,58 @@ void Session::handle(std::string_view line, robot::FrameError err) {
 
 void Session::serve(std::string_view line, robot::FrameError err) {
     if (err != robot::FrameError::None) {
-        send(robot::Robot::frame_error(err).text);
+        if (gate_.sealed()) broken("error session broken: a line too long to check");
+        else send(robot::Robot::frame_error(err).text);
         return;
     }
-    if (probation_ && !gate_.authenticated()) {  // only a handshake until it has a slot
-        const std::string_view cmd = line.substr(0, line.find(' '));
-        if (cmd != "hello" && cmd != "auth" && cmd != "close") {
-            close_with("error busy");
-            return;
-        }
+    const std::string_view cmd = line.substr(0, line.find(' '));
+    if (probation_ && !gate_.authenticated() && cmd != "hello" && cmd != "auth" && cmd != "close") {
+        close_with("error busy");  // only a handshake until it has a slot
+        return;
+    }
+    if (framer_.framing() == robot::Framing::Seed && (cmd == "hello" || cmd == "auth")) {
+        send("error authentication needs line framing");
+        return;
     }
     const robot::AuthGate::Result g = gate_.on_request(line);
-    if (g.verdict == robot::AuthGate::Verdict::Reply) {
-        send(g.text);
+    switch (g.verdict) {
+    case robot::AuthGate::Verdict::Reply: send(g.text); return;
+    case robot::AuthGate::Verdict::Authenticated: authenticated(g.text); return;
+    case robot::AuthGate::Verdict::Broken: broken(g.text); return;
+    case robot::AuthGate::Verdict::Fail:
+    case robot::AuthGate::Verdict::FailClose: delay_failure(g); return;
+    case robot::AuthGate::Verdict::Serve: break;
+    }
+    if (g.body.size() > server_.cfg_.max_line) {
+        send(robot::Robot::frame_error(robot::FrameError::TooLong).text);
         return;
     }
-    if (g.verdict != robot::AuthGate::Verdict::Serve) {
-        delay_failure(g);
-        return;
-    }
-    if (gate_.required() && gate_.authenticated() && line.rfind("auth", 0) == 0) {
-        deadline_timer_.cancel();
-        server_.auth_succeeded();
-        if (probation_ && !server_.promote(*this)) {
-            close_with("error busy");  // every slot holds an authenticated client
-            return;
-        }
-    }
-    robot::Reply r = server_.robot_.handle(id_, line);
+    robot::Reply r = server_.robot_.handle(id_, g.body);
     if (r.close) closing_ = true;
     send(r.text);
+}
+
+// The key was right: the proof goes back unsealed, every later line is sealed.
+void Session::authenticated(const std::string& ok_proof) {
+    deadline_timer_.cancel();
+    server_.auth_succeeded();
+    if (probation_ && !server_.promote(*this)) {
+        closing_ = true;  // every slot holds an authenticated client
+        send_raw("error busy");
+        return;
+    }
+    send_raw(ok_proof);
+}
+
+// Someone between the client and the robot changed, dropped, injected or replayed a line:
+// stop the robot, say why (unsealed: the session cannot be trusted), and close.
+void Session::broken(const std::string& text) {
+    std::fprintf(stderr, "robot_net: session from %s broken (a line failed its seal): stopping\n",
+                 peer().c_str());
+    server_.robot_.handle(id_, "stop");
+    held_.clear();
+    closing_ = true;
+    send_raw(text);
 }
 
 // A failed auth is answered after kAuthFailDelay, and nothing after it is served before; the
@@ -150,7 +175,10 @@ void Session::arm_pause() {
     });
 }
 
-void Session::send(const std::string& text) {
+void Session::send(const std::string& text) { send_raw(gate_.outgoing(text)); }
+
+void Session::send_raw(const std::string& text) {
+    if (closed_) return;
     pending_ += text;
     if (framer_.framing() != robot::Framing::Seed) pending_.push_back('\n');  // seed: bare replies
     if (!writing_) flush();

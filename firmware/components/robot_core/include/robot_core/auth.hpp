@@ -1,31 +1,29 @@
-// Challenge and response of one connection (docs/SECURITY.md). `hello` gives a fresh nonce;
-// `auth HEX` must carry HMAC-SHA256(key, the nonce's hex text). Until then only ping, help,
-// hello, auth and close are served. The crypto is the platform's (AuthCrypto).
+// Mutual authentication and the protected session of one connection (docs/SECURITY.md).
+// `hello` gives the robot's nonce; `auth CNONCE TAG` carries the client's nonce and its proof;
+// `ok PROOF` is the robot's. From then on every line, both ways, is sealed by SealedChannel.
+// Until then only ping, help, hello, auth and close are served. The crypto is the platform's.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
-namespace robot {
+#include "robot_core/sealed_channel.hpp"
 
-// Randomness and HMAC of the platform: Mbed TLS on both, plus esp_fill_random or getrandom.
-class AuthCrypto {
-public:
-    static constexpr std::size_t kMacBytes = 32;
-    virtual ~AuthCrypto() = default;
-    virtual void random(uint8_t* out, std::size_t n) = 0;
-    // True when mac is HMAC-SHA256(key, message); compares in constant time.
-    virtual bool verify(std::string_view key, std::string_view message, const uint8_t* mac) = 0;
-};
+namespace robot {
 
 class AuthGate {
 public:
-    enum class Verdict { Serve, Reply, Fail, FailClose };
+    // Serve: run `body`. Reply: answer `text`. Authenticated: answer `text` (ok PROOF), the
+    // session is sealed from the next line. Fail/FailClose: a wrong key, answer late.
+    // Broken: a line failed its seal; answer `text` unsealed, stop and close.
+    enum class Verdict { Serve, Reply, Authenticated, Fail, FailClose, Broken };
     struct Result {
         Verdict verdict;
-        std::string text;  // the reply for Reply, Fail and FailClose
+        std::string text;
+        std::string body;  // for Serve: the command, unsealed
     };
     static constexpr int kMaxFailures = 3;
     static constexpr std::size_t kNonceBytes = 16;
@@ -33,13 +31,19 @@ public:
     // An empty key leaves the link open: every command is served and `hello` answers `open`.
     AuthGate(std::string_view key, AuthCrypto* crypto) : key_(key), crypto_(crypto) {}
     Result on_request(std::string_view line);
+    // A reply on its way out: sealed once the session is.
+    std::string outgoing(std::string_view text);
     bool required() const { return !key_.empty(); }
     bool authenticated() const { return key_.empty() || authenticated_; }
+    bool sealed() const { return channel_.has_value(); }
     int failures() const { return failures_; }
+    // The longest raw line a sealed session may send for a body of max_line bytes.
+    static std::size_t raw_limit(std::size_t max_line) { return max_line + SealedChannel::kOverhead; }
 
 private:
+    Result unseal(std::string_view line);
     Result hello();
-    Result auth(std::string_view digest_hex, bool one_argument);
+    Result auth(std::string_view client_nonce, std::string_view tag_hex, std::size_t words);
     Result fail();
 
     std::string key_;
@@ -47,10 +51,13 @@ private:
     std::string nonce_;  // hex text of the open challenge; empty when none is open
     bool authenticated_ = false;
     int failures_ = 0;
+    std::optional<SealedChannel> channel_;
 };
 
-// Lowercase hex of bytes, and back (exactly 2*n lowercase hex digits, or false).
-std::string to_hex(const uint8_t* data, std::size_t n);
-bool from_hex(std::string_view hex, uint8_t* out, std::size_t n);
+// The handshake's messages (domain-separated, so one can never stand in for another):
+// HMAC-SHA256(key, "pathbot-auth1 " ROLE " " ROBOT_NONCE " " CLIENT_NONCE), ROLE one of
+// client (the client's proof), robot (the robot's proof), session (the session key).
+std::string handshake_message(std::string_view role, std::string_view robot_nonce,
+                              std::string_view client_nonce);
 
 }  // namespace robot

@@ -5,6 +5,6 @@ namespace robot {
 
 constexpr const char* kFirmwareVersion = "0.4.0";
 // Bumped when a command or reply changes meaning (docs/PROTOCOL.md).
-constexpr const char* kProtocolVersion = "3";
+constexpr const char* kProtocolVersion = "4";
 
 }  // namespace robot

@@ -10,7 +10,8 @@ namespace robot_crypto {
 class PlatformCrypto : public robot::AuthCrypto {
 public:
     void random(uint8_t* out, std::size_t n) override;
-    bool verify(std::string_view key, std::string_view message, const uint8_t* mac) override;
+    bool mac(std::string_view key, std::string_view message, uint8_t* out) override;
+    bool equal(const uint8_t* a, const uint8_t* b, std::size_t n) override;
 };
 
 // HMAC-SHA256(key, message) into out[32]; false if Mbed TLS fails.

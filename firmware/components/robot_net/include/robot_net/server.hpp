@@ -57,7 +57,10 @@ private:
     void delay_failure(const robot::AuthGate::Result& result);
     void resume_reading();
     void arm_pause();
-    void send(const std::string& text);
+    void authenticated(const std::string& ok_proof);
+    void broken(const std::string& text);
+    void send(const std::string& text);      // sealed once the session is
+    void send_raw(const std::string& text);
     void flush();
     void write_some();
     void watch_progress();
