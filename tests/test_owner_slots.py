@@ -96,7 +96,7 @@ def test_parallel_guessing_is_slow_and_the_owner_still_gets_in(keyed):
                     f.write(b"hello\n")
                     f.readline()
                     while not stop.is_set():
-                        f.write(b"auth " + b"0" * 64 + b"\n")
+                        f.write(b"auth " + b"0" * 32 + b" " + b"0" * 64 + b"\n")
                         line = f.readline()
                         if line == b"error auth failed\n":
                             failures.append(time.monotonic() - t0)
