@@ -119,3 +119,32 @@ def _clips_open_box(x0, y0, x1, y1, bx, by) -> bool:
     tm = (t0 + t1) / 2
     mx, my = x0 + tm * dx, y0 + tm * dy
     return bx < mx < bx + 1 and by < my < by + 1
+
+
+def brute_weighted(walls, costs, sources, diagonal: bool, correction: bool) -> dict:
+    """Every free cell's least cost from the nearest of ``sources``: a move costs its length
+    times the mean of its two cells' costs (``costs`` None: all 1). Bellman-Ford."""
+    h, w = len(walls), len(walls[0])
+    c = costs or [[1] * w for _ in range(h)]
+    dist = {(x, y): math.inf for y in range(h) for x in range(w) if not walls[y][x]}
+    for s in sources:
+        if s in dist:
+            dist[s] = 0.0
+    changed = True
+    while changed:
+        changed = False
+        for (x, y), d in list(dist.items()):
+            if d == math.inf:
+                continue
+            for dx in (-1, 0, 1):
+                for dy in (-1, 0, 1):
+                    nb = (x + dx, y + dy)
+                    if (dx, dy) == (0, 0) or nb not in dist:
+                        continue
+                    if legal_step(walls, (x, y), nb, diagonal, correction):
+                        length = math.sqrt(2) if dx and dy else 1.0
+                        nd = d + length * (c[y][x] + c[nb[1]][nb[0]]) / 2
+                        if nd < dist[nb] - 1e-12:
+                            dist[nb] = nd
+                            changed = True
+    return dist

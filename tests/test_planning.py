@@ -210,7 +210,7 @@ def test_grid_round_trip_and_errors():
     with pytest.raises(ValueError):
         PlanOptions(weight=float("nan"))
     with pytest.raises(ValueError):
-        PlanOptions(algorithm="bfs")
+        PlanOptions(algorithm="bfs-plus")
 
 
 @settings(max_examples=300, deadline=None)

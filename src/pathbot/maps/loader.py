@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 from ..planning import PlanOptions
@@ -44,8 +45,14 @@ def detect(path: Path, head: bytes) -> str:
 
 
 def load_any(path: str | Path) -> MapDoc:
-    """Read any map pathbot knows; every problem is a one-line MapError naming the file."""
-    path = Path(path)
+    """Read any map pathbot knows; every problem is a one-line MapError naming the file. Its
+    planner options carry its cell size (for the time objective's drive model)."""
+    doc = _load(Path(path))
+    doc.options = replace(doc.options, cell_size=doc.cell_size)
+    return doc
+
+
+def _load(path: Path) -> MapDoc:
     data = read_bytes(path)
     kind = detect(path, data[:SNIFF])
     if kind == "json":

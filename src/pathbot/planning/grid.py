@@ -9,15 +9,23 @@ Cell = tuple[int, int]
 T = TypeVar("T")
 
 
+MAX_COST = 255
+
+
 class Grid:
-    """A width x height grid of free (1) and blocked (0) cells.
+    """A width x height grid of free (1) and blocked (0) cells, with an optional cost layer.
 
     Storage is a flat ``bytearray`` with a one-cell blocked border, so the
     planners never need bounds checks: cell (x, y) lives at
     ``(y + 1) * stride + (x + 1)`` where ``stride = width + 2``.
+
+    ``costs`` (None: every cell costs 1) is a bytearray of the same layout holding each
+    cell's traversal cost, 1..MAX_COST; a move between neighbours costs its length times
+    the mean of the two cells' costs. The border holds MAX_COST, so ``min(costs)`` is a
+    lower bound of every cell's cost.
     """
 
-    __slots__ = ("width", "height", "stride", "cells", "_derived")
+    __slots__ = ("width", "height", "stride", "cells", "costs", "_derived")
 
     def __init__(self, width: int, height: int, cells: bytearray | None = None) -> None:
         if width < 1 or height < 1:
@@ -34,7 +42,8 @@ class Grid:
         elif len(cells) != size:
             raise ValueError("padded cell buffer has the wrong size")
         self.cells = cells
-        self._derived: tuple[bytes, dict] | None = None
+        self.costs: bytearray | None = None
+        self._derived: tuple[bytes, bytes | None, dict] | None = None
 
     @classmethod
     def from_rows(cls, rows: Sequence[str] | Sequence[Sequence[bool]],
@@ -82,6 +91,46 @@ class Grid:
             raise IndexError(f"cell ({x}, {y}) is off the {self.width}x{self.height} grid")
         self.cells[self.index(x, y)] = 0 if blocked else 1
 
+    def cost(self, x: int, y: int) -> int:
+        """The traversal cost of cell (x, y): 1 unless the cost layer says more."""
+        return 1 if self.costs is None else self.costs[self.index(x, y)]
+
+    def set_cost(self, x: int, y: int, cost: int) -> None:
+        """Give cell (x, y) a traversal cost of 1..MAX_COST (the layer is made on first use)."""
+        if not self.in_bounds(x, y):
+            raise IndexError(f"cell ({x}, {y}) is off the {self.width}x{self.height} grid")
+        if not (isinstance(cost, int) and 1 <= cost <= MAX_COST):
+            raise ValueError(f"a cell's cost is a whole number 1..{MAX_COST}, got {cost!r}")
+        if self.costs is None:
+            if cost == 1:
+                return
+            self.costs = self.uniform_costs()
+        self.costs[self.index(x, y)] = cost
+
+    def uniform_costs(self) -> bytearray:
+        """A cost layer of this grid's layout with every cell at 1 (the border at MAX_COST)."""
+        layer = bytearray([MAX_COST]) * len(self.cells)
+        for y in range(self.height):
+            start = (y + 1) * self.stride + 1
+            layer[start:start + self.width] = b"\x01" * self.width
+        return layer
+
+    @property
+    def weighted(self) -> bool:
+        """True if some cell costs more than 1."""
+        return self.costs is not None and any(c > 1 for c in self.cost_rows_max())
+
+    def cost_rows_max(self) -> list[int]:
+        """The largest cost of each row (1 for a grid without a cost layer)."""
+        if self.costs is None:
+            return [1] * self.height
+        s, w = self.stride, self.width
+        return [max(self.costs[(y + 1) * s + 1:(y + 1) * s + 1 + w]) for y in range(self.height)]
+
+    def min_cost(self) -> int:
+        """A lower bound of every cell's cost (the heuristics are scaled by it)."""
+        return 1 if self.costs is None else min(self.costs)
+
     def blocked_cells(self) -> list[Cell]:
         """Every blocked cell, row by row."""
         return [(x, y) for y in range(self.height) for x in range(self.width)
@@ -95,18 +144,21 @@ class Grid:
     def derived(self, key: str, build: Callable[[Grid], T]) -> T:
         """``build(self)``, computed once per cell content and reused while the cells stay the same."""
         cache = self._derived
-        if cache is None or cache[0] != self.cells:
-            cache = self._derived = (bytes(self.cells), {})
-        if key not in cache[1]:
-            cache[1][key] = build(self)
-        return cache[1][key]
+        if cache is None or cache[0] != self.cells or cache[1] != self.costs:
+            cache = self._derived = (bytes(self.cells),
+                                     None if self.costs is None else bytes(self.costs), {})
+        if key not in cache[2]:
+            cache[2][key] = build(self)
+        return cache[2][key]
 
     def content_token(self) -> object:
         """An object that stays the same while the cells do: cheap change detection, no copy."""
         return self.derived("content token", lambda g: object())
 
     def copy(self) -> Grid:
-        return Grid(self.width, self.height, bytearray(self.cells))
+        g = Grid(self.width, self.height, bytearray(self.cells))
+        g.costs = None if self.costs is None else bytearray(self.costs)
+        return g
 
     def to_rows(self, wall: str = "#", free: str = ".") -> list[str]:
         """Text rows, one character a cell."""
@@ -115,7 +167,8 @@ class Grid:
 
     def __eq__(self, other: object) -> bool:
         return (isinstance(other, Grid) and self.width == other.width
-                and self.height == other.height and self.cells == other.cells)
+                and self.height == other.height and self.cells == other.cells
+                and (self.costs or self.uniform_costs()) == (other.costs or other.uniform_costs()))
 
     def __repr__(self) -> str:
         return f"Grid({self.width}x{self.height})"

@@ -24,20 +24,20 @@ def apply_cells(grid: Grid, cells: bytes | bytearray) -> list[int]:
     if not changed:
         return changed
     cache = grid._derived
-    fresh = cache is not None and cache[0] == grid.cells
+    fresh = cache is not None and cache[0] == grid.cells and cache[1] == grid.costs
     grid.cells[:] = cells
     if not fresh or len(changed) > max(64, MAX_SHARE * grid.width * grid.height):
         grid._derived = None
         return changed
     carried = {}
-    for key, value in cache[1].items():
+    for key, value in cache[2].items():
         if key == "jps":
             carried[key] = update_jump_index(grid, value, changed)
         elif key.startswith("inflate "):
             _, radius, edge = key.split(" ")
             update_inflated(grid, value, float(radius), edge == "True", changed)
             carried[key] = value
-    grid._derived = (bytes(grid.cells), carried)
+    grid._derived = (bytes(grid.cells), cache[1], carried)
     return changed
 
 

@@ -2,58 +2,135 @@
 
 from __future__ import annotations
 
+import math
 import time
+from collections.abc import Sequence
+from dataclasses import replace
 
 from . import astar, jps
+from .finders import EUCLIDEAN_ONLY, FINDERS, space_for
 from .grid import Cell, Grid
 from .heuristics import is_admissible
 from .inflate import inflate
-from .result import NoPath, PlanOptions, PlanResult
+from .limits import Budget, SearchLimit
+from .result import ANY_ANGLE, OPTIMAL, NoPath, PlanOptions, PlanResult
+
+IDA_DEFAULT_LIMIT = 10.0
 
 
 def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None,
-         **overrides: object) -> PlanResult:
-    """Plan from ``start`` to ``goal`` on ``grid``; keyword overrides patch ``options``."""
+         goals: Sequence[Cell] = (), **overrides: object) -> PlanResult:
+    """Plan from ``start`` to ``goal`` (or the nearest of ``goal`` and ``goals``) on ``grid``;
+    keyword overrides patch ``options``."""
     opts = options or PlanOptions()
     if overrides:
         opts = PlanOptions(**{**opts.__dict__, **overrides})
-    heuristic = "zero" if opts.algorithm == "dijkstra" else opts.heuristic
-    admissible = is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
-    algorithm, note = _effective_algorithm(opts)
-    if algorithm == "jps":  # generate the search code before the clock starts
+    if opts.objective == "time":
+        from .travel_time import plan_time
+        return plan_time(grid, start, goal, opts, goals)
+    targets = list(dict.fromkeys([goal, *goals]))
+    algorithm, note = _effective_algorithm(opts, grid, len(targets) > 1)
+    admissible = _optimal(algorithm, opts, grid)
+    fast = _fast(algorithm, opts, grid, targets)
+    heuristic = "zero" if algorithm == "dijkstra" else opts.heuristic
+    if fast and algorithm == "jps":  # generate the search code before the clock starts
         jps.prepare(heuristic, opts.weight, opts.d1, opts.d2)
-    else:
+    elif fast:
         astar.prepare(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     t0 = time.perf_counter()
 
-    def fail(reason: NoPath) -> PlanResult:
-        return PlanResult([], None, 0, [], time.perf_counter() - t0, admissible,
-                          algorithm, reason, note, opts)
+    def fail(reason: NoPath, expanded: list[int] = (), work: Grid | None = None) -> PlanResult:
+        cells = [work.coords(i) for i in expanded] if work is not None else []
+        return PlanResult([], None, len(cells), cells, time.perf_counter() - t0, admissible,
+                          algorithm, reason, note, opts, work)
 
-    for cell, off, wall in ((start, NoPath.START_OFF_GRID, NoPath.START_BLOCKED),
-                            (goal, NoPath.GOAL_OFF_GRID, NoPath.GOAL_BLOCKED)):
-        if not grid.in_bounds(*cell):
-            return fail(off)
-        if not grid.is_free(*cell):
-            return fail(wall)
-    work = grid
-    if opts.inflation > 0:
-        work = inflated_grid(grid, opts.inflation, opts.body)
+    reason = _check_cells(grid, start, targets)
+    if reason is not None:
+        return _nearest(grid, start, goal, opts, fail(reason)) if opts.nearest else fail(reason)
+    work = inflated_grid(grid, opts.inflation, opts.body) if opts.inflation > 0 else grid
+    if work is not grid:
         if not work.is_free(*start):
             return fail(NoPath.START_INFLATED)
-        if not work.is_free(*goal):
-            return fail(NoPath.GOAL_INFLATED)
-    s, gl = work.index(*start), work.index(*goal)
-    if algorithm == "jps":
-        path, cost, expanded = jps.jps_search(work, s, gl, heuristic, opts.weight, opts.d1, opts.d2)
+        if not all(work.is_free(*t) for t in targets):
+            failed = fail(NoPath.GOAL_INFLATED)
+            return _nearest(grid, start, goal, opts, failed) if opts.nearest else failed
+    s = work.index(*start)
+    if fast:
+        path, cost, expanded = _fast_search(work, s, work.index(*goal), algorithm, heuristic, opts)
     else:
-        path, cost, expanded = astar.astar_search(work, s, gl, heuristic, opts.weight, opts.diagonal,
-                                            opts.corner_correction, opts.d1, opts.d2)
-    elapsed = time.perf_counter() - t0
+        space = space_for(work, [work.index(*t) for t in targets], opts, algorithm)
+        limit = opts.time_limit or (IDA_DEFAULT_LIMIT if algorithm == "ida" else 0.0)
+        try:
+            path, cost, expanded = FINDERS[algorithm](space, s, Budget(opts.max_expansions, limit), opts)
+        except SearchLimit as e:
+            result = fail(NoPath.SEARCH_LIMIT, work=work)
+            result.note = "; ".join(filter(None, [note, f"the search stopped after {e}"]))
+            return result
     coords = work.coords
-    return PlanResult([coords(i) for i in path], cost, len(expanded),
-                      [coords(i) for i in expanded], elapsed, admissible, algorithm,
-                      None if cost is not None else NoPath.UNREACHABLE, note, opts, work)
+    result = PlanResult([coords(i) for i in path], cost, len(expanded), [coords(i) for i in expanded],
+                        time.perf_counter() - t0, admissible, algorithm,
+                        None if cost is not None else NoPath.UNREACHABLE, note, opts, work)
+    if not result.found and opts.nearest:
+        return _nearest(grid, start, goal, opts, result)
+    return result
+
+
+def _check_cells(grid: Grid, start: Cell, targets: list[Cell]) -> NoPath | None:
+    """Why the start or a goal cannot be used, or None."""
+    if not grid.in_bounds(*start):
+        return NoPath.START_OFF_GRID
+    if not grid.is_free(*start):
+        return NoPath.START_BLOCKED
+    for t in targets:
+        if not grid.in_bounds(*t):
+            return NoPath.GOAL_OFF_GRID
+        if not grid.is_free(*t):
+            return NoPath.GOAL_BLOCKED
+    return None
+
+
+def _fast(algorithm: str, opts: PlanOptions, grid: Grid, targets: list[Cell]) -> bool:
+    """The generated A*/Dijkstra/JPS loops serve one goal, uniform costs and no limits."""
+    return (algorithm in ("astar", "dijkstra", "jps") and len(targets) == 1 and not grid.weighted
+            and opts.tolerance <= 0 and not opts.max_expansions and not opts.time_limit)
+
+
+def _fast_search(work: Grid, s: int, gl: int, algorithm: str, heuristic: str, opts: PlanOptions):
+    if algorithm == "jps":
+        return jps.jps_search(work, s, gl, heuristic, opts.weight, opts.d1, opts.d2)
+    return astar.astar_search(work, s, gl, heuristic, opts.weight, opts.diagonal,
+                              opts.corner_correction, opts.d1, opts.d2)
+
+
+def _optimal(algorithm: str, opts: PlanOptions, grid: Grid) -> bool:
+    """Whether the result's cost is optimal for the moves chosen."""
+    if algorithm == "bfs":
+        return not opts.diagonal and not grid.weighted
+    if algorithm in ANY_ANGLE or algorithm not in OPTIMAL:
+        return False
+    heuristic = "zero" if algorithm in ("dijkstra", "bidir-dijkstra") else opts.heuristic
+    if algorithm in EUCLIDEAN_ONLY:
+        heuristic = "euclidean"
+    return is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
+
+
+def _nearest(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions, failed: PlanResult) -> PlanResult:
+    """``--nearest``: plan to the reachable cell nearest the goal (Euclidean), and say so."""
+    from .goals import nearest_reachable
+    work = inflated_grid(grid, opts.inflation, opts.body) if opts.inflation > 0 else grid
+    if not work.is_free(*start):
+        return failed
+    cell = nearest_reachable(work, start, goal, opts.diagonal, opts.corner_correction)
+    if cell is None or cell == goal:
+        return failed
+    result = plan(grid, start, cell, replace(opts, nearest=False, tolerance=0.0))
+    if result.found:
+        d = math.hypot(cell[0] - goal[0], cell[1] - goal[1])
+        why = failed.reason.value if failed.reason else "no path"
+        result.note = "; ".join(filter(None, [result.note, f"the goal cannot be reached ({why}): "
+                                              f"planned to the nearest reachable cell {cell[0]},{cell[1]}, "
+                                              f"{d:.2f} cells from it"]))
+    return result
 
 
 def inflated_grid(grid: Grid, radius: float, edge: bool = False) -> Grid:
@@ -62,12 +139,19 @@ def inflated_grid(grid: Grid, radius: float, edge: bool = False) -> Grid:
     return grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
 
 
-def _effective_algorithm(opts: PlanOptions) -> tuple[str, str]:
-    """JPS needs 8-connected moves without corner cutting; elsewhere A* runs, and says so."""
+def _effective_algorithm(opts: PlanOptions, grid: Grid, several_goals: bool) -> tuple[str, str]:
+    """JPS needs 8-connected moves without corner cutting, uniform costs and one goal; BFS
+    uniform costs; elsewhere A* runs, and says so."""
+    if opts.algorithm == "bfs" and grid.weighted:
+        return "astar", "BFS is for uniform costs; A* was used on this weighted map"
     if opts.algorithm != "jps":
         return opts.algorithm, ""
     if not opts.diagonal:
         return "astar", "JPS needs diagonal moves; A* was used on the 4-connected grid"
     if not opts.corner_correction:
         return "astar", "JPS here forbids corner cutting; A* was used without the correction"
+    if grid.weighted:
+        return "astar", "JPS is for uniform costs; A* was used on this weighted map"
+    if several_goals or opts.tolerance > 0 or opts.max_expansions or opts.time_limit:
+        return "astar", "JPS here plans to one exact goal without limits; A* was used"
     return "jps", ""

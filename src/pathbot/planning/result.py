@@ -9,7 +9,12 @@ from .grid import Grid
 from .heuristics import NAMES, SQRT2
 
 Cell = tuple[int, int]
-ALGORITHMS = ("astar", "dijkstra", "jps")
+ALGORITHMS = ("astar", "dijkstra", "jps", "bfs", "greedy", "bidir-astar", "bidir-dijkstra", "ida",
+              "theta", "lazy-theta")
+# optimal for the moves chosen, given an admissible heuristic (bfs: only where moves cost alike)
+OPTIMAL = frozenset({"astar", "dijkstra", "jps", "bidir-astar", "bidir-dijkstra", "ida"})
+ANY_ANGLE = frozenset({"theta", "lazy-theta"})
+OBJECTIVES = ("length", "time")
 
 
 class NoPath(StrEnum):
@@ -23,6 +28,7 @@ class NoPath(StrEnum):
     GOAL_INFLATED = "goal is inside the robot-radius inflation"
     UNREACHABLE = "goal is in another connected region"
     TOO_NARROW = "the way is too narrow for the robot's body"
+    SEARCH_LIMIT = "search limit"
 
 
 @dataclass(frozen=True)
@@ -41,13 +47,29 @@ class PlanOptions:
     body: bool = False
     """Plan for the robot's body (planning/body.py): the map's edge is a wall too, corners are
     never cut, and the shortcut keeps the inflation's clearance along its whole line."""
+    tolerance: float = 0.0
+    """Cells: any free cell within this Euclidean distance of a goal is reached."""
+    nearest: bool = False
+    """When no goal can be reached, plan to the reachable cell nearest the goal instead."""
+    max_expansions: int = 0
+    """End the search with SEARCH_LIMIT after this many expansions (0: no limit)."""
+    time_limit: float = 0.0
+    """End the search with SEARCH_LIMIT after this many seconds (0: none; IDA* 10 s)."""
+    objective: str = "length"
+    """length: the shortest path; time: the fastest to drive (planning/travel_time.py)."""
+    cell_size: float = 0.0
+    """Metres per cell, for the time objective's drive model (0: its default, 0.1 m)."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ALGORITHMS:
             raise ValueError(f"unknown algorithm {self.algorithm!r}; choose one of {', '.join(ALGORITHMS)}")
         if self.heuristic not in NAMES:
             raise ValueError(f"unknown heuristic {self.heuristic!r}; choose one of {', '.join(NAMES)}")
-        for name in ("weight", "d1", "d2", "inflation"):
+        if self.objective not in OBJECTIVES:
+            raise ValueError(f"unknown objective {self.objective!r}; choose length or time")
+        if not isinstance(self.max_expansions, int) or self.max_expansions < 0:
+            raise ValueError(f"max_expansions must be a whole number >= 0, got {self.max_expansions!r}")
+        for name in ("weight", "d1", "d2", "inflation", "tolerance", "time_limit", "cell_size"):
             v = getattr(self, name)
             if not (v == v and abs(v) != float("inf")) or v < 0:
                 raise ValueError(f"{name} must be a finite number >= 0, got {v!r}")
@@ -74,6 +96,14 @@ class PlanResult:
     The inflated copy is kept with the source grid for the next plan: read it, do not edit it."""
     narrow: tuple[Cell, float] | None = None
     """With TOO_NARROW: the cell where the widest way is narrowest, and its width in cells."""
+    drive_time: dict[str, float] | None = None
+    """Predicted drive time in seconds of this path (travel_time.py), when a model was given:
+    ``{"time": s}``, and with the time objective also the shortest path's ``{"length": s}``."""
+
+    @property
+    def reached(self) -> Cell | None:
+        """The cell the path ends at: the goal, or one within the tolerance, or the nearest."""
+        return self.path[-1] if self.path else None
 
     @property
     def found(self) -> bool:
