@@ -202,3 +202,17 @@ def test_weighted_costs_steer_the_path_around_a_swamp():
     assert (5, 4) in straight.path  # around through the cheap row, not through the swamp
     uniform = plan(Grid(11, 5), (0, 2), (10, 2), PlanOptions())
     assert straight.cost > uniform.cost
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(maps(), st.booleans())
+def test_dstar_lite_uses_the_costs(case, diagonal):
+    from pathbot.planning.dstar_lite import DStarLite
+    walls, costs, start, goals = case
+    d = DStarLite(build(walls, costs), start, goals[0], PlanOptions(diagonal=diagonal))
+    path, cost, _ = d.plan()
+    best = brute_weighted(walls, costs, [start], diagonal, True).get(goals[0], math.inf)
+    assert (cost is not None) == (best < math.inf)
+    if cost is not None:
+        assert cost == pytest.approx(best, abs=1e-9)
+        assert sum(step_cost(costs, a, b) for a, b in zip(path, path[1:])) == pytest.approx(cost, abs=1e-9)

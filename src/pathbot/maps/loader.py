@@ -63,7 +63,7 @@ def _load(path: Path) -> MapDoc:
         return _load_ros(path, kind)
     text = decode(data, path)
     if kind == "movingai":
-        return MapDoc(grid=parse_map(text.splitlines(), path), path=path, source="movingai")
+        return MapDoc(grid=parse_map(text.splitlines(), path, terrain=True), path=path, source="movingai")
     if kind == "digits":
         grid, start, goal = parse_digits(text, path)
         # a thesis digit grid plans as the thesis's JSON maps do: A* with the Euclidean heuristic

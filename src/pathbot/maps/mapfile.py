@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from ..planning import Grid, PlanOptions
+from .costs import format_costs, parse_costs
 from .errors import MapError, check_size, child_path, decode, parse_json, quote, read_text, real_parent
 from .safe_save import read_companion, save_with_companions, sha256
 
@@ -156,6 +157,12 @@ def load_json_map(path: str | Path, text: str | None = None, data: object = None
     grid_path = child_path(path, grid_name, "map.grid")
     grid = parse_grid_text(decode(read_companion(grid_path, m.obj.get("grid_sha256")), grid_path),
                            grid_path)
+    cost_name = m.obj.get("costs")
+    if cost_name is not None:
+        cost_name = m.string("costs")
+        cost_path = child_path(path, cost_name, "map.costs")
+        parse_costs(decode(read_companion(cost_path, m.obj.get("costs_sha256")), cost_path), grid,
+                    cost_path)
     doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
                  tile_size=_tile_size(m),
                  start=m.cell("start"), goal=m.cell("goal"), path=path, grid_name=grid_name)
@@ -206,6 +213,7 @@ def _planner_options(path: Path, text: str, obj: Any, doc: MapDoc) -> PlanOption
     inflate = p.flag("inflate", False)
     try:
         return PlanOptions(algorithm=p.string("algorithm", "astar"),
+                           objective=p.string("objective", "length"),
                            heuristic=p.string("heuristic", "octile"),
                            weight=p.number("weight", 1.0), diagonal=p.flag("diagonal", True),
                            corner_correction=p.flag("corner_correction", True),
@@ -214,20 +222,25 @@ def _planner_options(path: Path, text: str, obj: Any, doc: MapDoc) -> PlanOption
         raise MapError(path, f"planner: {e}", _line_of(text, "planner")) from None
 
 
-def map_json(doc: MapDoc, grid_name: str, grid_sha: str | None = None) -> str:
-    """The JSON text of a map document (``grid_sha256``: the grid file it was saved with)."""
+def map_json(doc: MapDoc, grid_name: str, grid_sha: str | None = None,
+             costs: tuple[str, str] | None = None) -> str:
+    """The JSON text of a map document (``grid_sha256``: the grid file it was saved with;
+    ``costs``: the cost layer's file name and checksum)."""
     o = doc.options
     data = {
         "map": {"grid": grid_name, "cell_size": doc.cell_size, "tile_size": doc.tile_size,
                 "start": list(doc.start) if doc.start else None,
                 "goal": list(doc.goal) if doc.goal else None},
         "robot": asdict(doc.robot),
-        "planner": {"algorithm": o.algorithm, "heuristic": o.heuristic, "weight": o.weight,
+        "planner": {"algorithm": o.algorithm, "objective": o.objective, "heuristic": o.heuristic,
+                    "weight": o.weight,
                     "diagonal": o.diagonal, "corner_correction": o.corner_correction,
                     "inflate": o.inflation > 0},
     }
     if grid_sha:
         data["map"]["grid_sha256"] = grid_sha
+    if costs:
+        data["map"]["costs"], data["map"]["costs_sha256"] = costs
     return json.dumps(data, indent=2) + "\n"
 
 
@@ -238,6 +251,13 @@ def save_json_map(doc: MapDoc, path: str | Path) -> None:
     same = doc.path is not None and doc.source == "pathbot" and doc.path.resolve() == path.resolve()
     grid_name = doc.grid_name if same and doc.grid_name else path.with_suffix(".txt").name
     grid = ("\n".join(doc.grid.to_rows(WALL, FREE)) + "\n").encode("ascii")
-    text = map_json(doc, grid_name, sha256(grid)).encode("utf-8")
-    save_with_companions(path, text, [(real_parent(path) / grid_name, grid)])
+    companions = [(real_parent(path) / grid_name, grid)]
+    costs = None
+    if doc.grid.weighted:  # the cost layer is committed with the grid, in one crash-safe save
+        cost_name = Path(grid_name).with_suffix(".costs.txt").name
+        layer = format_costs(doc.grid).encode("ascii")
+        companions.append((real_parent(path) / cost_name, layer))
+        costs = (cost_name, sha256(layer))
+    text = map_json(doc, grid_name, sha256(grid), costs).encode("utf-8")
+    save_with_companions(path, text, companions)
     doc.path, doc.grid_name, doc.source, doc.original = path, grid_name, "pathbot", None

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..planning.grid import Grid
+from .costs import SWAMP_COST, WATER_COST
 from .errors import MapError, check_size, quote, read_text
 from .safe_save import atomic_write
 
@@ -32,8 +33,10 @@ def _read_lines(path: Path) -> list[str]:
     return read_text(path, "ascii").splitlines()
 
 
-def parse_map(text_lines: list[str], path: str | Path = "<map>") -> Grid:
-    """Parse the lines of a MovingAI ``.map`` file into a Grid."""
+def parse_map(text_lines: list[str], path: str | Path = "<map>", terrain: bool = False) -> Grid:
+    """Parse the lines of a MovingAI ``.map`` file into a Grid. By the benchmark's rules
+    (what its scenarios' optimal lengths assume) swamp ``S`` is free and water ``W`` a wall;
+    with ``terrain`` they are costs instead: S costs SWAMP_COST, W WATER_COST (maps/costs.py)."""
     header: dict[str, str] = {}
     i = 0
     while i < len(text_lines):
@@ -61,9 +64,12 @@ def parse_map(text_lines: list[str], path: str | Path = "<map>") -> Grid:
         if len(row.rstrip("\r\n")) != width:
             raise MapError(path, f"row has {len(row.rstrip())} cells, expected {width}", i + y + 1)
     grid = Grid(width, height)
+    slow = {"S": SWAMP_COST, "W": WATER_COST} if terrain else {}
     for y, row in enumerate(rows):
         for x, ch in enumerate(row.rstrip("\r\n")):
-            if ch in BLOCKED:
+            if ch in slow:
+                grid.set_cost(x, y, slow[ch])
+            elif ch in BLOCKED:
                 grid.set_blocked(x, y)
             elif ch not in FREE:
                 raise MapError(path, f"unknown cell character {quote(ch)} at column {x + 1}", i + y + 1)
@@ -77,10 +83,20 @@ def load_map(path: str | Path) -> Grid:
 
 
 def format_map(grid: Grid) -> str:
-    """MovingAI ``.map`` text for a grid (``.`` free, ``@`` blocked)."""
+    """MovingAI ``.map`` text for a grid (``.`` free, ``@`` blocked; on a weighted grid a
+    cost of WATER_COST or more is ``W``, of SWAMP_COST or more ``S``)."""
     rows = grid.to_rows(wall="@", free=".")
+    if grid.weighted:
+        rows = ["".join(_terrain(ch, grid.cost(x, y)) for x, ch in enumerate(row))
+                for y, row in enumerate(rows)]
     body = "\n".join(rows)
     return f"type octile\nheight {grid.height}\nwidth {grid.width}\nmap\n{body}\n"
+
+
+def _terrain(ch: str, cost: int) -> str:
+    if ch != ".":
+        return ch
+    return "W" if cost >= WATER_COST else "S" if cost >= SWAMP_COST else "."
 
 
 def save_map(grid: Grid, path: str | Path) -> None:

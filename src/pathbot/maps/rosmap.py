@@ -138,18 +138,54 @@ def load_ros_map(path: str | Path) -> tuple[Grid, float]:
         raise MapError(path, f"mode must be trinary, scale or raw, got {quote(mode)}", fields["mode"][1])
     w, h, maxval, pixels = read_pgm(child_path(path, image, "image"), sha)
     grid = Grid(w, h)
+    table = {}
     for i, v in enumerate(pixels):
-        if mode == "raw":
-            occupied = not (v <= 100 and v < free * 100)  # values over 100 are unknown
-        else:
-            p = v / maxval if negate else (maxval - v) / maxval
-            occupied = p >= free  # occupied (p > occ) and unknown (between) are both blocked
-        if occupied:
+        cost = table.get(v)
+        if cost is None:
+            cost = table[v] = pixel_cost(v, maxval, negate, mode, free, occ)
+        if cost == 0:
             grid.set_blocked(i % w, i // w)
+        elif cost > 1:
+            grid.set_cost(i % w, i // w, cost)
     return grid, float(res)
 
 
+MAX_GREY_COST = 99
+
+
+def pixel_cost(v: int, maxval: int, negate: int, mode: str, free: float, occ: float) -> int:
+    """A pixel's cell: 0 a wall, else its traversal cost (docs/MAP_FORMAT.md, *ROS maps*).
+
+    The occupancy p is (maxval - v) / maxval (v / maxval with negate; v / 100 in raw mode,
+    where values over 100 are unknown). Below free_thresh a cell is free (cost 1); at or above
+    occupied_thresh a wall. Between the two, trinary mode calls it unknown (a wall), while
+    scale and raw read it as a cost rising from 2 to MAX_GREY_COST, as Nav2 reads grey levels.
+    """
+    if mode == "raw":
+        if v > 100:
+            return 0
+        p = v / 100
+    else:
+        p = v / maxval if negate else (maxval - v) / maxval
+    if p < free:
+        return 1
+    if p >= occ or mode == "trinary":
+        return 0
+    return min(MAX_GREY_COST, 2 + int((MAX_GREY_COST - 1) * (p - free) / (occ - free)))
+
+
 SHA_COMMENT = "# pathbot image sha256: "
+
+
+def _grey_levels() -> dict[int, int]:
+    """For each cost 1..255, the 8-bit grey level that reads back as the nearest cost in scale
+    mode with the thresholds pathbot writes (costs over MAX_GREY_COST read back as it)."""
+    back: dict[int, int] = {}
+    for v in range(255, -1, -1):  # lighter first: the lightest grey of each cost
+        c = pixel_cost(v, 255, 0, "scale", 0.196, 0.65)
+        if c and c not in back:
+            back[c] = v
+    return {c: back[min(back, key=lambda k: (abs(k - c), k))] for c in range(1, 256)}
 
 
 def save_ros_map(grid: Grid, resolution: float, path: str | Path) -> None:
@@ -158,10 +194,14 @@ def save_ros_map(grid: Grid, resolution: float, path: str | Path) -> None:
     path = Path(path)
     pgm = path.with_suffix(".pgm")
     header = f"P5\n# pathbot\n{grid.width} {grid.height}\n255\n".encode("ascii")
-    body = bytes(254 if grid.is_free(x, y) else 0 for y in range(grid.height) for x in range(grid.width))
+    weighted = grid.weighted
+    grey = _grey_levels() if weighted else {}
+    body = bytes(grey.get(grid.cost(x, y), 254) if grid.is_free(x, y) else 0
+                 for y in range(grid.height) for x in range(grid.width))
     image = header + body
     # the image's checksum in a comment (map_server ignores it): the YAML is the commit point
     yaml = (f"image: {pgm.name}\nresolution: {resolution}\norigin: [0.0, 0.0, 0.0]\n"
-            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n"
+            "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n"
+            f"mode: {'scale' if weighted else 'trinary'}\n"
             f"{SHA_COMMENT}{sha256(image)}\n")
     save_with_companions(path, yaml.encode("ascii"), [(pgm, image)])

@@ -41,6 +41,8 @@ class DStarLite:
         # per legal-move byte, its moves as (index offset, step cost): no bit tests in loops
         self.steps = [tuple((self.offs[b], self.cost[b]) for b in range(8) if m >> b & 1)
                       for m in range(256)]
+        # a weighted map: a move costs its length times the mean of its two cells' costs
+        self.half = None if g.costs is None else [c * 0.5 for c in g.costs]
         self.col = [i % g.stride - 1 for i in range(n)]
         self.row = [i // g.stride - 1 for i in range(n)]
         self.g = [INF] * n
@@ -64,7 +66,7 @@ class DStarLite:
         sx, sy = g.coords(self.start)
         dx = [abs(x - sx) for x in range(g.width)]
         dy = [abs(y - sy) for y in range(g.height)]
-        k, d1, d2 = o.weight, o.d1, o.d2
+        k, d1, d2 = o.weight * g.min_cost(), o.d1, o.d2
         col, row = self.col, self.row
         if name == "zero":
             self.h = lambda i: 0.0
@@ -120,10 +122,10 @@ class DStarLite:
             return 0.0
         if not self.grid.cells[s]:
             return INF
-        g = self.g
+        g, half = self.g, self.half
         best = INF
         for off, c in self.steps[self.moves[s]]:
-            v = c + g[s + off]
+            v = (c if half is None else c * (half[s] + half[s + off])) + g[s + off]
             if v < best:
                 best = v
         return best
@@ -131,7 +133,7 @@ class DStarLite:
     def compute(self) -> None:
         """ComputeShortestPath: expand until the robot's cell is consistent. The key and
         UpdateVertex are written out inline: this loop is where re-planning spends its time."""
-        g, rhs, steps, moves = self.g, self.rhs, self.steps, self.moves
+        g, rhs, steps, moves, half = self.g, self.rhs, self.steps, self.moves, self.half
         cells, key, heap, h, km = self.grid.cells, self.key, self.heap, self.h, self.km
         best_rhs = self._best_rhs
         start, goal = self.start, self.goal
@@ -173,6 +175,8 @@ class DStarLite:
                 g[u] = ru
                 for off, c in steps[moves[u]]:
                     s = u + off
+                    if half is not None:
+                        c *= half[u] + half[s]
                     v = c + ru
                     if v < rhs[s] and s != goal and cells[s]:
                         rhs[s] = v
@@ -181,6 +185,8 @@ class DStarLite:
                 g[u] = INF
                 for off, c in steps[moves[u]]:
                     s = u + off
+                    if half is not None:
+                        c *= half[u] + half[s]
                     if rhs[s] == c + gu and s != goal:
                         rhs[s] = best_rhs(s)
                         touch(s)
@@ -277,12 +283,12 @@ class DStarLite:
 
     def path(self) -> list[Cell]:
         """Greedy descent of g + c from the robot to the goal."""
-        g, steps, moves = self.g, self.steps, self.moves
+        g, steps, moves, half = self.g, self.steps, self.moves, self.half
         s, out, seen = self.start, [self.start], {self.start}
         while s != self.goal:
             best, nxt = INF, None
             for off, c in steps[moves[s]]:
-                v = c + g[s + off]
+                v = (c if half is None else c * (half[s] + half[s + off])) + g[s + off]
                 if v < best:
                     best, nxt = v, s + off
             if nxt is None or nxt in seen or best == INF:
