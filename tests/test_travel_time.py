@@ -68,7 +68,8 @@ def test_the_model_matches_a_step_by_step_follower(legs):
 
 
 def _default(header: str, name: str) -> float:
-    text = (ROOT / "firmware" / "components" / "robot_core" / "include" / "robot_core" / header).read_text()
+    folder = ROOT / "firmware" / "components" / "robot_core" / "include" / "robot_core"
+    text = (folder / header).read_text()
     return float(re.search(rf"\b{name}\s*=\s*([0-9.]+)", text).group(1))
 
 
@@ -93,7 +94,8 @@ def brute_time(grid: Grid, start, goal, m: DriveModel) -> float:
                 nb = (cell[0] + dx, cell[1] + dy)
                 if not grid.is_free(*nb):
                     continue
-                if dx and dy and not (grid.is_free(cell[0] + dx, cell[1]) and grid.is_free(cell[0], cell[1] + dy)):
+                side = grid.is_free(cell[0] + dx, cell[1]) and grid.is_free(cell[0], cell[1] + dy)
+                if dx and dy and not side:
                     continue
                 nt = t + math.hypot(dx, dy) * m.cell_size / m.cruise
                 if d is not None and d != b:
@@ -106,9 +108,11 @@ def brute_time(grid: Grid, start, goal, m: DriveModel) -> float:
 
 
 @settings(max_examples=60, deadline=None)
-@given(st.integers(2, 7), st.integers(2, 7), st.lists(st.tuples(st.integers(0, 6), st.integers(0, 6)), max_size=12))
+@given(st.integers(2, 7), st.integers(2, 7),
+       st.lists(st.tuples(st.integers(0, 6), st.integers(0, 6)), max_size=12))
 def test_the_time_search_is_optimal_for_its_model(w, h, walls):
-    grid = Grid.from_blocked(w, h, [(x, y) for x, y in walls if x < w and y < h and (x, y) not in ((0, 0), (w - 1, h - 1))])
+    ends = ((0, 0), (w - 1, h - 1))
+    grid = Grid.from_blocked(w, h, [(x, y) for x, y in walls if x < w and y < h and (x, y) not in ends])
     r = plan(grid, (0, 0), (w - 1, h - 1), PlanOptions(objective="time", cell_size=0.1))
     best = brute_time(grid, (0, 0), (w - 1, h - 1), DriveModel(cell_size=0.1))
     assert r.found == (best < math.inf)
@@ -124,7 +128,8 @@ def search_cost(path, m: DriveModel) -> float:
         d = (b[0] - a[0], b[1] - a[1])
         t += math.hypot(*d) * m.cell_size / m.cruise
         if prev is not None and prev != d:
-            t += m.stop_cost(abs(math.atan2(prev[0] * d[1] - prev[1] * d[0], prev[0] * d[0] + prev[1] * d[1])))
+            cross, dot = prev[0] * d[1] - prev[1] * d[0], prev[0] * d[0] + prev[1] * d[1]
+            t += m.stop_cost(abs(math.atan2(cross, dot)))
         prev = d
     return t
 

@@ -13,9 +13,10 @@ from pathlib import Path
 from ..app.lang import LANGUAGES
 from ..maps import MapError
 from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
+from ..planning.result import OBJECTIVES
 from ..render_ascii import render
 from ..session import LogError
-from . import plot, replay
+from . import generate, plot, replay
 from .record import add_record_option, open_recorder
 
 
@@ -47,6 +48,29 @@ def add_planner_options(p: argparse.ArgumentParser) -> None:
                    help="robot radius in cells: walls grow by it before planning")
     g.add_argument("--inflate-m", type=float, default=None,
                    help="robot radius in metres (needs a cell size from the map or --cell-size)")
+    g.add_argument("--objective", choices=OBJECTIVES, default=None,
+                   help="length: the shortest path; time: the fastest to drive (default length)")
+    g.add_argument("--tolerance", type=_distance, default=None, metavar="R",
+                   help="accept any cell within R of the goal: cells, or metres as 0.3m")
+    g.add_argument("--nearest", action="store_true", default=None,
+                   help="when the goal cannot be reached, plan to the reachable cell nearest it")
+    g.add_argument("--max-expansions", type=int, default=None, metavar="N",
+                   help="end the search after N expansions (reason: search limit)")
+    g.add_argument("--time-limit", type=float, default=None, metavar="S",
+                   help="end the search after S seconds (reason: search limit; IDA* 10 s)")
+
+
+def _distance(text: str) -> tuple[float, bool]:
+    """A tolerance: (value, in metres)."""
+    metres = text.endswith("m")
+    try:
+        v = float(text[:-1] if metres else text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a distance in cells or metres (0.3m), got {text!r}") from None
+    if not (v >= 0 and math.isfinite(v)):
+        raise argparse.ArgumentTypeError(f"a tolerance is >= 0, got {text!r}")
+    return v, metres
 
 
 def options_from_args(args: argparse.Namespace, base: PlanOptions | None = None,
@@ -54,10 +78,19 @@ def options_from_args(args: argparse.Namespace, base: PlanOptions | None = None,
     """PlanOptions from parsed arguments, over ``base`` for the ones not given."""
     fields = dict((base or PlanOptions()).__dict__)
     for name in ("algorithm", "heuristic", "weight", "d1", "d2", "diagonal",
-                 "corner_correction", "inflation"):
+                 "corner_correction", "inflation", "objective", "nearest", "max_expansions",
+                 "time_limit"):
         v = getattr(args, name, None)
         if v is not None:
             fields[name] = v
+    tolerance = getattr(args, "tolerance", None)
+    if tolerance is not None:
+        value, metres = tolerance
+        if metres and not cell_size:
+            raise ValueError("a tolerance in metres needs a cell size: use a .json map or --cell-size")
+        fields["tolerance"] = value / cell_size if metres else value
+    if cell_size:
+        fields["cell_size"] = cell_size
     radius_m = getattr(args, "inflate_m", None)
     if radius_m is not None:
         if not cell_size:
@@ -71,11 +104,12 @@ def _map_query(args: argparse.Namespace):
     printed) when either is missing."""
     from ..maps.loader import load_any
     doc = load_any(args.map)
-    start, goal = args.start or doc.start, args.goal or doc.goal
-    if start is None or goal is None:
+    goals = args.goal if isinstance(args.goal, list) else [args.goal] if args.goal else []
+    start, goals = args.start or doc.start, goals or ([doc.goal] if doc.goal else [])
+    if start is None or not goals:
         print("error: give --start X,Y and --goal X,Y (this map has none)", file=sys.stderr)
         return None
-    return doc, start, goal
+    return doc, start, goals
 
 
 def _timeout_ok(args: argparse.Namespace) -> bool:
@@ -90,19 +124,23 @@ def cmd_plan(args: argparse.Namespace) -> int:
     query = _map_query(args)
     if query is None:
         return 2
-    loaded, start, goal = query
+    loaded, start, goals = query
+    goal, more = goals[0], goals[1:]
     cell_size = args.cell_size or (loaded.cell_size if loaded.source in ("pathbot", "thesis", "ros")
                                    else None)
     opts = options_from_args(args, loaded.options, cell_size)
     if args.body:  # what pathbot send and the simulator send: the robot's body and clearance
         from ..planning import body_options, plan_body
         opts = body_options(opts, loaded.robot.body(loaded.cell_size))
-        result = plan_body(loaded.grid, start, goal, opts, opts.inflation)
+        result = plan_body(loaded.grid, start, goal, opts, opts.inflation, goals=more)
     else:
-        result = plan(loaded.grid, start, goal, opts)
-    print(f"map        {args.map} ({loaded.grid.width}x{loaded.grid.height})")
-    print(f"query      {start} -> {goal}")
+        result = plan(loaded.grid, start, goal, opts, goals=more)
+    print(f"map        {args.map} ({loaded.grid.width}x{loaded.grid.height})"
+          + (", weighted" if loaded.grid.weighted else ""))
+    print(f"query      {start} -> {' or '.join(str(g) for g in goals)}"
+          + (f" (within {opts.tolerance:g} cells)" if opts.tolerance else ""))
     print(f"algorithm  {result.algorithm}" + (f"  ({result.note})" if result.note else ""))
+    print(f"objective  {opts.objective}")
     print(f"heuristic  {opts.heuristic if result.algorithm != 'dijkstra' else 'zero'}"
           f" K={opts.weight:g}  diagonal={'on' if opts.diagonal else 'off'}"
           f"  correction={'on' if opts.corner_correction else 'off'}"
@@ -114,15 +152,43 @@ def cmd_plan(args: argparse.Namespace) -> int:
         return 1
     cost_m = f"  ({result.cost * cell_size:.3f} m)" if cell_size else ""
     print(f"cost       {result.cost:.6f} cells{cost_m}")
-    print(f"path       {len(result.path)} cells")
+    print(f"path       {len(result.path)} cells" + (f", ends at {result.reached}" if len(goals) > 1
+                                                   or opts.tolerance or opts.nearest else ""))
     print(f"expanded   {result.expanded}")
     print(f"time       {result.elapsed_s * 1000:.3f} ms")
     print(f"admissible {'yes (cost is optimal)' if result.admissible else 'no'}")
+    print(f"optimal    {_optimality(result)}")
+    print(f"drive      {_drive_times(loaded, start, goal, more, opts, result, args.body)}")
     wps = plan_waypoints(result, args.shortcut)
     print(f"waypoints  {len(wps)}: {' '.join(f'{x},{y}' for x, y in wps)}")
     if args.ascii:
         print(render(loaded.grid, result, start, goal, wps))
     return 0
+
+
+def _optimality(result) -> str:
+    if result.options.objective == "time":
+        return "yes (the least drive time of the travel-time model)"
+    if result.algorithm in ("theta", "lazy-theta"):
+        return "no (any-angle: never longer than the 8-connected optimum)"
+    return "yes (cost is optimal for these moves)" if result.admissible else "no"
+
+
+def _drive_times(doc, start, goal, more, opts, result, body: bool) -> str:
+    """The predicted drive time of this path and of the other objective's (travel_time.py)."""
+    from dataclasses import replace
+
+    from ..planning import body_options, plan_body
+    from ..planning.travel_time import model_for, path_time
+    model = model_for(opts)
+    other_objective = "length" if opts.objective == "time" else "time"
+    o = replace(opts, objective=other_objective, algorithm="astar")
+    other = (plan_body(doc.grid, start, goal, body_options(o, opts.inflation), opts.inflation,
+                       diagnose=False, goals=more)
+             if body else plan(doc.grid, start, goal, o, goals=more))
+    theirs = f"{path_time(other.path, model):.2f} s" if other.found else "no path"
+    return (f"{path_time(result.path, model):.2f} s this path, {theirs} the {other_objective} "
+            f"objective's (predicted at {model.cell_size:g} m a cell; docs/TRAVEL_TIME.md)")
 
 
 def cmd_bench(args: argparse.Namespace) -> int:
@@ -273,7 +339,8 @@ def cmd_explore(args: argparse.Namespace) -> int:
     query = _map_query(args)
     if query is None:
         return 2
-    doc, start, goal = query
+    doc, start, goals = query
+    goal = goals[0]
     for name, cell in (("start", start), ("goal", goal)):
         if not doc.grid.is_free(*cell):
             print(f"error: the {name} {cell[0]},{cell[1]} is not a free cell of the map", file=sys.stderr)
@@ -436,7 +503,8 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Plan one path on a map (.json, .map or ROS .yaml).")
     p.add_argument("map", nargs="?", help=MAP_HELP)
     p.add_argument("--start", type=_cell, help="start cell X,Y (default: the map's)")
-    p.add_argument("--goal", type=_cell, help="goal cell X,Y (default: the map's)")
+    p.add_argument("--goal", type=_cell, action="append",
+                   help="goal cell X,Y (default: the map's); several: the nearest of them")
     p.add_argument("--cell-size", type=float, help="metres per cell, for costs in metres")
     p.add_argument("--shortcut", action="store_true", help="line-of-sight waypoint shortcut")
     p.add_argument("--body", action="store_true",
@@ -555,6 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
     k.set_defaults(func=cmd_keygen)
     replay.add_parser(sub)
     plot.add_parser(sub)
+    generate.add_parsers(sub)
     return parser
 
 

@@ -24,12 +24,12 @@ def body_options(options: PlanOptions, radius: float) -> PlanOptions:
 
 
 def plan_body(grid: Grid, start: Cell, goal: Cell, options: PlanOptions, radius: float,
-              diagnose: bool = True) -> PlanResult:
+              diagnose: bool = True, goals: tuple[Cell, ...] | list[Cell] = ()) -> PlanResult:
     """Plan for the body; a way closed only by the margin is reported as TOO_NARROW (with
     ``diagnose``, also where: a few more searches). A start or goal inside the margin (a robot
     put down near a wall) is left, or reached, by the shortest way, and the note says so."""
     opts = body_options(options, radius)
-    result = plan(grid, start, goal, opts)
+    result = plan(grid, start, goal, opts, goals)
     closed = (NoPath.START_INFLATED, NoPath.GOAL_INFLATED, NoPath.UNREACHABLE)
     if result.reason in closed[:2]:
         result = _escaping(grid, start, goal, opts, result)

@@ -1,0 +1,90 @@
+"""Maps to test on: mazes by recursive division, rooms joined by doors, random obstacles.
+
+Recursive division (docs/MAP_FORMAT.md, *Generated maps*): start from an empty field; split
+each chamber by a wall across it, at an odd row or column, with one gap at an even place; go
+on in the two halves until they are one cell wide. Passages are then the even rows and
+columns, one cell wide, and every free cell reaches every other by exactly one way. Rooms are
+the same division stopped at chambers of ``room`` cells, with doors two cells wide. A
+maze is perfect when its width and height are odd; an even side leaves a passage two cells
+wide along that edge. Random
+maps block each cell with the given density. Every map gets a start (the free cell nearest
+the top left) and a goal (the reachable cell farthest from it).
+"""
+
+from __future__ import annotations
+
+import random
+from collections import deque
+
+from ..planning.grid import Grid
+from .mapfile import MapDoc
+
+KINDS = ("maze", "rooms", "random")
+MAX_SIDE = 4096
+
+
+def generate(kind: str, width: int, height: int, density: float = 0.25, seed: int = 0,
+             room: int = 8) -> MapDoc:
+    """A generated map with its start and goal."""
+    if kind not in KINDS:
+        raise ValueError(f"unknown kind {kind!r}; choose one of {', '.join(KINDS)}")
+    if not (2 <= width <= MAX_SIDE and 2 <= height <= MAX_SIDE):
+        raise ValueError(f"width and height must be 2..{MAX_SIDE}, got {width}x{height}")
+    if not 0.0 <= density < 1.0:
+        raise ValueError(f"density must be 0 <= D < 1, got {density}")
+    rng = random.Random(seed)
+    grid = Grid(width, height)
+    if kind == "random":
+        for y in range(height):
+            for x in range(width):
+                if rng.random() < density:
+                    grid.set_blocked(x, y)
+    else:
+        smallest, door = (1, 1) if kind == "maze" else (max(2, room), 2)
+        _divide(grid, rng, 0, 0, width - 1, height - 1, smallest, door)
+    start, goal = _ends(grid)
+    return MapDoc(grid=grid, start=start, goal=goal)
+
+
+def _divide(grid: Grid, rng: random.Random, x0: int, y0: int, x1: int, y1: int, smallest: int,
+            door: int) -> None:
+    """Recursive division of the chamber [x0, x1] x [y0, y1] (an explicit stack, no recursion)."""
+    stack = [(x0, y0, x1, y1)]
+    while stack:
+        x0, y0, x1, y1 = stack.pop()
+        w, h = x1 - x0 + 1, y1 - y0 + 1
+        can_h, can_v = h >= 2 * smallest + 1, w >= 2 * smallest + 1
+        if not (can_h or can_v):
+            continue
+        horizontal = can_h and (not can_v or h > w or (h == w and rng.random() < 0.5))
+        lo, hi, a0, a1 = (y0, y1, x0, x1) if horizontal else (x0, x1, y0, y1)
+        walls = [k for k in range(lo + smallest, hi - smallest + 1) if (k - lo) % 2 == 1]
+        if not walls:
+            continue
+        wall = rng.choice(walls)
+        gap = rng.choice([k for k in range(a0, a1 + 1) if (k - a0) % 2 == 0])
+        for k in range(a0, a1 + 1):
+            if not gap <= k < gap + door:
+                grid.set_blocked(*((k, wall) if horizontal else (wall, k)))
+        if horizontal:
+            stack += [(x0, y0, x1, wall - 1), (x0, wall + 1, x1, y1)]
+        else:
+            stack += [(x0, y0, wall - 1, y1), (wall + 1, y0, x1, y1)]
+
+
+def _ends(grid: Grid) -> tuple[tuple[int, int] | None, tuple[int, int] | None]:
+    """The free cell nearest the top left, and the reachable cell farthest from it (4-moves)."""
+    start = next(((x, y) for d in range(grid.width + grid.height)
+                  for x in range(max(0, d - grid.height + 1), min(d, grid.width - 1) + 1)
+                  for y in [d - x] if grid.is_free(x, y)), None)
+    if start is None:
+        return None, None
+    seen, queue, last = {start}, deque([start]), start
+    while queue:
+        last = cell = queue.popleft()
+        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
+            nb = (cell[0] + dx, cell[1] + dy)
+            if nb not in seen and grid.is_free(*nb):
+                seen.add(nb)
+                queue.append(nb)
+    return start, last
