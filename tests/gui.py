@@ -88,8 +88,8 @@ class Driver:
             self.frames()
         self.key(pygame.K_RETURN)
 
-    def key(self, key: int, up: bool = True, mod: int = 0) -> None:
-        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=key, mod=mod, unicode="",
+    def key(self, key: int, up: bool = True, mod: int = 0, char: str = "") -> None:
+        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=key, mod=mod, unicode=char,
                                              scancode=0))
         self.frames()
         if up:

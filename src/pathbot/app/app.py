@@ -40,6 +40,7 @@ from .replanning import PlanningMixin
 from .robot_link import RobotLinkMixin
 from .saving import SavingMixin
 from .status_line import STATUS_H, StatusLineMixin
+from .terrain import TerrainBrush
 from .view import MapView
 
 SIZE = (1280, 800)
@@ -112,6 +113,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
+        self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
+        self.generated = 0  # Generate's seed: a new map each press
         self.link_key = key  # from --key-file or $PATHBOT_KEY_FILE; the Key field overrides it
         if robot_address:
             self.panel.host.set_text(robot_address[0])

@@ -21,6 +21,11 @@ STATUS_OK = "#d8d8d8"
 FAINT_WALL = (206, 206, 200)  # Explore mode: a wall of the true map not seen yet
 RAY = (250, 120, 200)
 
+# cost levels 2..9 (the terrain brush; a cost over 9 shows as 9): sand to dark brown
+COST_RAMP = [(240, 228, 196), (232, 212, 168), (222, 194, 140), (210, 174, 114),
+             (196, 152, 92), (178, 128, 72), (156, 104, 56), (130, 82, 44)]
+
 # palette indices of the cached map image
-PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH, FAINT_WALL]
+PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH, FAINT_WALL, *COST_RAMP]
 I_FREE, I_WALL, I_INFLATED, I_EXPLORED, I_PATH, I_FAINT = range(6)
+I_COST = [I_FREE, I_FREE] + list(range(6, 6 + len(COST_RAMP)))  # by level 0..9

@@ -35,7 +35,8 @@ class EditMixin:
                 self.history.record(self.doc)  # one stroke, one undo
                 g = self.doc.grid
                 on_wall = g.in_bounds(*cell) and not g.is_free(*cell)  # PathFinding.js: from a wall, erase
-                self.dragging = "paint" if event.button == 1 and not on_wall else "erase"
+                walls = self.terrain.level is None
+                self.dragging = "paint" if event.button == 1 and not (on_wall and walls) else "erase"
                 self.last_cell = cell
                 self.paint(cell, cell, self.dragging == "paint")
         elif event.type == pygame.MOUSEMOTION and self.dragging:
@@ -91,15 +92,18 @@ class EditMixin:
                             x=at[0], y=at[1])
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
-        """Set or clear walls on every cell of the line a-b (fast drags leave no gaps)."""
+        """Paint with the terrain brush (walls or a cost), or erase, on every cell of the line
+        a-b (fast drags leave no gaps). The markers' cells never become walls."""
         g = self.doc.grid
         changed = False
         for x, y in _line(a, b):
             robot = self.explorer.pos if self.explorer is not None else None
-            if g.in_bounds(x, y) and (x, y) not in (self.doc.start, self.doc.goal, robot):
-                if g.is_free(x, y) == wall:
-                    g.set_blocked(x, y, wall)
-                    changed = True
+            if not g.in_bounds(x, y):
+                continue
+            marker = (x, y) in (self.doc.start, self.doc.goal, robot)
+            if marker and (self.terrain.level is None and wall):
+                continue
+            changed |= self.terrain.paint(g, x, y, erase=not wall)
         if changed:
             self.painted_while_exploring()
             self.dirty_map = True
@@ -125,18 +129,26 @@ class EditMixin:
         self.clear_plan()
         self.set_status("walls_cleared")
 
-    def new_map(self) -> None:
+    def _new_size(self) -> tuple[int, int] | None:
         try:
             w, h = int(self.panel.new_w.get_text()), int(self.panel.new_h.get_text())
             if not (2 <= w <= 2048 and 2 <= h <= 2048):
                 raise ValueError
         except ValueError:
             self.set_status("bad_new_size", error=True)
+            return None
+        return w, h
+
+    def new_map(self, grid: Grid | None = None, start=None, goal=None) -> None:
+        """New: an empty map of the panel's size (or the given grid, for Generate)."""
+        size = self._new_size() if grid is None else (grid.width, grid.height)
+        if size is None:
             return
+        w, h = size
         self.history.record(self.doc)
         d = self.doc
-        d.grid = Grid(w, h)
-        d.start, d.goal = (0, 0), (w - 1, h - 1)
+        d.grid = grid or Grid(w, h)
+        d.start, d.goal = (start, goal) if grid is not None else ((0, 0), (w - 1, h - 1))
         # a new map has no file: Save asks where, and never writes over the old one
         d.path, d.grid_name, d.source, d.original = None, None, "pathbot", None
         self.dirty_map = True
@@ -144,6 +156,21 @@ class EditMixin:
         self.clear_plan()
         self.view.fit(d.grid)
         self.set_status("new_map", w=w, h=h)
+
+    def generate_map(self) -> None:
+        """Generate: a maze, rooms or random map of the panel's size (a new seed each time)."""
+        from ..maps.generate import generate
+        size = self._new_size()
+        if size is None:
+            return
+        self.generated += 1
+        kind = self.panel.generator_name()
+        # with Robot body on, passages wide enough for the body and its clearance
+        body = self.doc.robot.body(self.doc.cell_size) if self.panel.inflate.get_state() else 0.0
+        doc = generate(kind, *size, seed=self.generated, scale=int(2 * body) + 2)
+        self.new_map(doc.grid, doc.start, doc.goal)
+        if doc.start and doc.goal:
+            self.request_plan()
 
 
 def _line(a: tuple[int, int], b: tuple[int, int]):

@@ -1,5 +1,5 @@
-"""Undo and redo for the map editor: a snapshot of the map (cells, size, markers) is taken
-before every edit (one paint stroke, one marker move, Clear walls, New)."""
+"""Undo and redo for the map editor: a snapshot of the map (cells, costs, size, markers) is
+taken before every edit (one paint stroke, one marker move, Clear walls, New)."""
 
 from __future__ import annotations
 
@@ -19,15 +19,18 @@ class Snapshot:
     start: tuple[int, int] | None
     goal: tuple[int, int] | None
     file: tuple = ()  # where the map is saved (New drops it; its undo brings it back)
+    costs: bytes | None = None
 
     @classmethod
     def of(cls, doc: MapDoc) -> Snapshot:
         g = doc.grid
         return cls(g.width, g.height, bytes(g.cells), doc.start, doc.goal,
-                   (doc.path, doc.grid_name, doc.source, doc.original))
+                   (doc.path, doc.grid_name, doc.source, doc.original),
+                   bytes(g.costs) if g.weighted else None)
 
     def apply(self, doc: MapDoc) -> None:
         doc.grid = Grid(self.width, self.height, bytearray(self.cells))
+        doc.grid.costs = None if self.costs is None else bytearray(self.costs)
         doc.start, doc.goal = self.start, self.goal
         doc.path, doc.grid_name, doc.source, doc.original = self.file
 

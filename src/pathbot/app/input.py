@@ -33,11 +33,10 @@ class InputMixin:
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
             self.on_option_changed(event.ui_element)
-        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in (
-                self.panel.gain, self.panel.d1, self.panel.d2):
+        elif event.type == pygame_gui.UI_TEXT_ENTRY_FINISHED and event.ui_element in self.panel.numbers:
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_TEXT_ENTRY_CHANGED and event.ui_element in (
-                self.panel.gain, self.panel.d1, self.panel.d2) and non_negative(event.text) is not None:
+                self.panel.numbers) and non_negative(event.text) is not None:
             self.on_option_changed(event.ui_element)  # as typed: no Enter needed
         elif event.type == pygame_gui.UI_HORIZONTAL_SLIDER_MOVED:
             self.on_slider(event.ui_element)
@@ -77,6 +76,7 @@ class InputMixin:
             p.set_start: lambda: self.begin_placing("start"),
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
+            p.generate: self.generate_map,
             p.save_as: lambda: self.open_file_dialog("save as"),
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
@@ -108,6 +108,9 @@ class InputMixin:
                 self.send_drive(send)
         elif event.type == pygame.KEYDOWN and self.animation_key(event.unicode or pygame.key.name(event.key)):
             return
+        elif event.type == pygame.KEYDOWN and self.edit_mode and self.terrain.key(event.unicode):
+            level = self.terrain.level
+            self.set_status("brush_walls" if level is None else "brush_level", level=level or 0)
         elif event.type == pygame.KEYDOWN:
             if event.key == pygame.K_SPACE:
                 self.request_plan()

@@ -20,6 +20,8 @@ def compose_index(grid: Grid, wall: int, layers) -> bytearray:
     for y in range(h):
         start = (y + 1) * stride + 1
         index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
+    if grid.weighted:
+        _cost_colours(grid, index)
     for layer, value in layers:
         if isinstance(layer, CellList):
             for i in layer.flat:
@@ -28,6 +30,21 @@ def compose_index(grid: Grid, wall: int, layers) -> bytearray:
         for x, y in layer:
             index[y * w + x] = value
     return index
+
+
+_COST_INDEX = bytes(C.I_COST[min(c, 9)] for c in range(256))
+_FREE_MASK = bytes.maketrans(b"\x00\x01", b"\x00\xff")
+
+
+def _cost_colours(grid: Grid, index: bytearray) -> None:
+    """Free cells of cost 2 or more take their level's colour (whole rows as integers)."""
+    w, stride, cells, costs = grid.width, grid.stride, grid.cells, grid.costs
+    for y in range(grid.height):
+        start = (y + 1) * stride + 1
+        mask = int.from_bytes(cells[start:start + w].translate(_FREE_MASK), "little")
+        tint = int.from_bytes(costs[start:start + w].translate(_COST_INDEX), "little")
+        row = int.from_bytes(index[y * w:(y + 1) * w], "little")
+        index[y * w:(y + 1) * w] = ((tint & mask) | (row & ~mask)).to_bytes(w, "little")
 
 
 class CellList(Sequence):

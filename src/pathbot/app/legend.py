@@ -8,7 +8,8 @@ from . import colors as C
 from .lang import tr
 
 ENTRIES = [  # legend.* keys
-    ("free", C.FREE, "cell"), ("wall", C.WALL, "cell"), ("inflated", C.INFLATED, "cell"),
+    ("free", C.FREE, "cell"), ("wall", C.WALL, "cell"), ("cost", C.COST_RAMP, "ramp"),
+    ("inflated", C.INFLATED, "cell"),
     ("explored", C.EXPLORED, "cell"), ("path", C.PATH, "cell"), ("start", C.START, "cell"),
     ("goal", C.GOAL, "cell"), ("waypoints", C.WAYPOINT, "line"), ("disc", C.ROBOT, "disc"),
     ("disc_trail", C.TRAIL, "line"), ("reported", C.REPORTED, "ring"),
@@ -27,6 +28,9 @@ def draw_legend(screen: pygame.Surface, font: pygame.font.Font, area: pygame.Rec
         x, y = 8 + (i // rows) * 150, 6 + (i % rows) * 17
         if kind == "cell":
             pygame.draw.rect(box, colour, (x, y + 2, 11, 11))
+        elif kind == "ramp":  # the cost levels, light to dark, in one swatch
+            for k, c in enumerate(colour):
+                pygame.draw.rect(box, c, (x + k * 2, y + 2, 2, 11))
         elif kind == "line":
             pygame.draw.line(box, colour, (x, y + 8), (x + 11, y + 8), 3)
         elif kind == "disc":

@@ -17,12 +17,18 @@ from pygame_gui.elements import (
 from ..planning import PlanOptions
 from .lang import ui
 
-ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps"}
+ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps", "BFS": "bfs",
+              "Greedy best-first": "greedy", "Bidirectional A*": "bidir-astar",
+              "Bidir. Dijkstra": "bidir-dijkstra", "IDA*": "ida", "Theta*": "theta",
+              "Lazy Theta*": "lazy-theta"}
+OBJECTIVES = {ui("objective.length"): "length", ui("objective.time"): "time"}
+GENERATORS = {ui("generate.maze"): "maze", ui("generate.rooms"): "rooms", ui("generate.random"): "random"}
 TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc's clock
 HEURISTICS = {ui("heuristic." + h): h for h in ("euclidean", "manhattan", "octile", "chebyshev")}
 MANUAL_SPEED = (6.0, 0.5, 15.0)  # setWheelRadialSpeed, rad/s: the thesis's default, min, max
 TURN_SPEED = (1.5, 0.2, 6.0)     # wheel speed of A/D turns, rad/s: small corrections
 PANEL_W = 330                    # the panel's width in the window
+ROW = 30                         # the pitch of a row of 28-pixel widgets
 
 
 class Panel:
@@ -38,7 +44,9 @@ class Panel:
         self.y = 8
         self.section("planner")
         self.algorithm = self.dropdown(list(ALGORITHMS), _name(ALGORITHMS, opts.algorithm), "algorithm")
-        self.heuristic = self.dropdown(list(HEURISTICS), _name(HEURISTICS, opts.heuristic), "heuristic")
+        self.heuristic, self.objective = self.dropdown_pair(
+            (list(HEURISTICS), _name(HEURISTICS, opts.heuristic)),
+            (list(OBJECTIVES), _name(OBJECTIVES, opts.objective)), "heuristic")
         self.gain, self.d1, self.d2 = self.entries((ui("panel.gain"), f"{opts.weight:g}"),
                                                    ("D1", f"{opts.d1:.6g}"), ("D2", f"{opts.d2:.6g}"))
         # the long labels (the thesis's own words in Polish) in the wider left column
@@ -49,6 +57,10 @@ class Panel:
                                                     ("inflation", True), split=172)
         self.show_path, self.show_explored = self.checks(("show_path", True),
                                                          ("show_explored", True))
+        # goals and limits: a tolerance (cells), the nearest reachable cell, search limits
+        self.tolerance, self.max_expansions, self.time_limit, self.nearest = self.goal_row(opts)
+        # the number entries that re-plan as they are typed
+        self.numbers = (self.gain, self.d1, self.d2, self.tolerance, self.max_expansions, self.time_limit)
         self.find, self.clear_path, self.animate = self.buttons("find_path", "clear_path",
                                                                 "animate_off", weights=(8, 5, 6))
         self.readout = [self.label("") for _ in range(3)]
@@ -63,7 +75,7 @@ class Panel:
                                                                 weights=(10, 10, 12))
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
             "clear_walls", "save", "save_as", "open", weights=(6, 4, 5, 4))
-        self.new_w, self.new_h, self.new_map = self.new_map_row()
+        self.new_w, self.new_h, self.new_map, self.generator, self.generate = self.new_map_row()
         self.section("robot")
         self.host, self.port, self.connect = self.address_row()
         self.key, self.find_robots = self.key_row()
@@ -123,21 +135,21 @@ class Panel:
         UILabel(pygame.Rect(self.x, self.y, 90, 28), ui("panel." + caption), self.m, container=self.c)
         d = UIDropDownMenu(options, start, pygame.Rect(self.x + 92, self.y, self.w - 92, 28), self.m,
                            container=self.c)
-        self.y += 32
+        self.y += ROW
         return d
 
-    def entries(self, *items: tuple[str, str]) -> list[UITextEntryLine]:
-        """Captioned entries side by side on one row (Gain K, D1, D2)."""
+    def entries(self, *items: tuple[str, str], caps: tuple[int, ...] = ()) -> list[UITextEntryLine]:
+        """Captioned entries side by side on one row (Gain K, D1, D2); ``caps``: caption widths."""
         col = self.w // len(items)
         out = []
         for i, (caption, text) in enumerate(items):
-            cap = 52 if i == 0 else 24
+            cap = caps[i] if caps else 52 if i == 0 else 24
             UILabel(pygame.Rect(self.x + i * col, self.y, cap, 28), caption, self.m, container=self.c)
             e = UITextEntryLine(pygame.Rect(self.x + i * col + cap + 2, self.y, col - cap - 6, 28),
                                 self.m, container=self.c)
             e.set_text(text)
             out.append(e)
-        self.y += 32
+        self.y += ROW
         return out
 
     def time_scale_value(self) -> float:
@@ -164,20 +176,50 @@ class Panel:
             out.append(UIButton(pygame.Rect(self.x + round(x), self.y, round(unit * wt) - 4, 28),
                                 ui("panel." + t) if len(t) > 1 else t, self.m, container=self.c))
             x += unit * wt
-        self.y += 32
+        self.y += ROW
         return out
 
-    def new_map_row(self) -> tuple[UITextEntryLine, UITextEntryLine, UIButton]:
-        q = (self.w - 8) // 4
-        UILabel(pygame.Rect(self.x, self.y, q, 28), ui("panel.new_size"), self.m, container=self.c)
-        w = UITextEntryLine(pygame.Rect(self.x + q, self.y, q - 4, 28), self.m, container=self.c)
-        h = UITextEntryLine(pygame.Rect(self.x + 2 * q, self.y, q - 4, 28), self.m, container=self.c)
+    def new_map_row(self):
+        """W and H, New (an empty map), and Generate with its kind (maze, rooms, random)."""
+        x, y = self.x, self.y
+        w = UITextEntryLine(pygame.Rect(x, y, 42, 28), self.m, container=self.c)
+        h = UITextEntryLine(pygame.Rect(x + 44, y, 42, 28), self.m, container=self.c)
         w.set_text("35")
         h.set_text("35")
-        b = UIButton(pygame.Rect(self.x + 3 * q, self.y, q + 4, 28), ui("panel.new"), self.m,
-                     container=self.c)
-        self.y += 32
-        return w, h, b
+        b = UIButton(pygame.Rect(x + 88, y, 52, 28), ui("panel.new"), self.m, container=self.c)
+        kind = UIDropDownMenu(list(GENERATORS), next(iter(GENERATORS)),
+                              pygame.Rect(x + 142, y, 78, 28), self.m, container=self.c)
+        gen = UIButton(pygame.Rect(x + 222, y, self.w - 222, 28), ui("panel.generate"), self.m,
+                       container=self.c)
+        self.y += ROW
+        return w, h, b, kind, gen
+
+    def dropdown_pair(self, left: tuple[list[str], str], right: tuple[list[str], str],
+                      caption: str) -> tuple[UIDropDownMenu, UIDropDownMenu]:
+        """A caption and two dropdowns on one row (Heuristic, then Objective)."""
+        UILabel(pygame.Rect(self.x, self.y, 90, 28), ui("panel." + caption), self.m, container=self.c)
+        half = (self.w - 92) // 2
+        out = [UIDropDownMenu(opts, start, pygame.Rect(self.x + 92 + i * half, self.y, half - 2, 28),
+                              self.m, container=self.c)
+               for i, (opts, start) in enumerate((left, right))]
+        self.y += ROW
+        return out[0], out[1]
+
+    def goal_row(self, opts: PlanOptions):
+        """Goal tolerance (cells), expansion and time limits, and Nearest, on one row."""
+        x, y = self.x, self.y
+        out = []
+        for caption, text, cx, cw, ew in ((ui("panel.tolerance"), f"{opts.tolerance:g}", 0, 40, 34),
+                                          (ui("panel.max_exp"), "", 78, 30, 56),
+                                          (ui("panel.limit_s"), "", 166, 12, 36)):
+            UILabel(pygame.Rect(x + cx, y, cw, 28), caption, self.m, container=self.c)
+            e = UITextEntryLine(pygame.Rect(x + cx + cw + 2, y, ew, 28), self.m, container=self.c)
+            e.set_text(text)
+            out.append(e)
+        out.append(UICheckBox(pygame.Rect(x + 222, y + 5, 18, 18), ui("panel.nearest"), self.m,
+                              container=self.c, initial_state=opts.nearest))
+        self.y += ROW
+        return out
 
     def key_row(self) -> tuple[UITextEntryLine, UIButton]:
         """The link key (hidden, never saved with the map) and the mDNS Find button."""
@@ -186,7 +228,7 @@ class Panel:
         key.set_text_hidden(True)
         find = UIButton(pygame.Rect(self.x + self.w - 170, self.y, 170, 28), ui("panel.find_robots"),
                         self.m, container=self.c)
-        self.y += 32
+        self.y += ROW
         return key, find
 
     def teleop_rows(self) -> tuple[UIHorizontalSlider, UIHorizontalSlider, UIButton]:
@@ -222,7 +264,7 @@ class Panel:
                           self.m, container=self.c)
         host.set_text("127.0.0.1")
         port.set_text("3333")
-        self.y += 32
+        self.y += ROW
         return host, port, button
 
     # -- reading the options ------------------------------------------------------------
@@ -231,6 +273,12 @@ class Panel:
 
     def heuristic_name(self) -> str:
         return HEURISTICS[_selected(self.heuristic)]
+
+    def objective_name(self) -> str:
+        return OBJECTIVES[_selected(self.objective)]
+
+    def generator_name(self) -> str:
+        return GENERATORS[_selected(self.generator)]
 
 
 def _name(table: dict[str, str], value: str) -> str:

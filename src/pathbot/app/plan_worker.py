@@ -38,6 +38,7 @@ class PlanJob:
     show_explored: bool
     preview: bool = False  # a marker being dragged: no diagnosis, a quiet status
     generation: int = 0
+    costs: bytes | None = None  # the cost layer (padded like cells), None when uniform
 
 
 @dataclass
@@ -65,6 +66,8 @@ class Planner:
             g = self.grid = Grid(job.width, job.height, bytearray(job.cells))
         else:
             apply_cells(g, job.cells)
+        if (g.costs is None) != (job.costs is None) or (g.costs is not None and g.costs != job.costs):
+            g.costs = None if job.costs is None else bytearray(job.costs)
         return g
 
     def run(self, job: PlanJob) -> PlanDone:

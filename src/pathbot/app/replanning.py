@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 
 from ..planning import PlanOptions, PlanResult, body_options
+from ..planning.travel_time import model_for, path_time
 from .lang import tr, ui
 from .plan_worker import PlanJob
 
@@ -23,9 +24,13 @@ class PlanningMixin:
             self.option_warning = ("bad_gain", {"text": repr(p.gain.get_text())})
             k = 1.0
         d1, d2 = self._octile_costs()
+        tolerance, max_exp, limit = self._goal_limits()
         opts = PlanOptions(algorithm=p.algorithm_name(), heuristic=p.heuristic_name(), weight=k,
                            diagonal=p.diagonal.get_state(),
-                           corner_correction=p.correction.get_state(), d1=d1, d2=d2)
+                           corner_correction=p.correction.get_state(), d1=d1, d2=d2,
+                           objective=p.objective_name(), tolerance=tolerance,
+                           nearest=p.nearest.get_state(), max_expansions=max_exp,
+                           time_limit=limit, cell_size=self.doc.cell_size)
         if p.inflate.get_state():  # the robot's plan: its body and clearance off the walls
             opts = body_options(opts, self.doc.robot.body(self.doc.cell_size))
         return opts
@@ -39,6 +44,18 @@ class PlanningMixin:
         elif not self.waypoints:
             self.find_path()
         return bool(self.waypoints)
+
+    def _goal_limits(self) -> tuple[float, int, float]:
+        """The panel's goal tolerance (cells), expansion limit and time limit (s); blank is 0."""
+        p, out = self.panel, []
+        for entry, whole in ((p.tolerance, False), (p.max_expansions, True), (p.time_limit, False)):
+            text = entry.get_text().strip()
+            v = non_negative(text) if text else 0.0
+            if v is None or (whole and v != int(v)):
+                self.option_warning = ("bad_limit", {"text": repr(entry.get_text())})
+                v = 0.0
+            out.append(int(v) if whole else v)
+        return out[0], out[1], out[2]
 
     def _octile_costs(self) -> tuple[float, float]:
         """The panel's D1 and D2 (the octile heuristic's straight and diagonal costs)."""
@@ -80,7 +97,8 @@ class PlanningMixin:
         p = self.panel
         self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
                                     d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
-                                    p.show_explored.get_state(), preview))
+                                    p.show_explored.get_state(), preview,
+                                    costs=bytes(d.grid.costs) if d.grid.weighted else None))
         if not preview:
             self.set_status("planning")
         if wait:
@@ -143,7 +161,8 @@ class PlanningMixin:
                                        "metres": f"{r.cost * self.doc.cell_size:.3f}"}),
                      ("readout.work", {"n": r.expanded, "ms": f"{r.elapsed_s * 1000:.2f}",
                                        "algorithm": r.algorithm}),
-                     ("readout.optimal" if r.admissible else "readout.not_optimal", {})]
+                     ("readout.optimal" if r.admissible else "readout.not_optimal",
+                      {"drive": f"{path_time(r.path, model_for(r.options)):.1f}"})]
         elif r is not None:
             lines = [("readout.no_path", {}), ("reason." + r.reason.name.lower(), {}),
                      ("readout.expanded", {"n": r.expanded})]

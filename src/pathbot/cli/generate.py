@@ -20,6 +20,8 @@ def add_parsers(sub) -> None:
     g.add_argument("--seed", type=int, default=0, help="random seed (the same seed, the same map)")
     g.add_argument("--room", type=int, default=8, help="rooms: the smallest room side in cells")
     g.add_argument("--cell-size", type=float, default=0.1, help="metres per cell")
+    g.add_argument("--scale", type=int, default=1,
+                   help="passages and walls K cells wide (generated K times smaller, scaled up)")
     g.set_defaults(func=run_generate)
 
     s = sub.add_parser("scen", help="write a MovingAI .scen file for a map",
@@ -35,7 +37,8 @@ def add_parsers(sub) -> None:
 def run_generate(args: argparse.Namespace) -> int:
     from ..maps.generate import generate
     from ..maps.loader import save_any
-    doc = generate(args.kind, args.width, args.height, args.density, args.seed, args.room)
+    doc = generate(args.kind, args.width, args.height, args.density, args.seed, args.room,
+                   max(1, args.scale))
     doc.cell_size = args.cell_size
     save_any(doc, Path(args.out))
     walls = sum(1 for y in range(doc.grid.height) for x in range(doc.grid.width)

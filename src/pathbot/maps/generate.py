@@ -24,8 +24,16 @@ MAX_SIDE = 4096
 
 
 def generate(kind: str, width: int, height: int, density: float = 0.25, seed: int = 0,
-             room: int = 8) -> MapDoc:
-    """A generated map with its start and goal."""
+             room: int = 8, scale: int = 1) -> MapDoc:
+    """A generated map with its start and goal. With ``scale`` K, the map is generated K times
+    smaller and each cell becomes K x K (passages and walls K cells wide: room for a body);
+    cells left over at the right and the bottom are walls."""
+    if scale > 1:
+        small = generate(kind, max(2, width // scale), max(2, height // scale), density,
+                         seed, max(2, room // scale))
+        grid = _upscale(small.grid, scale, width, height)
+        start, goal = _ends(grid)
+        return MapDoc(grid=grid, start=start, goal=goal)
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; choose one of {', '.join(KINDS)}")
     if not (2 <= width <= MAX_SIDE and 2 <= height <= MAX_SIDE):
@@ -70,6 +78,17 @@ def _divide(grid: Grid, rng: random.Random, x0: int, y0: int, x1: int, y1: int, 
             stack += [(x0, y0, x1, wall - 1), (x0, wall + 1, x1, y1)]
         else:
             stack += [(x0, y0, wall - 1, y1), (wall + 1, y0, x1, y1)]
+
+
+def _upscale(grid: Grid, k: int, width: int, height: int) -> Grid:
+    """Each cell of ``grid`` as a k x k block in a width x height map; what is left over at
+    the right and the bottom is wall (a passage is never cut narrower)."""
+    out = Grid(width, height)
+    for y in range(height):
+        for x in range(width):
+            if not grid.is_free(x // k, y // k):  # off the small grid: not free
+                out.set_blocked(x, y)
+    return out
 
 
 def _ends(grid: Grid) -> tuple[tuple[int, int] | None, tuple[int, int] | None]:

@@ -1,0 +1,120 @@
+"""The window's new planner choices and the terrain brush, driven with real events: the
+objective, the algorithm list, goal tolerance and limits, cost painting (keys 1-9) with its
+colours, undo and save, and Generate."""
+
+from __future__ import annotations
+
+import shutil
+
+import pygame
+import pytest
+from conftest import ROOT
+from gui import Driver, shown
+
+from pathbot.app import colors as C
+from pathbot.maps.loader import load_any
+from pathbot.planning import NoPath
+
+
+@pytest.fixture
+def m02(tmp_path):
+    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
+    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
+    return tmp_path / "m02.json"
+
+
+@pytest.fixture
+def app(m02):
+    from pathbot.app.app import App
+    a = App(str(m02))
+    yield a
+    a.close()
+
+
+def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(app):
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.panel.find)
+    d.settle()
+    shortest = app.result
+    assert shortest.options.objective == "length" and "drive" in shown(app.panel.readout[2])
+    d.choose(app.panel.objective, "Fastest")
+    d.settle()
+    fast = app.result
+    assert fast.options.objective == "time" and fast.found
+    assert fast.drive_time["time"] < fast.drive_time["length"]
+    for name, algorithm in (("Theta*", "theta"), ("Bidirectional A*", "bidir-astar"), ("BFS", "bfs")):
+        d.choose(app.panel.objective, "Shortest")
+        d.choose(app.panel.algorithm, name)
+        d.settle()
+        assert app.result.algorithm == algorithm and app.result.found
+
+
+def test_tolerance_and_limits_from_the_panel(app):
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.panel.find)
+    d.settle()
+    d.type_into(app.panel.tolerance, "4")
+    d.settle()
+    r = app.result
+    gx, gy = app.doc.goal
+    assert r.found and r.options.tolerance == 4 and ((r.reached[0] - gx) ** 2 + (r.reached[1] - gy) ** 2) <= 16
+    d.type_into(app.panel.tolerance, "0")
+    d.type_into(app.panel.max_expansions, "20")
+    d.settle()
+    assert not app.result.found and app.result.reason == NoPath.SEARCH_LIMIT
+    assert "search limit" in app.status
+    d.type_into(app.panel.max_expansions, "x")
+    d.settle()
+    assert app.status_error and "not 'x'" in app.status
+
+
+def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02):
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.panel.find)
+    d.settle()
+    before = app.result.cost
+    path = list(app.result.path)
+    d.key(pygame.K_9, char="9")
+    assert app.terrain.level == 9 and "cost 9" in app.status
+    a, b = path[len(path) // 3], path[2 * len(path) // 3]
+    d.drag(d.cell_pos(*a), d.cell_pos(*b))
+    d.settle()
+    g = app.doc.grid
+    assert g.weighted and g.cost(*a) == 9 and g.is_free(*a)
+    r = app.result
+    painted = {(x, y) for y in range(g.height) for x in range(g.width) if g.cost(x, y) == 9}
+    assert r.found and (r.cost > before or not painted & set(r.path))  # paid for, or walked around
+    assert r.cost >= before
+    assert app.view.index[a[1] * g.width + a[0]] in (C.I_COST[9], C.I_PATH, C.I_EXPLORED)
+    # right-drag erases the cost back to 1
+    d.key(pygame.K_3, char="3")
+    d.drag(d.cell_pos(*a), d.cell_pos(*a), button=3)
+    assert g.cost(*a) == 1
+    # undo brings the cost back; save writes the layer; it loads again
+    d.key(pygame.K_z, mod=pygame.KMOD_CTRL)
+    assert app.doc.grid.cost(*a) == 9
+    d.key(pygame.K_s, mod=pygame.KMOD_CTRL)
+    assert (m02.parent / "m02.costs.txt").exists()
+    assert load_any(m02).grid.cost(*a) == 9
+    d.key(pygame.K_0, char="0")
+    assert app.terrain.level is None and "walls" in app.status
+
+
+def test_generate_makes_a_maze_of_the_panel_size(app):
+    d = Driver(app)
+    d.frames(2)
+    d.type_into(app.panel.new_w, "31")
+    d.type_into(app.panel.new_h, "21")
+    d.choose(app.panel.generator, "Maze")
+    d.click(app.panel.generate)
+    d.settle()
+    g = app.doc.grid
+    assert (g.width, g.height) == (31, 21) and g.has_walls()
+    assert app.result is not None and app.result.found and app.doc.path is None
+    first = g.to_rows()
+    d.click(app.panel.generate)
+    d.settle()
+    assert app.doc.grid.to_rows() != first  # a new seed each press
