@@ -59,7 +59,8 @@ def test_tolerance_and_limits_from_the_panel(app):
     d.settle()
     r = app.result
     gx, gy = app.doc.goal
-    assert r.found and r.options.tolerance == 4 and ((r.reached[0] - gx) ** 2 + (r.reached[1] - gy) ** 2) <= 16
+    assert r.found and r.options.tolerance == 4
+    assert (r.reached[0] - gx) ** 2 + (r.reached[1] - gy) ** 2 <= 16
     d.type_into(app.panel.tolerance, "0")
     d.type_into(app.panel.max_expansions, "20")
     d.settle()

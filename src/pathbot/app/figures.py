@@ -11,6 +11,7 @@ from pathlib import Path
 
 from ..maps.loader import load_any
 from ..planning import PlanOptions, plan
+from ..planning.travel_time import model_for, path_time
 from . import colors as C
 
 # (figure, map file, caption, options): Figs 6.17-6.19 on map05, 6.20-6.24 on map06
@@ -24,6 +25,9 @@ FIGURES = [
     ("6.22", "m06.json", "Euclidean K=1.41", dict(heuristic="euclidean", weight=1.41)),
     ("6.23", "m06.json", "Manhattan", dict(heuristic="manhattan")),
     ("6.24", "m06.json", "octile, D1=1, D2=1.41", dict(heuristic="octile", d1=1.0, d2=1.41)),
+    # ch. 7's wish: the path the robot drives fastest against the shortest one (travel_time.py)
+    ("7.a", "m05.json", "shortest path (length objective)", dict(heuristic="euclidean")),
+    ("7.b", "m05.json", "fastest drive (time objective)", dict(heuristic="euclidean", objective="time")),
 ]
 K_VALUES = (1.0, 1.41, 10.0)
 K_QUERIES = 300  # random start/goal pairs per map for the check of K (seeded)
@@ -45,6 +49,7 @@ class Row:
     expanded: int
     ms: float
     turns: int
+    drive_s: float = math.nan  # predicted drive time of the path (travel_time.py)
 
     @property
     def optimal(self) -> bool:
@@ -72,14 +77,16 @@ def reproduce(folder: str | Path, out: str | Path) -> list[str]:
     rows, panels = [], []
     for fig, name, caption, over in FIGURES:
         doc = load_any(folder / name)
-        opts = PlanOptions(**over)
+        opts = PlanOptions(**over, cell_size=doc.cell_size)
         r = plan(doc.grid, doc.start, doc.goal, opts)
         ms = statistics.median(plan(doc.grid, doc.start, doc.goal, opts).elapsed_s
                                for _ in range(REPEATS)) * 1000.0
         best = plan(doc.grid, doc.start, doc.goal,
                     PlanOptions(algorithm="dijkstra", diagonal=opts.diagonal,
                                 corner_correction=opts.corner_correction))
-        row = Row(fig, name, caption, len(r.path), r.cost, best.cost, r.expanded, ms, turns(r.path))
+        timed = opts.objective == "time"  # its optimum is in seconds, not cells
+        row = Row(fig, name, caption, len(r.path), r.cost, None if timed else best.cost, r.expanded,
+                  ms, turns(r.path), path_time(r.path, model_for(opts)))
         rows.append(row)
         panel = draw_panel(doc, r, row)
         pygame.image.save(panel, str(out / f"fig{fig.replace('.', '_')}.png"))
@@ -135,9 +142,9 @@ def draw_panel(doc, result, row: Row):
     surf.fill((255, 255, 255), (0, h, w, CAPTION_H))
     font = pygame.font.Font(None, 20)
     cost = f"cost {row.cost:.2f}" if row.cost is not None else "no path"
+    mark = "" if row.optimal or row.optimal_cost is None else " (not optimal)"
     lines = [f"Fig. {row.figure} ({row.map_name}): {row.caption}",
-             f"{cost}{'' if row.optimal else ' (not optimal)'}, {row.expanded} expanded, "
-             f"{row.turns} turns"]
+             f"{cost}{mark}, {row.expanded} expanded, {row.turns} turns, drive {row.drive_s:.1f} s"]
     for i, text in enumerate(lines):
         surf.blit(font.render(text, True, (20, 20, 20)), (6, h + 5 + 19 * i))
     return surf
@@ -157,10 +164,11 @@ def montage(panels, columns: int = 4):
 def table(rows: list[Row]) -> list[str]:
     """The numbers as a Markdown table."""
     out = ["| figure | map | setting | path cells | cost | optimal cost | optimal | expanded "
-           "| time (ms) | turns |", "|---|---|---|---|---|---|---|---|---|---|"]
+           "| time (ms) | turns | drive (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         cost = f"{r.cost:.2f}" if r.cost is not None else "no path"
         best = f"{r.optimal_cost:.2f}" if r.optimal_cost is not None else "—"
+        opt = "—" if r.optimal_cost is None and r.cost is not None else "yes" if r.optimal else "no"
         out.append(f"| {r.figure} | {r.map_name} | {r.caption} | {r.cells} | {cost} | {best} | "
-                   f"{'yes' if r.optimal else 'no'} | {r.expanded} | {r.ms:.2f} | {r.turns} |")
+                   f"{opt} | {r.expanded} | {r.ms:.2f} | {r.turns} | {r.drive_s:.1f} |")
     return out

@@ -32,7 +32,9 @@ def generate(kind: str, width: int, height: int, density: float = 0.25, seed: in
         small = generate(kind, max(2, width // scale), max(2, height // scale), density,
                          seed, max(2, room // scale))
         grid = _upscale(small.grid, scale, width, height)
-        start, goal = _ends(grid)
+        mid = scale // 2  # the middle of the block: as far from the walls as the block allows
+        start, goal = ((c[0] * scale + mid, c[1] * scale + mid) if c else None
+                       for c in (small.start, small.goal))
         return MapDoc(grid=grid, start=start, goal=goal)
     if kind not in KINDS:
         raise ValueError(f"unknown kind {kind!r}; choose one of {', '.join(KINDS)}")
