@@ -119,3 +119,28 @@ def test_generate_makes_a_maze_of_the_panel_size(app):
     d.click(app.panel.generate)
     d.settle()
     assert app.doc.grid.to_rows() != first  # a new seed each press
+
+
+def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.panel.find)
+    d.settle()
+    far = app.result.cost
+    near = app.result.path[8]  # on the way: free for the body, and nearer than the goal
+    pygame.key.set_mods(pygame.KMOD_SHIFT)
+    try:
+        d.click_at(d.cell_pos(*near))
+    finally:
+        pygame.key.set_mods(0)
+    d.settle()
+    assert app.extra_goals == [near] and "2 goals" in app.status
+    r = app.result
+    assert r.found and r.reached == near and r.cost < far
+    pygame.key.set_mods(pygame.KMOD_SHIFT)
+    try:
+        d.click_at(d.cell_pos(*near))
+    finally:
+        pygame.key.set_mods(0)
+    d.settle()
+    assert app.extra_goals == [] and app.result.reached == app.doc.goal

@@ -115,6 +115,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
                            self.doc.options)
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
         self.generated = 0  # Generate's seed: a new map each press
+        self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's
         self.link_key = key  # from --key-file or $PATHBOT_KEY_FILE; the Key field overrides it
         if robot_address:
             self.panel.host.set_text(robot_address[0])
@@ -156,6 +157,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         shows the opened map's planner options in the panel."""
         self.reported_trail = []
         self.sent_path = []
+        self.extra_goals = []
         if options is not None:
             self.rebuild_panel(options)
 
@@ -430,6 +432,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
             cell = getattr(self.doc, which)
             if cell:
                 self.view.mark(self.screen, cell, color)
+        for cell in self.extra_goals:  # Shift+click: more goals, the nearest is planned to
+            self.view.mark(self.screen, cell, C.GOAL)
         if self.telemetry and self.pose_reported():
             if len(self.reported_trail) > 1:
                 pts = [self.view.to_screen(x, y) for x, y in self.reported_trail]

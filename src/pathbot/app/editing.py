@@ -22,7 +22,9 @@ class EditMixin:
             if not self.view.area.collidepoint(event.pos):
                 return
             cell = self.view.to_cell(event.pos)
-            if event.button == 1 and self.placing:
+            if event.button == 1 and pygame.key.get_mods() & pygame.KMOD_SHIFT:
+                self.toggle_goal(cell)
+            elif event.button == 1 and self.placing:
                 self.history.record(self.doc)
                 if self.place_marker(self.placing, cell):
                     self.placing = None  # on a wall or off the map: click again
@@ -82,6 +84,21 @@ class EditMixin:
             self.robot.load([self.doc.start] if self.doc.start else [])
         self.set_status("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])
         return True
+
+    def toggle_goal(self, cell: tuple[int, int]) -> None:
+        """Shift+click: one more goal on a free cell (or that one goal less); the plan goes to
+        the nearest of the map's goal and these."""
+        if cell in self.extra_goals:
+            self.extra_goals.remove(cell)
+            self.set_status("goal_removed", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
+        elif not self.doc.grid.is_free(*cell) or cell == self.doc.goal:
+            self.set_status("on_wall", error=True, which=tr("marker.goal"))
+            return
+        else:
+            self.extra_goals.append(cell)
+            self.set_status("goal_added", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
+        if self.doc.start and self.doc.goal:
+            self.request_plan()
 
     def check_drop(self, which: str, cell: tuple[int, int]) -> None:
         """A marker let go over a wall stays on the last free cell it passed; say so."""

@@ -39,6 +39,7 @@ class PlanJob:
     preview: bool = False  # a marker being dragged: no diagnosis, a quiet status
     generation: int = 0
     costs: bytes | None = None  # the cost layer (padded like cells), None when uniform
+    goals: tuple = ()  # more goals beside ``goal``: the nearest is planned to
 
 
 @dataclass
@@ -76,9 +77,9 @@ class Planner:
         opts = job.options
         if opts.body:
             result = plan_body(grid, job.start, job.goal, opts, opts.inflation,
-                               diagnose=not job.preview)
+                               diagnose=not job.preview, goals=job.goals)
         else:
-            result = plan(grid, job.start, job.goal, opts)
+            result = plan(grid, job.start, job.goal, opts, goals=job.goals)
         waypoints = plan_waypoints(result, job.shortcut) if result.found else []
         work = result.grid
         w = grid.width

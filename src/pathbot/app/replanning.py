@@ -98,7 +98,8 @@ class PlanningMixin:
         self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
                                     d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
                                     p.show_explored.get_state(), preview,
-                                    costs=bytes(d.grid.costs) if d.grid.weighted else None))
+                                    costs=bytes(d.grid.costs) if d.grid.weighted else None,
+                                    goals=tuple(g for g in self.extra_goals if d.grid.is_free(*g))))
         if not preview:
             self.set_status("planning")
         if wait:
