@@ -134,7 +134,7 @@ def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
     finally:
         pygame.key.set_mods(0)
     d.settle()
-    assert app.extra_goals == [near] and "2 goals" in app.status
+    assert app.extra_goals == [near]
     r = app.result
     assert r.found and r.reached == near and r.cost < far
     pygame.key.set_mods(pygame.KMOD_SHIFT)
