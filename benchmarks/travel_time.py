@@ -27,6 +27,7 @@ from pathbot.planning import plan_body, plan_waypoints, to_metres  # noqa: E402
 from pathbot.planning.travel_time import DriveModel, predict  # noqa: E402
 from pathbot.sim.world import walls_of  # noqa: E402
 
+
 def maps(tmp: Path) -> list[tuple[str, Path]]:
     out = [(n, ROOT / "maps" / f"{n}.json") for n in ("m02", "warehouse")]
     doc = load_any(ROOT / "maps" / "m02.json")

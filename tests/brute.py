@@ -48,28 +48,9 @@ def legal_step(walls, a, b, diagonal: bool, correction: bool) -> bool:
 
 
 def brute_cost(walls, start, goal, diagonal: bool, correction: bool) -> float | None:
-    h, w = len(walls), len(walls[0])
-    dist = {(x, y): math.inf for y in range(h) for x in range(w) if not walls[y][x]}
-    if start not in dist or goal not in dist:
-        return None
-    dist[start] = 0.0
-    changed = True
-    while changed:
-        changed = False
-        for (x, y), d in list(dist.items()):
-            if d == math.inf:
-                continue
-            for dx in (-1, 0, 1):
-                for dy in (-1, 0, 1):
-                    if (dx, dy) == (0, 0):
-                        continue
-                    nb = (x + dx, y + dy)
-                    if nb in dist and legal_step(walls, (x, y), nb, diagonal, correction):
-                        nd = d + (math.sqrt(2) if dx and dy else 1.0)
-                        if nd < dist[nb] - 1e-12:
-                            dist[nb] = nd
-                            changed = True
-    return None if dist[goal] == math.inf else dist[goal]
+    """The least cost from start to goal with every cell costing 1, or None."""
+    d = brute_weighted(walls, None, [start], diagonal, correction).get(goal, math.inf)
+    return None if d == math.inf else d
 
 
 def segment_hits_wall(walls, a, b, correction: bool) -> bool:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import os
+import shutil
 from pathlib import Path
 
 import pytest
@@ -68,3 +69,11 @@ def fast_sim():
     sim = RobotSim(time_scale=10.0)
     yield sim
     sim.stop()
+
+
+@pytest.fixture
+def m02(tmp_path):
+    """A copy of the bundled m02 map (JSON and grid) that a test may edit and save."""
+    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
+    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
+    return tmp_path / "m02.json"

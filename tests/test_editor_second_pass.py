@@ -4,7 +4,6 @@ can see, autosave that never asks, undo that keeps the plan, New without the old
 from __future__ import annotations
 
 import hashlib
-import shutil
 import subprocess
 import sys
 
@@ -14,13 +13,6 @@ from conftest import ROOT
 from gui import Driver
 
 CTRL = pygame.KMOD_CTRL
-
-
-@pytest.fixture
-def m02(tmp_path):
-    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
-    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
-    return tmp_path / "m02.json"
 
 
 def md5(*paths) -> list[str]:

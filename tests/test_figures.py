@@ -32,14 +32,17 @@ def test_figures_reproduces_chapter_6_and_the_readme_shows_its_numbers(tmp_path)
     assert (tmp_path / "figures.png").stat().st_size > 10000
     rows = {r[0]: r for r in table_rows(p.stdout, r"6\.\d\d")}
     assert len(rows) == 8
-    cost = {k: float(r[4]) for k, r in rows.items()}
+    cost = {k: float(r[5]) for k, r in rows.items()}
     assert cost["6.18"] < cost["6.17"] < cost["6.19"]  # the correction costs length
     for fig in ("6.17", "6.18", "6.19", "6.20", "6.24"):  # admissible settings
-        assert rows[fig][6] == "yes"
+        assert rows[fig][7] == "yes"
+    # the thesis code's Figs 6.20 and 6.23 miss the optimum pathbot finds, and the output says why
+    assert rows["6.20"][3] == rows["6.23"][3] == "37.87" and rows["6.20"][6] == "37.04"
+    assert "line 27" in p.stdout and "line 106" in p.stdout
     # the README's table is the one the command prints (time varies and is left out)
     readme = {r[0]: r for r in table_rows(README, r"6\.\d\d")}
     for fig, row in rows.items():
-        assert readme[fig][:8] + readme[fig][9:] == row[:8] + row[9:], fig
+        assert readme[fig][:9] + readme[fig][10:] == row[:9] + row[10:], fig
     k_rows = table_rows(p.stdout, r"m0[56]\.json")
     assert k_rows and k_rows == table_rows(README, r"m0[56]\.json")
 

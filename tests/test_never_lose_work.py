@@ -3,21 +3,11 @@ question, Save as, and a failed save that keeps the window open. Real events thr
 
 from __future__ import annotations
 
-import shutil
-
 import pygame
 import pytest
-from conftest import ROOT
 from gui import Driver
 
 CTRL, SHIFT = pygame.KMOD_CTRL, pygame.KMOD_SHIFT
-
-
-@pytest.fixture
-def m02(tmp_path):
-    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
-    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
-    return tmp_path / "m02.json"
 
 
 @pytest.fixture

@@ -4,23 +4,13 @@ colours, undo and save, and Generate."""
 
 from __future__ import annotations
 
-import shutil
-
 import pygame
 import pytest
-from conftest import ROOT
 from gui import Driver, shown
 
 from pathbot.app import colors as C
 from pathbot.maps.loader import load_any
 from pathbot.planning import NoPath
-
-
-@pytest.fixture
-def m02(tmp_path):
-    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
-    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
-    return tmp_path / "m02.json"
 
 
 @pytest.fixture
@@ -128,19 +118,19 @@ def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
     d.settle()
     far = app.result.cost
     near = app.result.path[8]  # on the way: free for the body, and nearer than the goal
-    pygame.key.set_mods(pygame.KMOD_SHIFT)
-    try:
-        d.click_at(d.cell_pos(*near))
-    finally:
-        pygame.key.set_mods(0)
-    d.settle()
+    shift_click(d, near)
     assert app.extra_goals == [near]
     r = app.result
     assert r.found and r.reached == near and r.cost < far
+    shift_click(d, near)
+    assert app.extra_goals == [] and app.result.reached == app.doc.goal
+
+
+def shift_click(d: Driver, cell) -> None:
+    """A click with Shift held (pygame reads the held modifiers when the event comes)."""
     pygame.key.set_mods(pygame.KMOD_SHIFT)
     try:
-        d.click_at(d.cell_pos(*near))
+        d.click_at(d.cell_pos(*cell))
     finally:
         pygame.key.set_mods(0)
     d.settle()
-    assert app.extra_goals == [] and app.result.reached == app.doc.goal

@@ -14,20 +14,44 @@ from ..planning import PlanOptions, plan
 from ..planning.travel_time import model_for, path_time
 from . import colors as C
 
-# (figure, map file, caption, options): Figs 6.17-6.19 on map05, 6.20-6.24 on map06
+# (figure, map file, caption, options, the thesis code's cost): Figs 6.17-6.19 on map05,
+# 6.20-6.24 on map06. The last column was measured by running the thesis repository's A*
+# (damianbie/projektInzynierskiMechatronika at 9e9bddc, algorytm/aStar/a_star.py, findPath2)
+# on the same map with the figure's setting in the thesis's own units: steps cost 10 and
+# 14.14, so its "K = 1" heuristic is 1 * sqrt(dx^2 + dy^2), pathbot's K = 0.1 (THESIS_WHY).
 FIGURES = [
-    ("6.17", "m05.json", "diagonal moves, corner correction on", dict(heuristic="euclidean")),
+    ("6.17", "m05.json", "diagonal moves, corner correction on", dict(heuristic="euclidean"), 66.971),
     ("6.18", "m05.json", "diagonal moves, corner correction off",
-     dict(heuristic="euclidean", corner_correction=False)),
-    ("6.19", "m05.json", "no diagonal moves", dict(heuristic="euclidean", diagonal=False)),
-    ("6.20", "m06.json", "Euclidean K=1", dict(heuristic="euclidean", weight=1.0)),
-    ("6.21", "m06.json", "Euclidean K=10", dict(heuristic="euclidean", weight=10.0)),
-    ("6.22", "m06.json", "Euclidean K=1.41", dict(heuristic="euclidean", weight=1.41)),
-    ("6.23", "m06.json", "Manhattan", dict(heuristic="manhattan")),
-    ("6.24", "m06.json", "octile, D1=1, D2=1.41", dict(heuristic="octile", d1=1.0, d2=1.41)),
+     dict(heuristic="euclidean", corner_correction=False), 60.527),
+    ("6.19", "m05.json", "no diagonal moves", dict(heuristic="euclidean", diagonal=False), 74.000),
+    ("6.20", "m06.json", "Euclidean K=1", dict(heuristic="euclidean", weight=1.0), 37.870),
+    ("6.21", "m06.json", "Euclidean K=10", dict(heuristic="euclidean", weight=10.0), 38.799),
+    ("6.22", "m06.json", "Euclidean K=1.41", dict(heuristic="euclidean", weight=1.41), 37.042),
+    ("6.23", "m06.json", "Manhattan", dict(heuristic="manhattan"), 37.870),
+    ("6.24", "m06.json", "octile, D1=1, D2=1.41", dict(heuristic="octile", d1=1.0, d2=1.41), 37.042),
     # ch. 7's wish: the path the robot drives fastest against the shortest one (travel_time.py)
-    ("7.a", "m05.json", "shortest path (length objective)", dict(heuristic="euclidean")),
-    ("7.b", "m05.json", "fastest drive (time objective)", dict(heuristic="euclidean", objective="time")),
+    ("7.a", "m05.json", "shortest path (length objective)", dict(heuristic="euclidean"), None),
+    ("7.b", "m05.json", "fastest drive (time objective)", dict(heuristic="euclidean", objective="time"),
+     None),
+]
+# Why the thesis code's cost differs from the optimum where it does, traced to its lines.
+THESIS_WHY = [
+    "Where the thesis code's cost is not the optimum (Figs 6.20, 6.21, 6.23), four lines of "
+    "findPath2 in algorytm/aStar/a_star.py cause it together: on Fig. 6.20, with all four "
+    "corrected the same code returns the optimum, 37.042, and with any one left as it is "
+    "37.870 or worse:",
+    "- line 27: `_findNodeOnList` returns `Node(cords)`, a new node, not the one on the open "
+    "list, so a cheaper way to a cell already on the list never reaches it;",
+    "- line 99: a cell seen for the first time gets `g = COST`, the one step, not the cost of "
+    "the way to it;",
+    "- line 106: a cell's cost is lowered only when its g + h is at most the current cell's, "
+    "which compares two cells' estimates, not two ways' costs;",
+    "- line 108: `h = g + heuristic` writes the whole estimate into h, so g + h counts g twice;",
+    "- and there is no closed list: a cell taken off the open list can be added again.",
+    "The thesis's K is in its units (steps cost 10 and 14.14): its K = 1 is pathbot's K = 0.1, "
+    "its K = 10 pathbot's K = 1, and its Manhattan and octile are a tenth of pathbot's. So Fig. "
+    "6.21's 38.80 is the thesis code's bugs with an admissible heuristic, and pathbot's 38.80 "
+    "for K = 10 is weighted A*: the same cost for two different reasons.",
 ]
 K_VALUES = (1.0, 1.41, 10.0)
 K_QUERIES = 300  # random start/goal pairs per map for the check of K (seeded)
@@ -50,6 +74,7 @@ class Row:
     ms: float
     turns: int
     drive_s: float = math.nan  # predicted drive time of the path (travel_time.py)
+    thesis_cost: float | None = None  # the thesis code's cost for the figure (FIGURES)
 
     @property
     def optimal(self) -> bool:
@@ -75,7 +100,7 @@ def reproduce(folder: str | Path, out: str | Path) -> list[str]:
     folder, out = Path(folder), Path(out)
     out.mkdir(parents=True, exist_ok=True)
     rows, panels = [], []
-    for fig, name, caption, over in FIGURES:
+    for fig, name, caption, over, thesis_cost in FIGURES:
         doc = load_any(folder / name)
         opts = PlanOptions(**over, cell_size=doc.cell_size)
         r = plan(doc.grid, doc.start, doc.goal, opts)
@@ -86,13 +111,13 @@ def reproduce(folder: str | Path, out: str | Path) -> list[str]:
                                 corner_correction=opts.corner_correction))
         timed = opts.objective == "time"  # its optimum is in seconds, not cells
         row = Row(fig, name, caption, len(r.path), r.cost, None if timed else best.cost, r.expanded,
-                  ms, turns(r.path), path_time(r.path, model_for(opts)))
+                  ms, turns(r.path), path_time(r.path, model_for(opts)), thesis_cost)
         rows.append(row)
         panel = draw_panel(doc, r, row)
         pygame.image.save(panel, str(out / f"fig{fig.replace('.', '_')}.png"))
         panels.append(panel)
     pygame.image.save(montage(panels), str(out / "figures.png"))
-    lines = table(rows) + [""] + k_check(folder)
+    lines = table(rows) + [""] + THESIS_WHY + [""] + k_check(folder)
     (out / "table.md").write_text("\n".join(lines) + "\n")
     return lines
 
@@ -163,12 +188,14 @@ def montage(panels, columns: int = 4):
 
 def table(rows: list[Row]) -> list[str]:
     """The numbers as a Markdown table."""
-    out = ["| figure | map | setting | path cells | cost | optimal cost | optimal | expanded "
-           "| time (ms) | turns | drive (s) |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+    out = ["| figure | map | setting | thesis code | path cells | cost | optimal cost | optimal "
+           "| expanded | time (ms) | turns | drive (s) |",
+           "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         cost = f"{r.cost:.2f}" if r.cost is not None else "no path"
         best = f"{r.optimal_cost:.2f}" if r.optimal_cost is not None else "—"
         opt = "—" if r.optimal_cost is None and r.cost is not None else "yes" if r.optimal else "no"
-        out.append(f"| {r.figure} | {r.map_name} | {r.caption} | {r.cells} | {cost} | {best} | "
-                   f"{opt} | {r.expanded} | {r.ms:.2f} | {r.turns} | {r.drive_s:.1f} |")
+        thesis = f"{r.thesis_cost:.2f}" if r.thesis_cost is not None else "—"
+        out.append(f"| {r.figure} | {r.map_name} | {r.caption} | {thesis} | {r.cells} | {cost} | "
+                   f"{best} | {opt} | {r.expanded} | {r.ms:.2f} | {r.turns} | {r.drive_s:.1f} |")
     return out
