@@ -9,7 +9,7 @@ MAP ?= maps/m02.json
 APT_PKGS := cmake g++ make libgtest-dev libasio-dev libmbedtls-dev xvfb xauth
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup sysdeps venv firmware firmware-check firmware-check-if-bundle run test pytest ctest lint bench fuzz clean
+.PHONY: all setup sysdeps venv firmware firmware-check run test pytest ctest lint bench fuzz clean
 
 all: test
 
@@ -45,13 +45,12 @@ ctest: firmware
 	ctest --test-dir $(BUILD) --output-on-failure
 
 # Compile firmware/ against the real ESP-IDF v5.5.5 (bundle in ../shared/esp-idf).
+# Compile the firmware against an ESP-IDF tree: IDF_PATH, or make firmware-check IDF=/path.
+# Without one it prints "firmware-check: skipped (no ESP-IDF: set IDF_PATH)", as in CI.
+IDF ?= $(IDF_PATH)
 firmware-check:
-	tools/firmware_check.sh
-
-# In `make test`: the same check, or a plain "skipped" when the bundle is not there.
-firmware-check-if-bundle:
-	@rc=0; tools/firmware_check.sh || rc=$$?; \
-	if [ $$rc = 3 ]; then echo "firmware-check: skipped (no ../shared/esp-idf)"; elif [ $$rc != 0 ]; then exit $$rc; fi
+	@rc=0; IDF_PATH="$(IDF)" tools/firmware_check.sh || rc=$$?; \
+	if [ $$rc != 0 ] && [ $$rc != 3 ]; then exit $$rc; fi
 
 pytest: venv
 	ROBOT_SIM=$(abspath $(ROBOT_SIM)) SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy $(PY) -m pytest -q
@@ -61,7 +60,7 @@ lint: venv
 
 test: setup
 	$(MAKE) --no-print-directory ctest
-	$(MAKE) --no-print-directory firmware-check-if-bundle
+	$(MAKE) --no-print-directory firmware-check
 	$(MAKE) --no-print-directory lint
 	$(MAKE) --no-print-directory pytest
 

@@ -13,6 +13,7 @@ import json
 import random
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -33,22 +34,20 @@ def queries(grid, n: int, seed: int):
     return [(rng.choice(near), rng.choice(far)) for _ in range(n)]
 
 
-def peak(size: int, algorithm: str, seed: int) -> float:
-    """The peak RSS of a fresh process that makes the map and plans once, per cell."""
+def peak(map_file: Path, size: int, algorithm: str, query) -> float:
+    """The peak RSS of a fresh process that reads the map and plans once, per cell."""
     code = f"""
 import resource, sys, json
 sys.path.insert(0, {str(ROOT / 'src')!r})
-from pathbot.maps.generate import generate
+from pathbot.maps.movingai import load_map
 from pathbot.planning import plan
-doc = generate("random", {size}, {size}, density=0.25, seed={seed})
+class doc:
+    grid = load_map({str(map_file)!r})
 q = json.loads(sys.argv[1])
 r = plan(doc.grid, tuple(q[0]), tuple(q[1]), algorithm={algorithm!r})
 print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / ({size} * {size}), r.found)
 """
-    from pathbot.maps.generate import generate
-    doc = generate("random", size, size, density=0.25, seed=seed)
-    (a, b), = queries(doc.grid, 1, seed)
-    out = subprocess.run([sys.executable, "-c", code, json.dumps([a, b])], capture_output=True,
+    out = subprocess.run([sys.executable, "-c", code, json.dumps(list(query))], capture_output=True,
                          text=True, check=True).stdout.split()
     return float(out[0])
 
@@ -61,7 +60,7 @@ def main() -> int:
     from planner_vs_peers import run_pathbot, run_tcod
 
     from pathbot.maps.generate import generate
-    from pathbot.maps.movingai import Scenario
+    from pathbot.maps.movingai import Scenario, save_map
     ok_jps, ratio_2048, mem = True, None, {}
     print(f"{'map':18s} {'A* s':>8s} {'JPS s':>8s} {'tcod s':>8s} {'A*/tcod':>8s} {'JPS/A*':>7s} "
           f"{'A* B/cell':>9s} {'JPS B/cell':>10s}")
@@ -77,7 +76,10 @@ def main() -> int:
             ct, tt = ca, float("nan")
         assert all(abs(x - y) < 1e-6 for x, y in zip(ca, cj)), (ca, cj)
         assert all(abs(x - y) <= 1e-5 * x for x, y in zip(ca, ct)), (ca, ct)  # tcod: integer costs
-        ma, mj = peak(size, "astar", size), peak(size, "jps", size)
+        with tempfile.TemporaryDirectory() as tmp:
+            save_map(doc.grid, Path(tmp) / "r.map")
+            ma, mj = (peak(Path(tmp) / "r.map", size, a, (scens[0].start, scens[0].goal))
+                      for a in ("astar", "jps"))
         ok_jps &= tj <= ta
         if size == 2048:
             ratio_2048, mem = ta / tt, {"astar": ma, "jps": mj}

@@ -1,21 +1,23 @@
-"""tools/firmware_check.sh reports a firmware that does not compile against ESP-IDF."""
+"""tools/firmware_check.sh (make firmware-check) reports a firmware that does not compile
+against ESP-IDF, and says it skipped when there is no ESP-IDF tree (CI)."""
 
 from __future__ import annotations
 
+import os
 import shutil
 import subprocess
 
 import pytest
 from conftest import ROOT
 
-BUNDLE = ROOT.parent / "shared" / "esp-idf" / "esp-idf-v5.5.5-subset.tar.xz"
+IDF = os.environ.get("IDF_PATH", "")
 SCRIPT = ROOT / "tools" / "firmware_check.sh"
 HAL = "components/robot_hal_esp/src/hal_esp.cpp"
 
 
 def _mutant(name: str, old: str, new: str):
-    if not BUNDLE.is_file():
-        pytest.skip("../shared/esp-idf is not present")
+    if not IDF or not (ROOT / IDF / "tools" / "cmake" / "idf.cmake").is_file():
+        pytest.skip("no ESP-IDF tree: set IDF_PATH to run the compile check")
     copy = ROOT / "build" / "idf-mutants" / name
     shutil.rmtree(copy, ignore_errors=True)
     shutil.copytree(ROOT / "firmware", copy, ignore=shutil.ignore_patterns("build*", "sdkconfig"))
@@ -26,7 +28,7 @@ def _mutant(name: str, old: str, new: str):
     return copy
 
 
-@pytest.mark.timeout(600)
+@pytest.mark.timeout(900)
 def test_wrong_idf_struct_member_is_reported():
     copy = _mutant("struct-member", "uc.flags.accum_count", "uc.flags.accum_cnt")
     run = subprocess.run([str(SCRIPT), str(copy), "mutant-struct"], capture_output=True, text=True)
@@ -35,8 +37,11 @@ def test_wrong_idf_struct_member_is_reported():
     assert "FAILED: compile errors" in run.stdout
 
 
-def test_missing_bundle_is_a_plain_skip(tmp_path):
-    env = {"PATH": "/usr/bin:/bin", "ESP_IDF_BUNDLE": str(tmp_path / "nothing.tar.xz")}
+def test_no_esp_idf_is_a_plain_skip(tmp_path):
+    env = {"PATH": "/usr/bin:/bin", "IDF_PATH": str(tmp_path / "nothing")}
     run = subprocess.run([str(SCRIPT)], capture_output=True, text=True, env=env)
     assert run.returncode == 3
-    assert "SKIPPED" in run.stdout
+    assert run.stdout.strip() == "firmware-check: skipped (no ESP-IDF: set IDF_PATH)"
+    run = subprocess.run(["make", "-s", "firmware-check"], cwd=ROOT, capture_output=True, text=True,
+                         env={k: v for k, v in os.environ.items() if k != "IDF_PATH"})
+    assert run.returncode == 0 and "skipped (no ESP-IDF: set IDF_PATH)" in run.stdout

@@ -1,35 +1,41 @@
 #!/usr/bin/env bash
-# Compile every object of the firmware against the real ESP-IDF v5.5.5, with IDF's own CMake
+# Compile every object of the firmware against a real ESP-IDF 5.x tree, with IDF's own CMake
 # and flags, using Debian's Xtensa GCC in place of Espressif's toolchain (nothing is linked).
 #
-#   tools/firmware_check.sh [FIRMWARE_DIR] [NAME]
+#   IDF_PATH=/path/to/esp-idf tools/firmware_check.sh [FIRMWARE_DIR] [NAME]
 #
 # FIRMWARE_DIR defaults to firmware/; NAME (default "firmware") names the build folder
-# build/idf/NAME. The ESP-IDF bundle comes from $ESP_IDF_BUNDLE, by default
-# ../shared/esp-idf/esp-idf-v5.5.5-subset.tar.xz beside the checkout. Everything it unpacks,
-# installs into a venv or generates lives under build/idf/ of the checkout.
-# Exit codes: 0 compiled, 1 a compile error, 2 set-up failed, 3 no bundle (skipped).
+# build/idf/NAME. The ESP-IDF tree is $IDF_PATH (make firmware-check IDF=...); the managed
+# components the firmware declares (espressif__asio, espressif__mdns, espressif__led_strip,
+# espressif__sock_utils) come from $IDF_COMPONENTS, by default managed_components/ beside the
+# tree. Nothing of either is copied: what the check generates lives under build/idf/.
+# Exit codes: 0 compiled, 1 a compile error or warning, 2 set-up failed, 3 no ESP-IDF (skipped).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "$0")/.." && pwd)"
 FW="$(cd "${1:-$ROOT/firmware}" && pwd)"
 NAME="${2:-firmware}"
-BUNDLE="${ESP_IDF_BUNDLE:-$ROOT/../shared/esp-idf/esp-idf-v5.5.5-subset.tar.xz}"
+IDF_TREE="${IDF_PATH:-}"
 WORK="$ROOT/build/idf"
-SDK="$WORK/sdk"
 SYSROOT="$WORK/sysroot"
 TOOLBIN="$WORK/toolchain/bin"
 VENV="$WORK/venv"
 OUT="$WORK/$NAME"
-APT_PKGS=(gcc-xtensa-lx106 libnewlib-dev ninja-build cmake xz-utils python3-venv)
+APT_PKGS=(gcc-xtensa-lx106 libnewlib-dev ninja-build cmake python3-venv)
 
 say() { echo "firmware-check: $*"; }
 die() { say "$*" >&2; exit 2; }
 
-if [ ! -f "$BUNDLE" ]; then
-    say "SKIPPED: no ESP-IDF bundle at $BUNDLE (CI has ../shared/esp-idf; see firmware/README.md)"
+if [ -z "$IDF_TREE" ] || [ ! -f "$IDF_TREE/tools/cmake/idf.cmake" ]; then
+    say "skipped (no ESP-IDF: set IDF_PATH)"
     exit 3
 fi
+IDF_TREE="$(cd "$IDF_TREE" && pwd)"
+COMPONENTS="${IDF_COMPONENTS:-$(dirname "$IDF_TREE")/managed_components}"
+[ -d "$COMPONENTS/espressif__asio" ] ||
+    { say "no managed components at $COMPONENTS (set IDF_COMPONENTS; see firmware/README.md)" >&2; exit 2; }
+IDF_VERSION="$(sed -n 's/^set(IDF_VERSION_\(MAJOR\|MINOR\|PATCH\) \([0-9]*\))/\2/p' \
+    "$IDF_TREE/tools/cmake/version.cmake" | paste -sd.)"
 
 install_packages() {
     local missing=()
@@ -39,15 +45,6 @@ install_packages() {
     local sudo=""; [ "$(id -u)" = 0 ] || sudo=sudo
     $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" \
         >/dev/null || die "apt-get install ${missing[*]} failed"
-}
-
-unpack_sdk() {
-    local stamp="$SDK/.unpacked"
-    [ -f "$stamp" ] && [ "$stamp" -nt "$BUNDLE" ] && return 0
-    say "unpacking $(basename "$BUNDLE")"
-    rm -rf "$SDK" && mkdir -p "$SDK"
-    tar -xJf "$BUNDLE" -C "$SDK" || die "cannot unpack $BUNDLE"
-    touch "$stamp"
 }
 
 # newlib 3.3 headers patched to the newlib 4.x API that IDF 5.5 expects, plus libstdc++ 12.2
@@ -107,7 +104,7 @@ configure() {
     rm -rf "$OUT" && mkdir -p "$OUT"
     say "configuring $FW for esp32 with IDF's CMake"
     if ! cmake -G Ninja -S "$FW" -B "$OUT/build" -DIDF_TARGET=esp32 -DCOMPONENTS=main \
-        -DSDKCONFIG="$OUT/sdkconfig" -DEXTRA_COMPONENT_DIRS="$SDK/managed_components" -DPYTHON_DEPS_CHECKED=1 -DPYTHON="$VENV/bin/python" \
+        -DSDKCONFIG="$OUT/sdkconfig" -DEXTRA_COMPONENT_DIRS="$COMPONENTS" -DPYTHON_DEPS_CHECKED=1 -DPYTHON="$VENV/bin/python" \
         > "$OUT/configure.log" 2>&1; then
         tail -n 40 "$OUT/configure.log"
         say "FAILED: IDF's CMake could not configure $FW (log: $OUT/configure.log)"
@@ -115,38 +112,52 @@ configure() {
     fi
 }
 
-# The objects of the project's own components (main, robot_*) and of asio, which they use.
-project_objects() {
-    ninja -C "$OUT/build" -t targets all | cut -d: -f1 | grep -E '\.obj$' |
-        grep -E '^esp-idf/(main|robot_[a-z_]+|espressif__[a-z_]+)/' | sort -u
-}
-
+# The project's own sources (main, robot_*) and the managed components they use, each
+# compiled with the exact command IDF's CMake wrote for it (compile_commands.json). Run one
+# by one, so that nothing of IDF beyond its headers is built: Debian's newlib 3.3 cannot
+# build all of IDF's own sources, but every header the project includes is IDF's real one.
 compile() {
-    local objs
-    mapfile -t objs < <(project_objects)
-    [ ${#objs[@]} -gt 0 ] || { say "FAILED: no objects of the project found"; exit 1; }
-    say "compiling ${#objs[@]} objects with IDF's flags"
-    if ! ninja -C "$OUT/build" -k 0 "${objs[@]}" > "$OUT/compile.log" 2>&1; then
-        grep -E 'error:|warning:' "$OUT/compile.log" | sed "s|$ROOT/||" | sort -u | head -n 40
-        say "FAILED: compile errors (log: $OUT/compile.log)"
+    say "compiling the project's objects with IDF's flags"
+    if ! "$VENV/bin/python" - "$OUT/build/compile_commands.json" "$FW" "$COMPONENTS" "$OUT/compile.log" <<'PY'
+import json, shlex, subprocess, sys
+from collections import Counter
+commands, fw, comps, log = sys.argv[1:5]
+mine = [c for c in json.load(open(commands))
+        if c["file"].startswith(fw + "/") or c["file"].startswith(comps + "/espressif__")]
+failed, warned, per = [], [], Counter()
+with open(log, "w") as out:
+    for c in mine:
+        p = subprocess.run(shlex.split(c["command"]), cwd=c["directory"], capture_output=True, text=True)
+        out.write(f"$ {c['file']}\n{p.stdout}{p.stderr}")
+        text = p.stdout + p.stderr
+        if p.returncode:
+            failed.append(c["file"])
+        if "warning:" in text:
+            warned.append(c["file"])
+        for line in text.splitlines():
+            if "error:" in line or "warning:" in line:
+                print(line.replace(fw + "/", "firmware/"))
+        parts = (c["file"][len(fw) + 1:] if c["file"].startswith(fw + "/") else c["file"][len(comps) + 1:]).split("/")
+        per[parts[1] if parts[0] == "components" else parts[0]] += 1
+if not mine:
+    print("no objects of the project in compile_commands.json"); sys.exit(1)
+for name, n in sorted(per.items()):
+    print(f"  {name:24s} {n} objects")
+print(f"{len(mine)} objects, {len(failed)} failed, {len(warned)} with warnings")
+sys.exit(1 if failed or warned else 0)
+PY
+    then
+        say "FAILED: compile errors or warnings (log: $OUT/compile.log)"
         exit 1
     fi
-    if grep -q 'warning:' "$OUT/compile.log"; then
-        grep 'warning:' "$OUT/compile.log" | head -n 20
-        say "FAILED: warnings"
-        exit 1
-    fi
-    printf '%s\n' "${objs[@]}" | sed 's|^esp-idf/||' | sed 's|/CMakeFiles/[^/]*\.dir/| |' |
-        awk '{n[$1]++} END {for (c in n) printf "  %-24s %d objects\n", c, n[c]}' | sort
-    say "OK: ${#objs[@]} objects compiled against ESP-IDF v5.5.5, no error, no warning"
+    say "OK: the project's objects compiled against ESP-IDF v$IDF_VERSION, no error, no warning"
 }
 
 install_packages
-unpack_sdk
 make_sysroot
 make_wrappers
 make_venv
-export IDF_PATH="$SDK/esp-idf" IDF_COMPONENT_MANAGER=0
+export IDF_PATH="$IDF_TREE" IDF_COMPONENT_MANAGER=0
 export PATH="$TOOLBIN:$PATH" IDF_PYTHON_ENV_PATH="$VENV"
 configure
 compile

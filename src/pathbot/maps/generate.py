@@ -94,18 +94,22 @@ def _upscale(grid: Grid, k: int, width: int, height: int) -> Grid:
 
 
 def _ends(grid: Grid) -> tuple[tuple[int, int] | None, tuple[int, int] | None]:
-    """The free cell nearest the top left, and the reachable cell farthest from it (4-moves)."""
+    """The free cell nearest the top left, and the reachable cell farthest from it (4-moves;
+    flat indices and a bytearray, so a 2048² map costs a few megabytes, not a set of tuples)."""
     start = next(((x, y) for d in range(grid.width + grid.height)
                   for x in range(max(0, d - grid.height + 1), min(d, grid.width - 1) + 1)
                   for y in [d - x] if grid.is_free(x, y)), None)
     if start is None:
         return None, None
-    seen, queue, last = {start}, deque([start]), start
+    cells, stride = grid.cells, grid.stride
+    seen = bytearray(len(cells))
+    s = grid.index(*start)
+    seen[s] = 1
+    queue, last = deque([s]), s
     while queue:
-        last = cell = queue.popleft()
-        for dx, dy in ((1, 0), (-1, 0), (0, 1), (0, -1)):
-            nb = (cell[0] + dx, cell[1] + dy)
-            if nb not in seen and grid.is_free(*nb):
-                seen.add(nb)
+        last = cur = queue.popleft()
+        for nb in (cur + 1, cur - 1, cur + stride, cur - stride):
+            if cells[nb] and not seen[nb]:  # the padding is blocked: no bounds checks
+                seen[nb] = 1
                 queue.append(nb)
-    return start, last
+    return start, grid.coords(last)

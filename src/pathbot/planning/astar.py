@@ -13,6 +13,7 @@ still yields an optimal cost.
 
 from __future__ import annotations
 
+from array import array
 from functools import cache, lru_cache
 from heapq import heappop, heappush
 
@@ -46,7 +47,7 @@ def _compile(heuristic: str, consistent: bool):
     src = (_HEAD + setup(heuristic) + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{STEP1}", relax(heuristic, "g1", consistent))
            .replace("{STEP2}", relax(heuristic, "g2", consistent)))
-    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2}
+    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "array": array}
     name = f"<astar {heuristic} consistent={consistent}>"
     exec(compile(src, name, "exec"), scope)
     return scope["search"]

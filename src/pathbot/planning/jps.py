@@ -17,6 +17,7 @@ generated once per heuristic with every jump inline.
 
 from __future__ import annotations
 
+from array import array
 from functools import cache
 from heapq import heappop, heappush
 
@@ -161,7 +162,7 @@ def _compile(heuristic: str, consistent: bool):
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{JUMPS}", "\n".join(jumps))
            .replace("{RELAX}", relax(heuristic, "ng", consistent, "heading[nb] = d")))
-    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "succ": _successors()}
+    scope = {"heappush": heappush, "heappop": heappop, "SQRT2": SQRT2, "array": array, "succ": _successors()}
     exec(compile(src, f"<jps {heuristic} cons={consistent}>", "exec"), scope)
     return scope["search"]
 

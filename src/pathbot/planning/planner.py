@@ -4,10 +4,12 @@ from __future__ import annotations
 
 import math
 import time
+from array import array
 from collections.abc import Sequence
 from dataclasses import replace
 
 from . import astar, jps
+from .cells import PaddedCells
 from .finders import EUCLIDEAN_ONLY, FINDERS, space_for
 from .grid import Cell, Grid
 from .heuristics import is_admissible
@@ -67,7 +69,9 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
             result.note = "; ".join(filter(None, [note, f"the search stopped after {e}"]))
             return result
     coords = work.coords
-    result = PlanResult([coords(i) for i in path], cost, len(expanded), [coords(i) for i in expanded],
+    explored = PaddedCells(expanded if isinstance(expanded, array) else array("i", expanded),
+                           work.stride)
+    result = PlanResult([coords(i) for i in path], cost, len(expanded), explored,
                         time.perf_counter() - t0, admissible, algorithm,
                         None if cost is not None else NoPath.UNREACHABLE, note, opts, work)
     if not result.found and opts.nearest:

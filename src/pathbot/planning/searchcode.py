@@ -79,7 +79,7 @@ HEURISTIC = {
 # arrays, the heuristic's tables, and the open list holding the start.
 _SETUP = '''
     g = [float("inf")] * size
-    parent = [-1] * size
+    parent = array("i", [-1]) * size  # 4 bytes a cell, no int objects
     closed = bytearray(size)
     gy, gx = divmod(goal, stride)
 {HS}
@@ -92,7 +92,7 @@ _SETUP = '''
     fheap = [f]
     buckets = {f: bucket}
     bget = buckets.get
-    expanded = []
+    expanded = array("i")  # the explored cells, 4 bytes each (planning/cells.py)
     record = expanded.append
 '''
 
