@@ -37,7 +37,7 @@ def queries(grid, n: int, seed: int):
 def peak(map_file: Path, size: int, algorithm: str, query) -> float:
     """The peak RSS of a fresh process that reads the map and plans once, per cell."""
     code = f"""
-import resource, sys, json
+import sys, json
 sys.path.insert(0, {str(ROOT / 'src')!r})
 from pathbot.maps.movingai import load_map
 from pathbot.planning import plan
@@ -45,7 +45,9 @@ class doc:
     grid = load_map({str(map_file)!r})
 q = json.loads(sys.argv[1])
 r = plan(doc.grid, tuple(q[0]), tuple(q[1]), algorithm={algorithm!r})
-print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024 / ({size} * {size}), r.found)
+# VmHWM, not ru_maxrss: ru_maxrss carries over the parent's peak through fork and exec
+hwm = next(int(line.split()[1]) for line in open("/proc/self/status") if line.startswith("VmHWM"))
+print(hwm * 1024 / ({size} * {size}), r.found)
 """
     out = subprocess.run([sys.executable, "-c", code, json.dumps(list(query))], capture_output=True,
                          text=True, check=True).stdout.split()

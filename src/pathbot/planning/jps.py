@@ -114,18 +114,21 @@ nb = cur - (tcur - t) * stride''',
 
 # A diagonal jump steps while both cells it passes are free, and stops at the goal or
 # where a straight jump along either of its components would find a jump point.
+# The cells it looks at come from the neighbourhood byte: one lookup for all three.
 _DIAGONAL = '''nb = cur
 t = tcur
 steps = 0
-while cells[nb + {X}] and cells[nb + {Y}] and cells[nb + {XY}]:
+n = nbhd[nb]
+while n & {M} == {M}:
     nb += {XY}
     t += {TXY}
     steps += 1
     if nb == goal:
         break
-    if cells[nb + {X}]:
+    n = nbhd[nb]
+    if n & {BX}:
         {HSCAN}
-    if cells[nb + {Y}]:
+    if n & {BY}:
         {VSCAN}
 else:
     continue
@@ -148,16 +151,26 @@ def _jump(d: int) -> str:
         return _STRAIGHT[d]
     dx, dy = DIRECTIONS[d]
     name = ("S" if dy > 0 else "N") + ("E" if dx > 0 else "W")
+    bx, by = 1 << _BIT[dx, 0], 1 << _BIT[0, dy]
     return _DIAGONAL.format(
-        X=str(dx), Y="S" if dy > 0 else "N", XY=name, TXY="T" + name,
+        M=str(bx | by | 1 << d), BX=str(bx), BY=str(by), XY=name, TXY="T" + name,
         HSCAN=_block(_HSCAN[dx], 8).strip(), VSCAN=_block(_VSCAN[dy], 8).strip())
+
+
+def _dispatch(ds: range, spaces: int) -> str:
+    """The jumps for headings ``ds`` as a binary decision on d (3 tests, not up to 8)."""
+    pad = " " * spaces
+    if len(ds) == 1:
+        return _block(_jump(ds[0]), spaces)
+    mid = ds[len(ds) // 2]
+    return (f"{pad}if d < {mid}:\n{_dispatch(ds[:len(ds) // 2], spaces + 4)}\n"
+            f"{pad}else:\n{_dispatch(ds[len(ds) // 2:], spaces + 4)}")
 
 
 @cache
 def _compile(heuristic: str, consistent: bool):
     """Build the search function for one heuristic."""
-    jumps = [f"            {'if' if d == 0 else 'elif'} d == {d}:\n" + _block(_jump(d), 16)
-             for d in range(8)]
+    jumps = [_dispatch(range(8), 12)]
     src = (_HEAD.replace("{SETUP}", setup(heuristic))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{JUMPS}", "\n".join(jumps))
