@@ -62,6 +62,10 @@ def test_ros_grey_levels_are_costs_in_scale_mode(tmp_path):
     assert pixel_cost(150, 255, 0, "trinary", 0.196, 0.65) == 0  # unknown: a wall
     assert pixel_cost(50, 255, 0, "raw", 0.196, 0.65) > 1 and pixel_cost(101, 255, 0, "raw", 0.196, 0.65) == 0
     doc = weighted_doc()
+    with pytest.raises(MapError, match="cannot hold this map's cell costs"):
+        save_any(doc, tmp_path / "w.yaml")  # 255 has no grey level of its own
+    assert not (tmp_path / "w.yaml").exists()
+    doc.grid.set_cost(5, 0, MAX_GREY_COST)
     save_any(doc, tmp_path / "w.yaml")
     assert "mode: scale" in (tmp_path / "w.yaml").read_text()
     back = load_any(tmp_path / "w.yaml").grid
@@ -88,3 +92,11 @@ def test_a_weighted_map_plans_over_its_costs_end_to_end(tmp_path):
     r = plan(back.grid, (0, 0), (5, 0), PlanOptions())
     assert r.found and r.cost > 5.0  # the expensive cells of row 0 are avoided or paid for
     assert (3, 0) not in r.path
+
+
+@pytest.mark.parametrize("name", ["w.png", "w.txt", "w.map"])
+def test_a_format_without_costs_refuses_to_lose_them(tmp_path, name):
+    with pytest.raises(MapError) as e:
+        save_any(weighted_doc(), tmp_path / name)
+    assert "cannot hold this map's cell costs" in str(e.value) and str(tmp_path / name) in str(e.value)
+    assert not (tmp_path / name).exists()

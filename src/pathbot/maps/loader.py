@@ -112,6 +112,21 @@ def output_format(doc: MapDoc, path: Path, fmt: str | None) -> str:
     return BY_EXTENSION[ext]
 
 
+def keeps_costs(grid, kind: str) -> bool:
+    """Whether a map of ``kind`` written and read again has the same cell costs."""
+    if kind == "pathbot":
+        return True
+    used = {grid.cost(x, y) for y in range(grid.height) for x in range(grid.width)
+            if grid.is_free(x, y)}
+    if kind == "movingai":
+        from .costs import SWAMP_COST, WATER_COST
+        return used <= {1, SWAMP_COST, WATER_COST}
+    if kind == "ros":
+        from .rosmap import grey_round_trips
+        return all(grey_round_trips(c) for c in used)
+    return False
+
+
 def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
     """Write ``doc`` to ``path`` (see output_format), crash-safe."""
     path = Path(path)
@@ -120,6 +135,9 @@ def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
         raise MapError(path, f"no folder {folder}: create it first" if not folder.exists()
                        else f"{folder} is not a folder")
     kind = output_format(doc, path, fmt)
+    if doc.grid.weighted and not keeps_costs(doc.grid, kind):
+        raise MapError(path, f"the {kind} format cannot hold this map's cell costs: save it as .json "
+                             "(or .yaml for costs up to 99) to keep them")
     if kind == "pathbot":
         save_json_map(doc, path)
     elif kind == "thesis":

@@ -8,6 +8,7 @@ row is the grid's row 0 (the grid frame has y down) and the last row in ROS metr
 from __future__ import annotations
 
 import math
+from functools import cache
 from pathlib import Path
 
 from ..planning import Grid
@@ -177,6 +178,12 @@ def pixel_cost(v: int, maxval: int, negate: int, mode: str, free: float, occ: fl
 SHA_COMMENT = "# pathbot image sha256: "
 
 
+def grey_round_trips(cost: int) -> bool:
+    """Whether a cost written as a grey level reads back as itself."""
+    return pixel_cost(_grey_levels()[cost], 255, 0, "scale", 0.196, 0.65) == cost
+
+
+@cache
 def _grey_levels() -> dict[int, int]:
     """For each cost 1..255, the 8-bit grey level that reads back as the nearest cost in scale
     mode with the thresholds pathbot writes (costs over MAX_GREY_COST read back as it)."""
