@@ -84,26 +84,26 @@ _BODY = '''
 
 # Straight jumps: one find in the stop row; the goal stops a jump that passes it.
 _STRAIGHT = {
-    0: '''nb = efind(1, cur + 1)
+    0: '''nb = cur + 1 if fwd[cur + 1] else efind(1, cur + 2)
 if cur < goal < nb:
     nb = goal
 elif not cells[nb]:
     continue
 ng = gc + (nb - cur)''',
-    1: '''nb = wfind(1, 0, cur)
+    1: '''nb = cur - 1 if back[cur - 1] else wfind(1, 0, cur - 1)
 if nb < goal < cur:
     nb = goal
 elif not cells[nb]:
     continue
 ng = gc + (cur - nb)''',
-    2: '''t = sfind(1, tcur + 1)
+    2: '''t = tcur + 1 if tfwd[tcur + 1] else sfind(1, tcur + 2)
 if tcur < tgoal < t:
     t = tgoal
 elif not tcells[t]:
     continue
 ng = gc + (t - tcur)
 nb = cur + (t - tcur) * stride''',
-    3: '''t = nfind(1, 0, tcur)
+    3: '''t = tcur - 1 if tback[tcur - 1] else nfind(1, 0, tcur - 1)
 if t < tgoal < tcur:
     t = tgoal
 elif not tcells[t]:
@@ -134,10 +134,12 @@ else:
     continue
 ng = gc + steps * SQRT2'''
 
-_HSCAN = {1: "q = efind(1, nb + 1)\nif cells[q] or nb < goal < q:\n    break",
-          -1: "q = wfind(1, 0, nb)\nif cells[q] or q < goal < nb:\n    break"}
-_VSCAN = {1: "q = sfind(1, t + 1)\nif tcells[q] or t < tgoal < q:\n    break",
-          -1: "q = nfind(1, 0, t)\nif tcells[q] or q < tgoal < t:\n    break"}
+# A scan that stops at once (the next cell is a stop: common among scattered walls) skips
+# the find.
+_HSCAN = {1: "q = nb + 1 if fwd[nb + 1] else efind(1, nb + 2)\nif cells[q] or nb < goal < q:\n    break",
+          -1: "q = nb - 1 if back[nb - 1] else wfind(1, 0, nb - 1)\nif cells[q] or q < goal < nb:\n    break"}
+_VSCAN = {1: "q = t + 1 if tfwd[t + 1] else sfind(1, t + 2)\nif tcells[q] or t < tgoal < q:\n    break",
+          -1: "q = t - 1 if tback[t - 1] else nfind(1, 0, t - 1)\nif tcells[q] or q < tgoal < t:\n    break"}
 
 
 def _block(code: str, spaces: int) -> str:
