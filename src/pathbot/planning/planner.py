@@ -13,11 +13,10 @@ from .cells import PaddedCells
 from .finders import EUCLIDEAN_ONLY, FINDERS, space_for
 from .grid import Cell, Grid
 from .heuristics import is_admissible
+from .ida import IDA_TIME_LIMIT
 from .inflate import inflate
 from .limits import Budget, SearchLimit
 from .result import ANY_ANGLE, OPTIMAL, NoPath, PlanOptions, PlanResult
-
-IDA_DEFAULT_LIMIT = 10.0
 
 
 def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None,
@@ -61,7 +60,7 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
         path, cost, expanded = _fast_search(work, s, work.index(*goal), algorithm, heuristic, opts)
     else:
         space = space_for(work, [work.index(*t) for t in targets], opts, algorithm)
-        limit = opts.time_limit or (IDA_DEFAULT_LIMIT if algorithm == "ida" else 0.0)
+        limit = opts.time_limit or (IDA_TIME_LIMIT if algorithm == "ida" else 0.0)
         try:
             path, cost, expanded = FINDERS[algorithm](space, s, Budget(opts.max_expansions, limit), opts)
         except SearchLimit as e:
