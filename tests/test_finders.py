@@ -216,3 +216,17 @@ def test_dstar_lite_uses_the_costs(case, diagonal):
     if cost is not None:
         assert cost == pytest.approx(best, abs=1e-9)
         assert sum(step_cost(costs, a, b) for a, b in zip(path, path[1:])) == pytest.approx(cost, abs=1e-9)
+
+
+def test_of_several_goals_the_unusable_ones_are_left_out_and_said():
+    g = Grid.from_rows(["..........",
+                        "....#.....",
+                        ".........."])
+    r = plan(g, (0, 0), (4, 1), PlanOptions(), goals=[(9, 2), (20, 0)])
+    assert r.found and r.reached == (9, 2)
+    assert "goal 4,1 is on a wall" in r.note and "goal 20,0 is off the grid" in r.note
+    wide = Grid.from_rows(["..........", "..........", "....#.....", "..........", ".........."])
+    r = plan(wide, (0, 0), (5, 2), PlanOptions(inflation=0.8), goals=[(9, 0)])
+    assert r.found and r.reached == (9, 0) and "5,2 is inside the inflation" in r.note
+    only = plan(g, (0, 0), (4, 1), PlanOptions())
+    assert not only.found and only.reason == NoPath.GOAL_BLOCKED

@@ -45,19 +45,24 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
         return PlanResult([], None, len(cells), cells, time.perf_counter() - t0, admissible,
                           algorithm, reason, note, opts, work)
 
-    reason = _check_cells(grid, start, targets)
+    reason, targets, dropped = _check_cells(grid, start, targets)
     if reason is not None:
         return _nearest(grid, start, goal, opts, fail(reason)) if opts.nearest else fail(reason)
     work = inflated_grid(grid, opts.inflation, opts.body) if opts.inflation > 0 else grid
     if work is not grid:
         if not work.is_free(*start):
             return fail(NoPath.START_INFLATED)
-        if not all(work.is_free(*t) for t in targets):
+        usable = [t for t in targets if work.is_free(*t)]
+        if not usable:
             failed = fail(NoPath.GOAL_INFLATED)
             return _nearest(grid, start, goal, opts, failed) if opts.nearest else failed
+        dropped += [f"{t[0]},{t[1]} is inside the inflation" for t in targets if t not in usable]
+        targets = usable
+    if dropped:  # of several goals, the ones that cannot be used are left out, and said so
+        note = "; ".join(filter(None, [note, "left out: goal " + ", goal ".join(dropped)]))
     s = work.index(*start)
     if fast:
-        path, cost, expanded = _fast_search(work, s, work.index(*goal), algorithm, heuristic, opts)
+        path, cost, expanded = _fast_search(work, s, work.index(*targets[0]), algorithm, heuristic, opts)
     else:
         space = space_for(work, [work.index(*t) for t in targets], opts, algorithm)
         limit = opts.time_limit or (IDA_TIME_LIMIT if algorithm == "ida" else 0.0)
@@ -78,18 +83,20 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
     return result
 
 
-def _check_cells(grid: Grid, start: Cell, targets: list[Cell]) -> NoPath | None:
-    """Why the start or a goal cannot be used, or None."""
+def _check_cells(grid: Grid, start: Cell, targets: list[Cell]):
+    """(why the start or every goal cannot be used, or None; the usable goals; what was left
+    out of several goals and why)."""
     if not grid.in_bounds(*start):
-        return NoPath.START_OFF_GRID
+        return NoPath.START_OFF_GRID, targets, []
     if not grid.is_free(*start):
-        return NoPath.START_BLOCKED
-    for t in targets:
-        if not grid.in_bounds(*t):
-            return NoPath.GOAL_OFF_GRID
-        if not grid.is_free(*t):
-            return NoPath.GOAL_BLOCKED
-    return None
+        return NoPath.START_BLOCKED, targets, []
+    why = {t: (NoPath.GOAL_OFF_GRID if not grid.in_bounds(*t) else NoPath.GOAL_BLOCKED)
+           for t in targets if not grid.is_free(*t)}
+    usable = [t for t in targets if t not in why]
+    if not usable:
+        return why[targets[0]], targets, []
+    words = {NoPath.GOAL_OFF_GRID: "is off the grid", NoPath.GOAL_BLOCKED: "is on a wall"}
+    return None, usable, [f"{t[0]},{t[1]} {words[r]}" for t, r in why.items()]
 
 
 def _fast(algorithm: str, opts: PlanOptions, grid: Grid, targets: list[Cell]) -> bool:
