@@ -79,7 +79,8 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02
     painted = {(x, y) for y in range(g.height) for x in range(g.width) if g.cost(x, y) == 9}
     assert r.found and (r.cost > before or not painted & set(r.path))  # paid for, or walked around
     assert r.cost >= before
-    assert app.view.index[a[1] * g.width + a[0]] in (C.I_COST[9], C.I_PATH, C.I_EXPLORED)
+    tints = (C.I_COST[9], C.EXPLORED_OVER[C.I_COST[9]], C.I_PATH)  # its level, explored or not
+    assert app.view.index[a[1] * g.width + a[0]] in tints
     # right-drag erases the cost back to 1
     d.key(pygame.K_3, char="3")
     d.drag(d.cell_pos(*a), d.cell_pos(*a), button=3)

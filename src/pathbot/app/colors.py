@@ -25,7 +25,13 @@ RAY = (250, 120, 200)
 COST_RAMP = [(240, 228, 196), (232, 212, 168), (222, 194, 140), (210, 174, 114),
              (196, 152, 92), (178, 128, 72), (156, 104, 56), (130, 82, 44)]
 
+# the same levels where the search explored them: tinted towards EXPLORED, still told apart
+COST_EXPLORED = [tuple((2 * c + e) // 3 for c, e in zip(rgb, EXPLORED)) for rgb in COST_RAMP]
+
 # palette indices of the cached map image
-PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH, FAINT_WALL, *COST_RAMP]
+PALETTE = [FREE, WALL, INFLATED, EXPLORED, PATH, FAINT_WALL, *COST_RAMP, *COST_EXPLORED]
 I_FREE, I_WALL, I_INFLATED, I_EXPLORED, I_PATH, I_FAINT = range(6)
 I_COST = [I_FREE, I_FREE] + list(range(6, 6 + len(COST_RAMP)))  # by level 0..9
+# what an explored cell shows, by the index under it: a cost cell keeps its level, tinted
+EXPLORED_OVER = bytes(i + len(COST_RAMP) if 6 <= i < 6 + len(COST_RAMP) else I_EXPLORED
+                      for i in range(256))

@@ -22,7 +22,14 @@ def compose_index(grid: Grid, wall: int, layers) -> bytearray:
         index[y * w:(y + 1) * w] = cells[start:start + w].translate(table)
     if grid.weighted:
         _cost_colours(grid, index)
+    weighted = grid.weighted
     for layer, value in layers:
+        if weighted and value == C.I_EXPLORED:  # explored cost cells keep their level, tinted
+            over = C.EXPLORED_OVER
+            flat = layer.flat if isinstance(layer, CellList) else (y * w + x for x, y in layer)
+            for i in flat:
+                index[i] = over[index[i]]
+            continue
         if isinstance(layer, CellList):
             for i in layer.flat:
                 index[i] = value
