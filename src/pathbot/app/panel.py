@@ -209,7 +209,7 @@ class Panel:
         """Goal tolerance (cells), expansion and time limits, and Nearest, on one row."""
         x, y = self.x, self.y
         out = []
-        for caption, text, cx, cw, ew in ((ui("panel.tolerance"), f"{opts.tolerance:g}", 0, 40, 34),
+        for caption, text, cx, cw, ew in ((ui("panel.tolerance"), f"{opts.tolerance:g}", 0, 46, 28),
                                           (ui("panel.max_exp"), "", 78, 30, 56),
                                           (ui("panel.limit_s"), "", 166, 12, 36)):
             UILabel(pygame.Rect(x + cx, y, cw, 28), caption, self.m, container=self.c)
