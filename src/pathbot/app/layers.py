@@ -4,9 +4,9 @@ composes the image it sends back)."""
 from __future__ import annotations
 
 from array import array
-from collections.abc import Iterator, Sequence
 
 from ..planning import Grid
+from ..planning.cells import FlatCells
 from . import colors as C
 
 
@@ -54,29 +54,15 @@ def _cost_colours(grid: Grid, index: bytearray) -> None:
         index[y * w:(y + 1) * w] = ((tint & mask) | (row & ~mask)).to_bytes(w, "little")
 
 
-class CellList(Sequence):
-    """A list of (x, y) cells stored as flat indices in an array: pickles in a millisecond
-    where a list of 200,000 tuples takes tens (the planning process sends these)."""
+class CellList(FlatCells):
+    """A list of (x, y) cells stored as flat indices ``y * width + x`` in an array: pickles in
+    a millisecond where a list of 200,000 tuples takes tens (the planning process sends these)."""
 
-    __slots__ = ("flat", "width")
+    __slots__ = ()
 
     def __init__(self, cells, width: int) -> None:
-        self.width = width
-        self.flat = array("i", (y * width + x for x, y in cells))
+        super().__init__(array("i", (y * width + x for x, y in cells)), width, 0)
 
-    def __len__(self) -> int:
-        return len(self.flat)
-
-    def __getitem__(self, i):
-        w = self.width
-        if isinstance(i, slice):
-            return [(v % w, v // w) for v in self.flat[i]]
-        v = self.flat[i]
-        return v % w, v // w
-
-    def __iter__(self) -> Iterator[tuple[int, int]]:
-        w = self.width
-        return ((v % w, v // w) for v in self.flat)
-
-    def __eq__(self, other: object) -> bool:
-        return list(self) == list(other) if isinstance(other, (list, CellList)) else NotImplemented
+    @property
+    def width(self) -> int:
+        return self.row

@@ -9,10 +9,9 @@ from __future__ import annotations
 import math
 from heapq import heappop, heappush
 
+from .best_first import Outcome, chain
 from .limits import Budget
 from .space import SearchSpace
-
-Outcome = tuple[list[int], float | None, list[int]]
 
 
 class _Side:
@@ -31,12 +30,6 @@ class _Side:
             heappop(self.heap)
         return self.heap[0][0] if self.heap else math.inf
 
-    def walk(self, cell: int) -> list[int]:
-        out = [cell]
-        while self.parent[out[-1]] != -1:
-            out.append(self.parent[out[-1]])
-        return out
-
 
 def bidirectional(space: SearchSpace, start: int, budget: Budget, dijkstra: bool = False) -> Outcome:
     """Search from ``start`` and from the goal cells at once; the optimal path and its cost."""
@@ -45,7 +38,7 @@ def bidirectional(space: SearchSpace, start: int, budget: Budget, dijkstra: bool
         hf = hb = lambda i: 0.0  # noqa: E731
     else:
         hf = space.h
-        hb = _heuristic_to(space, start)
+        hb = space.heuristic_to(start)
     fw, bw = _Side([start], hf), _Side(goals, hb)
     best, meet = math.inf, -1
     if start in bw.g:
@@ -74,13 +67,5 @@ def bidirectional(space: SearchSpace, start: int, budget: Budget, dijkstra: bool
                     best, meet = ng + other.g[nb], nb
     if meet < 0:
         return [], None, expanded
-    path = fw.walk(meet)[::-1] + bw.walk(meet)[1:]
+    path = chain(fw.parent, meet) + chain(bw.parent, meet)[-2::-1]
     return path, best, expanded
-
-
-def _heuristic_to(space: SearchSpace, target: int):
-    """The space's heuristic towards ``target`` instead of towards its goals."""
-    back = SearchSpace.__new__(SearchSpace)
-    back.__dict__.update(space.__dict__)
-    back.goals, back.tolerance = [target], 0.0
-    return back.h

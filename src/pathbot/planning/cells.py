@@ -10,30 +10,39 @@ from collections.abc import Iterator, Sequence
 Cell = tuple[int, int]
 
 
-class PaddedCells(Sequence):
-    """Cells as flat indices of a padded grid (stride = width + 2), shown as (x, y)."""
+class FlatCells(Sequence):
+    """Cells as flat indices ``(y + pad) * row + x + pad`` in an array, shown as (x, y)."""
 
-    __slots__ = ("flat", "stride")
+    __slots__ = ("flat", "row", "pad")
 
-    def __init__(self, flat: array, stride: int) -> None:
-        self.flat, self.stride = flat, stride
+    def __init__(self, flat: array, row: int, pad: int) -> None:
+        self.flat, self.row, self.pad = flat, row, pad
 
     def __len__(self) -> int:
         return len(self.flat)
 
     def __getitem__(self, i):
-        s = self.stride
+        r, p = self.row, self.pad
         if isinstance(i, slice):
-            return [(j % s - 1, j // s - 1) for j in self.flat[i]]
+            return [(j % r - p, j // r - p) for j in self.flat[i]]
         j = self.flat[i]
-        return j % s - 1, j // s - 1
+        return j % r - p, j // r - p
 
     def __iter__(self) -> Iterator[Cell]:
-        s = self.stride
-        return ((j % s - 1, j // s - 1) for j in self.flat)
+        r, p = self.row, self.pad
+        return ((j % r - p, j // r - p) for j in self.flat)
 
     def __eq__(self, other: object) -> bool:
         return list(self) == list(other) if isinstance(other, Sequence) else NotImplemented
 
     def __repr__(self) -> str:
-        return f"PaddedCells({len(self)} cells)"
+        return f"{type(self).__name__}({len(self)} cells)"
+
+
+class PaddedCells(FlatCells):
+    """Cells as flat indices of a padded grid (stride = width + 2): what the searches record."""
+
+    __slots__ = ()
+
+    def __init__(self, flat: array, stride: int) -> None:
+        super().__init__(flat, stride, 1)

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 from collections import deque
 
-from .astar import _offsets
 from .grid import Cell, Grid
-from .gridindex import legal_moves
+from .space import SearchSpace
 
 
 def nearest_reachable(grid: Grid, start: Cell, goal: Cell, diagonal: bool = True,
@@ -15,13 +14,11 @@ def nearest_reachable(grid: Grid, start: Cell, goal: Cell, diagonal: bool = True
     found breadth-first), or None if ``start`` is not free."""
     if not grid.is_free(*start):
         return None
-    moves = legal_moves(grid, diagonal, corner_correction)
-    straight, diag = _offsets(grid.stride)
+    space = SearchSpace(grid, [], "zero", 0.0, diagonal, corner_correction)
     s = grid.index(*start)
     seen = {s}
     queue = deque([s])
-    gi = grid.index(*goal) if grid.in_bounds(*goal) else None
-    gy, gx = divmod(gi, grid.stride) if gi is not None else (goal[1] + 1, goal[0] + 1)
+    gx, gy = goal[0] + 1, goal[1] + 1  # in padded coordinates, as divmod of an index gives
     best, best_d = s, None
     while queue:
         cur = queue.popleft()
@@ -29,9 +26,7 @@ def nearest_reachable(grid: Grid, start: Cell, goal: Cell, diagonal: bool = True
         d = (x - gx) ** 2 + (y - gy) ** 2
         if best_d is None or d < best_d:
             best, best_d = cur, d
-        m = moves[cur]
-        for off in straight[m] + diag[m]:
-            nb = cur + off
+        for nb, _ in space.neighbours(cur):
             if nb not in seen:
                 seen.add(nb)
                 queue.append(nb)

@@ -30,9 +30,10 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
         from .travel_time import plan_time
         return plan_time(grid, start, goal, opts, goals)
     targets = list(dict.fromkeys([goal, *goals]))
-    algorithm, note = _effective_algorithm(opts, grid, len(targets) > 1)
-    admissible = _optimal(algorithm, opts, grid)
-    fast = _fast(algorithm, opts, grid, targets)
+    weighted = grid.weighted  # a pass over the cost layer: once a plan
+    algorithm, note = _effective_algorithm(opts, weighted, len(targets) > 1)
+    admissible = _optimal(algorithm, opts, weighted)
+    fast = _fast(algorithm, opts, weighted, targets)
     heuristic = "zero" if algorithm == "dijkstra" else opts.heuristic
     if fast and algorithm == "jps":  # generate the search code before the clock starts
         jps.prepare(heuristic, opts.weight, opts.d1, opts.d2)
@@ -40,10 +41,9 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
         astar.prepare(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
     t0 = time.perf_counter()
 
-    def fail(reason: NoPath, expanded: list[int] = (), work: Grid | None = None) -> PlanResult:
-        cells = [work.coords(i) for i in expanded] if work is not None else []
-        return PlanResult([], None, len(cells), cells, time.perf_counter() - t0, admissible,
-                          algorithm, reason, note, opts, work)
+    def fail(reason: NoPath, work: Grid | None = None) -> PlanResult:
+        return PlanResult([], None, 0, [], time.perf_counter() - t0, admissible, algorithm, reason,
+                          note, opts, work)
 
     reason, targets, dropped = _check_cells(grid, start, targets)
     if reason is not None:
@@ -99,9 +99,9 @@ def _check_cells(grid: Grid, start: Cell, targets: list[Cell]):
     return None, usable, [f"{t[0]},{t[1]} {words[r]}" for t, r in why.items()]
 
 
-def _fast(algorithm: str, opts: PlanOptions, grid: Grid, targets: list[Cell]) -> bool:
+def _fast(algorithm: str, opts: PlanOptions, weighted: bool, targets: list[Cell]) -> bool:
     """The generated A*/Dijkstra/JPS loops serve one goal, uniform costs and no limits."""
-    return (algorithm in ("astar", "dijkstra", "jps") and len(targets) == 1 and not grid.weighted
+    return (algorithm in ("astar", "dijkstra", "jps") and len(targets) == 1 and not weighted
             and opts.tolerance <= 0 and not opts.max_expansions and not opts.time_limit)
 
 
@@ -112,10 +112,10 @@ def _fast_search(work: Grid, s: int, gl: int, algorithm: str, heuristic: str, op
                               opts.corner_correction, opts.d1, opts.d2)
 
 
-def _optimal(algorithm: str, opts: PlanOptions, grid: Grid) -> bool:
+def _optimal(algorithm: str, opts: PlanOptions, weighted: bool) -> bool:
     """Whether the result's cost is optimal for the moves chosen."""
     if algorithm == "bfs":
-        return not opts.diagonal and not grid.weighted
+        return not opts.diagonal and not weighted
     if algorithm in ANY_ANGLE or algorithm not in OPTIMAL:
         return False
     heuristic = "zero" if algorithm in ("dijkstra", "bidir-dijkstra") else opts.heuristic
@@ -149,10 +149,10 @@ def inflated_grid(grid: Grid, radius: float, edge: bool = False) -> Grid:
     return grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
 
 
-def _effective_algorithm(opts: PlanOptions, grid: Grid, several_goals: bool) -> tuple[str, str]:
+def _effective_algorithm(opts: PlanOptions, weighted: bool, several_goals: bool) -> tuple[str, str]:
     """JPS needs 8-connected moves without corner cutting, uniform costs and one goal; BFS
     uniform costs; elsewhere A* runs, and says so."""
-    if opts.algorithm == "bfs" and grid.weighted:
+    if opts.algorithm == "bfs" and weighted:
         return "astar", "BFS is for uniform costs; A* was used on this weighted map"
     if opts.algorithm != "jps":
         return opts.algorithm, ""
@@ -160,7 +160,7 @@ def _effective_algorithm(opts: PlanOptions, grid: Grid, several_goals: bool) -> 
         return "astar", "JPS needs diagonal moves; A* was used on the 4-connected grid"
     if not opts.corner_correction:
         return "astar", "JPS here forbids corner cutting; A* was used without the correction"
-    if grid.weighted:
+    if weighted:
         return "astar", "JPS is for uniform costs; A* was used on this weighted map"
     if several_goals or opts.tolerance > 0 or opts.max_expansions or opts.time_limit:
         return "astar", "JPS here plans to one exact goal without limits; A* was used"

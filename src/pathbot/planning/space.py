@@ -11,7 +11,7 @@ for every move set.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 
 from .astar import _offsets
 from .grid import Grid
@@ -55,14 +55,21 @@ class SearchSpace:
 
     def h(self, i: int) -> float:
         """The admissible estimate of the cost from cell ``i`` to the nearest goal cell."""
+        return self._estimate(i, self.goals, self.tolerance)
+
+    def heuristic_to(self, target: int) -> Callable[[int], float]:
+        """The same estimate towards one cell instead of the goals (a backward search's)."""
+        return lambda i: self._estimate(i, (target,), 0.0)
+
+    def _estimate(self, i: int, goals, tolerance: float) -> float:
         if self.scale == 0.0:
             return 0.0
         y, x = divmod(i, self.stride)
         best = math.inf
-        for goal in self.goals:
+        for goal in goals:
             gy, gx = divmod(goal, self.stride)
-            if self.tolerance > 0:
-                d = max(0.0, math.hypot(x - gx, y - gy) - self.tolerance)
+            if tolerance > 0:
+                d = max(0.0, math.hypot(x - gx, y - gy) - tolerance)
             else:
                 d = self._dist(x - gx, y - gy)
             best = min(best, d)

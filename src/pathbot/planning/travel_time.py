@@ -16,7 +16,8 @@ tests/test_travel_time.py):
 ``predict`` gives the time of a list of waypoints. The time objective's search is A* over
 (cell, heading) states of the 8-grid: a move costs its length over ``cruise`` (times the
 cell's cost on a weighted map), a change of heading the time of a stop and a turn by that
-angle. The heuristic is the octile distance over ``cruise``, which is admissible.
+angle. The heuristic is the space's octile distance (times the smallest cell cost) over ``cruise``,
+which is admissible.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from dataclasses import dataclass, replace
 from heapq import heappop, heappush
 
 from .gridindex import DIRECTIONS
-from .heuristics import SQRT2, octile
+from .heuristics import SQRT2
 from .limits import Budget, SearchLimit
 from .result import NoPath, PlanOptions, PlanResult
 from .space import SearchSpace
@@ -146,15 +147,10 @@ def time_search(space: SearchSpace, start: int, model: DriveModel, budget: Budge
     offs = [dx + dy * stride for dx, dy in DIRECTIONS]
     secs = [model.cell_size / model.cruise * (1.0 if b < 4 else SQRT2) for b in range(8)]
     turns = _turn_table(model)
-    hscale = model.cell_size / model.cruise * (costs and min(costs) or 1)
-    goals = [divmod(gi, stride) for gi in space.goals]
-    tol = space.tolerance
+    per_cell = model.cell_size / model.cruise  # the space's octile estimate, in cells, to seconds
 
     def h(cell: int) -> float:
-        y, x = divmod(cell, stride)
-        if tol > 0:
-            return hscale * max(0.0, min(math.hypot(x - gx, y - gy) for gy, gx in goals) - tol)
-        return hscale * min(octile(x - gx, y - gy) for gy, gx in goals)
+        return space.h(cell) * per_cell
 
     root = start * 9 + 8
     g = {root: 0.0}
