@@ -108,8 +108,7 @@ void Session::authenticated(const std::string& ok_proof) {
     deadline_timer_.cancel();
     server_.auth_succeeded();
     if (probation_ && !server_.promote(*this)) {
-        closing_ = true;  // every slot holds an authenticated client
-        send_raw("error busy");
+        close_with("error busy", Seal::No);  // every slot holds an authenticated client
         return;
     }
     send_raw(ok_proof);
@@ -122,8 +121,7 @@ void Session::broken(const std::string& text) {
                  peer().c_str());
     server_.robot_.handle(id_, "stop");
     held_.clear();
-    closing_ = true;
-    send_raw(text);
+    close_with(text, Seal::No);
 }
 
 // A failed auth is answered after kAuthFailDelay, and nothing after it is served before; the
@@ -184,10 +182,10 @@ void Session::send_raw(const std::string& text) {
     if (!writing_) flush();
 }
 
-void Session::close_with(const std::string& text) {
+void Session::close_with(const std::string& text, Seal seal) {
     if (closed_ || closing_) return;
     closing_ = true;
-    send(text);
+    send_raw(seal == Seal::Yes ? gate_.outgoing(text) : text);
 }
 
 void Session::flush() {

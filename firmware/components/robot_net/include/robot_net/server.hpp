@@ -35,8 +35,10 @@ public:
     Session(asio::ip::tcp::socket socket, Server& server, int id);
     void start();
     void close();
-    // Send a last reply, then close (used for eviction).
-    void close_with(const std::string& text);
+    // Send a last reply, then close (eviction, a broken session). Seal::No sends it as it is
+    // even in a sealed session: the proof's refusal, a broken seal.
+    enum class Seal { Yes, No };
+    void close_with(const std::string& text, Seal seal = Seal::Yes);
     int id() const { return id_; }
     Clock::time_point last_request() const { return last_rx_; }
     Clock::time_point opened() const { return opened_; }
