@@ -18,6 +18,8 @@
 #include "key_file.hpp"
 #include "lockstep.hpp"
 #include "map_upload.hpp"
+#include "param_file.hpp"
+#include "sim_faults.hpp"
 #include "robot_crypto/crypto.hpp"
 #include "robot_net/server.hpp"
 #include "sim_hal.hpp"
@@ -40,6 +42,8 @@ struct Options {
     double radius = 0.07;
     double fix_interval = 0.2;
     double fix_sigma = 0.01;
+    std::string state_dir;
+    bool two_channel = false;
 };
 
 [[noreturn]] void usage(int code) {
@@ -67,6 +71,10 @@ struct Options {
                  "                  simulated seconds, the stand-in for a localization system\n"
                  "                  (default 0.2; 0: none, odometry alone)\n"
                  "  --fix-sigma M   the fix's noise, metres (default 0.01)\n"
+                 "  --state-dir DIR keep the saved parameters (saveParams) in DIR/params.txt,\n"
+                 "                  as the ESP32 keeps them in NVS (default: none, not kept)\n"
+                 "  --encoder a|ab  channel A only, as the thesis robot (default), or A and B\n"
+                 "                  (quadrature: the count knows the direction)\n"
                  "Prints 'LISTENING <port>' on stdout once it accepts connections.\n");
     std::exit(code);
 }
@@ -95,6 +103,12 @@ Options parse(int argc, char** argv) {
             else if (a == "--radius") o.radius = std::stod(value());
             else if (a == "--fix-interval") o.fix_interval = std::stod(value());
             else if (a == "--fix-sigma") o.fix_sigma = std::stod(value());
+            else if (a == "--state-dir") o.state_dir = value();
+            else if (a == "--encoder") {
+                const std::string e = value();
+                if (e != "a" && e != "ab") usage(2);
+                o.two_channel = e == "ab";
+            }
             else if (a == "--help" || a == "-h") usage(0);
             else usage(2);
         } catch (const std::exception&) {
@@ -156,8 +170,22 @@ int main(int argc, char** argv) {
     cfg.idle_evict_ms = static_cast<uint32_t>(opt.idle_evict_ms);
     cfg.auth_timeout_ms = static_cast<uint32_t>(opt.auth_timeout_ms);
     sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed);
-    robot::Robot bot(cfg, world.left_motor, world.right_motor, world.left_encoder,
-                     world.right_encoder, world.clock);
+    robot::Encoder& left_enc = opt.two_channel ? static_cast<robot::Encoder&>(world.left_quadrature)
+                                               : world.left_encoder;
+    robot::Encoder& right_enc = opt.two_channel ? static_cast<robot::Encoder&>(world.right_quadrature)
+                                                : world.right_encoder;
+    robot::Robot bot(cfg, world.left_motor, world.right_motor, left_enc, right_enc, world.clock);
+    std::optional<sim::FileParamStorage> param_file;
+    if (!opt.state_dir.empty()) {
+        param_file.emplace(opt.state_dir);
+        bot.set_param_storage(&*param_file);
+        const robot::ParamLoad& load = bot.param_load();
+        if (!load.error.empty())
+            std::fprintf(stderr, "robot-sim: %s: %s; using the defaults\n", param_file->path().c_str(),
+                         load.error.c_str());
+        for (const auto& r : load.reset)
+            std::fprintf(stderr, "robot-sim: %s: reset %s\n", param_file->path().c_str(), r.c_str());
+    }
     robot::MotorWatchdog watchdog(static_cast<uint64_t>(cfg.watchdog_periods) * cfg.period_ms * 1000);
     watchdog.feed(world.clock.now_us());
     PeriodStats stats;
@@ -263,6 +291,10 @@ int main(int argc, char** argv) {
         }
         if (w[0] == "simMapBegin" || w[0] == "simMapRow" || w[0] == "simMapEnd") {
             r = map_command(upload, world, w);
+            return true;
+        }
+        if (w[0] == "simFault") {
+            r = sim::fault_command(world.faults, opt.two_channel, w);
             return true;
         }
         if (w[0] == "simLeds") {

@@ -74,7 +74,8 @@ robot::BridgeConfig right_bridge(const robot::RobotConfig& cfg) {
 SimWorld::SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed)
     : left_motor(p, left_bridge(cfg), cfg.gear_ratio, &battery),
       right_motor(p, right_bridge(cfg), cfg.gear_ratio, &battery),
-      left_pulses(cfg.encoder_pulses), right_pulses(cfg.encoder_pulses), cfg_(cfg), p_(p),
+      left_pulses(cfg.encoder_pulses), right_pulses(cfg.encoder_pulses),
+      left_quadrature(cfg.encoder_pulses), right_quadrature(cfg.encoder_pulses), cfg_(cfg), p_(p),
       rng_(seed) {}
 
 void SimWorld::advance(uint64_t dt_us) {
@@ -85,10 +86,12 @@ void SimWorld::advance(uint64_t dt_us) {
         const double ml = left_motor.advance(dt, rng_);
         const double mr = right_motor.advance(dt, rng_);
         battery.step(PackParams{}.idle_a + left_motor.supply_amps() + right_motor.supply_amps(), dt);
-        left_pulses.turn(ml);
-        right_pulses.turn(mr);
-        const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));
-        const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_m * (1.0 + slip(rng_));
+        turn_encoders(ml, mr);
+        const double lose = 1.0 - faults.slip.load();  // simFault slip: the floor gives way
+        const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_left_m * faults.radius[0].load() * lose *
+                          (1.0 + slip(rng_));
+        const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_right_m * faults.radius[1].load() * lose *
+                          (1.0 + slip(rng_));
         {
             std::lock_guard<std::mutex> lock(pose_mutex_);
             const robot::Pose next = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
@@ -103,6 +106,34 @@ void SimWorld::advance(uint64_t dt_us) {
         clock.advance_us(step);
         dt_us -= step;
     }
+}
+
+// What the encoders see of the shafts' turns: nothing when dead, the other way round when
+// reversed (only the two-channel encoder can tell; channel A counts edges either way).
+void SimWorld::turn_encoders(double ml, double mr) {
+    const double m[2] = {ml, mr};
+    SimPulses* pulses[2] = {&left_pulses, &right_pulses};
+    SimQuadrature* quad[2] = {&left_quadrature, &right_quadrature};
+    for (int i = 0; i < 2; ++i) {
+        if (faults.dead[i].load()) continue;
+        const double seen = faults.reversed[i].load() ? -m[i] : m[i];
+        pulses[i]->turn(seen);
+        quad[i]->turn(seen);
+    }
+}
+
+void SimQuadrature::turn(double motor_radians) {
+    angle_ += motor_radians;
+    count_.store(static_cast<int64_t>(std::floor(angle_ * ppr_ / (2.0 * 3.14159265358979323846))));
+}
+
+void SimFaults::clear() {
+    for (int i = 0; i < 2; ++i) {
+        dead[i] = false;
+        reversed[i] = false;
+        radius[i] = 1.0;
+    }
+    slip = 0.0;
 }
 
 bool SimPositionFix::take(uint64_t now_us, double& x, double& y, double& theta) {

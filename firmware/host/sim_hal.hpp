@@ -106,6 +106,28 @@ private:
     std::atomic<int64_t> pulses_{0};
 };
 
+// Channels A and B: a signed count of A's edges, as the ESP32's PcntQuadrature counts them.
+class SimQuadrature : public robot::Encoder {
+public:
+    explicit SimQuadrature(int32_t pulses_per_rev) : ppr_(pulses_per_rev) {}
+    void turn(double motor_radians);
+    int64_t count() override { return count_.load(); }
+
+private:
+    int32_t ppr_;
+    double angle_ = 0.0;
+    std::atomic<int64_t> count_{0};
+};
+
+// The faults robot-sim can inject (simFault, docs/PROTOCOL.md): index 0 left, 1 right.
+struct SimFaults {
+    std::atomic<bool> dead[2] = {false, false};      // the encoder gives no pulses
+    std::atomic<bool> reversed[2] = {false, false};  // it counts the other way round
+    std::atomic<double> radius[2] = {1.0, 1.0};      // the true radius is this times the configured one
+    std::atomic<double> slip{0.0};                   // share of the wheels' travel lost on the floor
+    void clear();
+};
+
 class SimClock : public robot::Clock {
 public:
     uint64_t now_us() override { return now_us_.load(); }
@@ -146,9 +168,12 @@ public:
     SimMotor left_motor, right_motor;
     SimPulses left_pulses, right_pulses;
     robot::SingleChannelEncoder left_encoder{left_pulses}, right_encoder{right_pulses};
+    SimQuadrature left_quadrature, right_quadrature;  // robot-sim --encoder ab
     SimClock clock;
+    SimFaults faults;
 
 private:
+    void turn_encoders(double motor_left, double motor_right);
     const robot::RobotConfig& cfg_;
     MotorParams p_;
     std::mt19937 rng_;

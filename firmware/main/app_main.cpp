@@ -52,7 +52,8 @@ robot::RobotConfig make_config() {
 #ifdef CONFIG_ROBOT_RIGHT_REVERSED
     c.right_reversed = true;
 #endif
-    c.wheel_radius_m = CONFIG_ROBOT_WHEEL_RADIUS_UM / 1e6;
+    c.wheel_radius_left_m = CONFIG_ROBOT_WHEEL_RADIUS_UM / 1e6;
+    c.wheel_radius_right_m = c.wheel_radius_left_m;
     c.track_width_m = CONFIG_ROBOT_TRACK_WIDTH_UM / 1e6;
     c.max_wheel_speed = CONFIG_ROBOT_MAX_WHEEL_SPEED_MRAD / 1000.0;
     c.max_wheel_accel = CONFIG_ROBOT_MAX_WHEEL_ACCEL_MRAD / 1000.0;

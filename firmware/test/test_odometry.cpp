@@ -46,7 +46,7 @@ TEST(Odometry, SpinInPlaceAndHeadingNormalised) {
 }
 
 TEST(Kinematics, RoundTripAndLimit) {
-    robot::DiffDrive d{0.032, 0.15};
+    robot::DiffDrive d{0.032, 0.032, 0.15};
     auto s = d.to_wheels({0.2, 1.0});
     auto t = d.to_twist(s);
     EXPECT_NEAR(t.v, 0.2, 1e-12);

@@ -21,9 +21,9 @@ Pose integrate_arc(const Pose& p, double dl, double dr, double track_width) {
 }
 
 void Odometry::update(int64_t dticks_left, int64_t dticks_right) {
-    const double per_tick = 2.0 * kPi * r_ / static_cast<double>(ticks_);
-    pose_ = integrate_arc(pose_, static_cast<double>(dticks_left) * per_tick,
-                          static_cast<double>(dticks_right) * per_tick, b_);
+    const double per_rev = 2.0 * kPi / static_cast<double>(ticks_);
+    pose_ = integrate_arc(pose_, static_cast<double>(dticks_left) * per_rev * rl_,
+                          static_cast<double>(dticks_right) * per_rev * rr_, b_);
 }
 
 }  // namespace robot

@@ -18,8 +18,6 @@ constexpr const char* kHelp =
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
     "getBattery getLeds getVersion hello auth(CNONCE TAG) help close";
 
-constexpr double kMoveYawRate = 1.5;  // rad/s for the relative turns
-
 struct Arity {
     std::string_view name;
     std::size_t args;
@@ -65,17 +63,28 @@ const char* to_string(State s) {
 
 Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Encoder& left_enc,
              Encoder& right_enc, Clock& clock)
-    : cfg_(cfg), clock_(clock), left_(cfg, left, left_enc), right_(cfg, right, right_enc),
-      odom_(cfg.wheel_radius_m, cfg.track_width_m, cfg.ticks_per_rev()),
-      drive_{cfg.wheel_radius_m, cfg.track_width_m},
-      manual_speed_(std::min(cfg.default_manual_speed, cfg.max_wheel_speed)),
-      deadman_ms_(cfg.deadman_ms), last_step_us_(clock.now_us()), battery_(cfg) {
-    FollowerParams& fp = follower_.params();
-    fp.cruise = cfg.follower_speed;
-    fp.waypoint_tolerance = cfg.waypoint_tolerance;
-    fp.goal_tolerance = cfg.goal_tolerance;
+    : defaults_(cfg), cfg_(cfg), clock_(clock), left_(cfg_, left, left_enc), right_(cfg_, right, right_enc),
+      odom_(cfg.wheel_radius_left_m, cfg.track_width_m, cfg.ticks_per_rev()),
+      drive_{cfg.wheel_radius_left_m, cfg.wheel_radius_right_m, cfg.track_width_m},
+      manual_speed_(0.0), last_step_us_(clock.now_us()), battery_(cfg_) {
+    reconfigure(cfg);
     left_.stop();
     right_.stop();
+}
+
+void Robot::reconfigure(const RobotConfig& cfg) {
+    cfg_ = cfg;
+    left_.set_gains(cfg_.pid);
+    right_.set_gains(cfg_.pid);
+    odom_.set_geometry(cfg_.wheel_radius_left_m, cfg_.wheel_radius_right_m, cfg_.track_width_m);
+    drive_ = {cfg_.wheel_radius_left_m, cfg_.wheel_radius_right_m, cfg_.track_width_m};
+    FollowerParams& fp = follower_.params();
+    fp.cruise = cfg_.follower_speed;
+    fp.spot_yaw_rate = cfg_.follower_turn_rate;
+    fp.max_yaw_rate = cfg_.follower_max_yaw;
+    fp.waypoint_tolerance = cfg_.waypoint_tolerance;
+    fp.goal_tolerance = cfg_.goal_tolerance;
+    manual_speed_ = std::min(cfg_.default_manual_speed, cfg_.max_wheel_speed);
 }
 
 Reply Robot::frame_error(FrameError e) {
@@ -127,7 +136,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         if (auto err = parse_numbers(w, 1, 1, v)) return *err;
         if (v[0] < 0 || v[0] > 60000 || v[0] != std::floor(v[0]))
             return Reply::error("out of range: setDeadman takes whole milliseconds 0..60000");
-        deadman_ms_ = static_cast<uint32_t>(v[0]);
+        cfg_.deadman_ms = static_cast<uint32_t>(v[0]);
         return Reply::ok();
     }
     if (cmd == "setPose") {
@@ -159,6 +168,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         if (auto err = parse_numbers(w, 1, 2, v)) return *err;
         return manual_drive(client, v[0], v[1]);
     }
+    if (Reply r; params_.handle(w, r)) return r;
     if (extension_) {
         Reply r;
         if (extension_(w, r)) return r;
@@ -324,9 +334,9 @@ void Robot::control_step() {
         odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y),
                         p.theta + g * normalize_angle(fth - p.theta)});
     }
-    if (mode_ == Mode::Manual && state_ == State::Driving && deadman_ms_ > 0 &&
+    if (mode_ == Mode::Manual && state_ == State::Driving && cfg_.deadman_ms > 0 &&
         seed_clients_.count(motion_owner_) == 0 &&
-        now - last_manual_us_ > static_cast<uint64_t>(deadman_ms_) * 1000) {
+        now - last_manual_us_ > static_cast<uint64_t>(cfg_.deadman_ms) * 1000) {
         left_.stop();
         right_.stop();
         motion_owner_ = -1;
@@ -335,7 +345,7 @@ void Robot::control_step() {
     }
     if (mode_ == Mode::Auto && state_ == State::Driving) {
         follower_.set_still(left_.still() && right_.still());
-        const Twist t = moves_.step(odom_.pose(), follower_, cfg_.follower_speed, kMoveYawRate);
+        const Twist t = moves_.step(odom_.pose(), follower_, cfg_.follower_speed, cfg_.follower_turn_rate);
         if (moves_.finished()) {
             left_.stop();
             right_.stop();
@@ -356,7 +366,7 @@ std::string Robot::status() const {
     std::string s = "mode=" + std::string(to_string(mode_)) + " state=" + to_string(state_) +
                     " wp=" + std::to_string(moves_.done()) +
                     " wps=" + std::to_string(moves_.size()) +
-                    " deadman=" + std::to_string(deadman_ms_) +
+                    " deadman=" + std::to_string(cfg_.deadman_ms) +
                     " speed=" + fmt(manual_speed_) +
                     " left=" + fmt(left_.speed()) + " right=" + fmt(right_.speed()) +
                     " x=" + fmt(p.x) + " y=" + fmt(p.y) + " theta=" + fmt(p.theta) +

@@ -36,7 +36,8 @@ struct RobotConfig {
     bool left_reversed = false;          // left motor: forward PWM on IN2 instead of IN1
     bool right_reversed = false;         // right motor: forward PWM on IN4 instead of IN3
     bool feedforward = false;            // add the open-loop duty for the setpoint (thesis: no)
-    double wheel_radius_m = 0.032;       // thesis: 6.4 cm tyre
+    double wheel_radius_left_m = 0.032;  // thesis: 6.4 cm tyre; the two are calibrated apart
+    double wheel_radius_right_m = 0.032; // (UMBmark, docs/CALIBRATION.md)
     double track_width_m = 0.15;         // distance between the wheels
     double max_wheel_speed = 15.0;       // rad/s; every setpoint is clamped to this
     double max_wheel_accel = 30.0;       // rad/s^2; setpoints ramp (0: no limit)
@@ -49,8 +50,18 @@ struct RobotConfig {
     double default_manual_speed = 6.0;   // thesis _maxWheelSpeed (rad/s); manual drives at 0.8x
     double manual_share = 0.8;           // thesis: forward/turn commands use 0.8 of that speed
     double follower_speed = 0.25;        // m/s cruise speed in auto mode
+    double follower_turn_rate = 1.5;     // rad/s turning on the spot (and the relative turns)
+    double follower_max_yaw = 3.0;       // rad/s: the most the follower steers while driving
     double waypoint_tolerance = 0.04;    // m: an intermediate waypoint counts as passed
     double goal_tolerance = 0.01;        // m: the last waypoint counts as reached
+    // Fault detection (fault_detector.hpp): a wheel driven at fault_duty or more with no
+    // pulse for fault_ms has a dead encoder (or is stalled); one faster than its setpoint
+    // by runaway_margin for fault_ms runs away; one turning the wrong way by reverse_speed
+    // for fault_ms (only a two-channel encoder can tell) is reversed.
+    double fault_duty = 0.4;
+    uint32_t fault_ms = 500;
+    double runaway_margin = 4.0;         // wheel rad/s
+    double reverse_speed = 1.0;          // wheel rad/s
     double fix_gain = 0.1;               // share of each pose fix taken into the pose
     std::uint16_t port = 3333;
     int max_clients = 4;

@@ -25,17 +25,19 @@ struct Twist {
     double w = 0.0;      // rad/s yaw rate, positive towards +y
 };
 
+// The two wheels' radii may differ (a calibrated robot, docs/CALIBRATION.md).
 struct DiffDrive {
-    double wheel_radius;
+    double left_radius;
+    double right_radius;
     double track_width;
 
     WheelSpeeds to_wheels(const Twist& t) const {
-        return {(t.v + t.w * track_width / 2.0) / wheel_radius,
-                (t.v - t.w * track_width / 2.0) / wheel_radius};
+        return {(t.v + t.w * track_width / 2.0) / left_radius,
+                (t.v - t.w * track_width / 2.0) / right_radius};
     }
     Twist to_twist(const WheelSpeeds& s) const {
-        return {(s.left + s.right) * wheel_radius / 2.0,
-                (s.left - s.right) * wheel_radius / track_width};
+        const double l = s.left * left_radius, r = s.right * right_radius;
+        return {(l + r) / 2.0, (l - r) / track_width};
     }
 };
 

@@ -18,6 +18,7 @@
 #include "robot_core/line_framer.hpp"
 #include "robot_core/moves.hpp"
 #include "robot_core/odometry.hpp"
+#include "robot_core/param_commands.hpp"
 #include "robot_core/protocol.hpp"
 #include "robot_core/status_leds.hpp"
 #include "robot_core/wheel.hpp"
@@ -60,6 +61,13 @@ public:
     LedPattern led_pattern() const;
     LedFrame leds() const { return render(led_pattern(), clock_.now_us() / 1000); }
     const Battery& battery() const { return battery_; }
+    // Runtime parameters (params.hpp): the set in use, the built-in one, and a new set to use
+    // now (already checked: check_value, check_config). The storage is read at once.
+    const RobotConfig& config() const { return cfg_; }
+    const RobotConfig& defaults() const { return defaults_; }
+    void reconfigure(const RobotConfig& cfg);
+    void set_param_storage(ParamStorage* s) { params_.attach(s); }
+    const ParamLoad& param_load() const { return params_.load(); }
 
     Mode mode() const { return mode_; }
     State state() const { return state_; }
@@ -70,7 +78,7 @@ public:
     const std::vector<Waypoint>& path() const { return follower_.path(); }  // the group driven now
     const Wheel& left() const { return left_; }
     const Wheel& right() const { return right_; }
-    uint32_t deadman_ms() const { return deadman_ms_; }
+    uint32_t deadman_ms() const { return cfg_.deadman_ms; }
     std::string status() const;
 
 private:
@@ -85,7 +93,8 @@ private:
     Reply queue_leg(const Leg& leg);
     void set_mode(Mode m);
 
-    const RobotConfig& cfg_;
+    const RobotConfig defaults_;
+    RobotConfig cfg_;                // the wheels and the battery read it live
     Clock& clock_;
     Wheel left_, right_;
     Odometry odom_;
@@ -95,7 +104,7 @@ private:
     Mode mode_ = Mode::Manual;
     State state_ = State::Idle;
     double manual_speed_;
-    uint32_t deadman_ms_;
+    ParamCommands params_{*this};
     uint64_t last_manual_us_ = 0;
     int motion_owner_ = -1;          // client whose manual command is moving the robot
     std::set<int> seed_clients_;     // connections in seed framing: exempt from the deadman

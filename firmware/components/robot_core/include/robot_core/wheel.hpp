@@ -26,6 +26,7 @@ public:
     // Run the PID for the current target and drive the motor.
     void actuate(double dt);
     void stop();                            // target 0 at once, PID reset, motor off (brake)
+    void set_gains(const PidGains& g) { pid_.set_gains(g.kp, g.ki, g.kd); }
 
 private:
     double feedforward() const;             // percent

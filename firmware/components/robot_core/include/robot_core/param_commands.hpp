@@ -1,0 +1,38 @@
+// The parameter commands: params, getParam NAME, setParam NAME VALUE, saveParams,
+// resetParams, paramsInfo (docs/PROTOCOL.md, *Parameters*). Values take effect at once;
+// saveParams keeps them over a restart, resetParams goes back to the built-in defaults.
+#pragma once
+
+#include <string_view>
+#include <vector>
+
+#include "robot_core/param_store.hpp"
+#include "robot_core/protocol.hpp"
+
+namespace robot {
+
+class Robot;
+
+class ParamCommands {
+public:
+    explicit ParamCommands(Robot& robot) : robot_(robot) {}
+    // Reads what storage holds into the robot (at boot); the report stays for paramsInfo.
+    void attach(ParamStorage* storage);
+    const ParamLoad& load() const { return load_; }
+    // True if w is a parameter command; reply is then its answer.
+    bool handle(const std::vector<std::string_view>& w, Reply& reply);
+
+private:
+    Reply list() const;
+    Reply get(std::string_view name) const;
+    Reply set(std::string_view name, std::string_view value);
+    Reply save();
+    Reply reset();
+    Reply info() const;
+
+    Robot& robot_;
+    ParamStorage* storage_ = nullptr;
+    ParamLoad load_;
+};
+
+}  // namespace robot

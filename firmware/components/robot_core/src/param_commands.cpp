@@ -1,0 +1,101 @@
+#include "robot_core/param_commands.hpp"
+
+#include <string>
+
+#include "robot_core/robot.hpp"
+
+namespace robot {
+
+namespace {
+
+struct Command {
+    std::string_view name;
+    std::size_t args;
+};
+
+constexpr Command kCommands[] = {{"params", 0},     {"getParam", 1},    {"setParam", 2},
+                                 {"saveParams", 0}, {"resetParams", 0}, {"paramsInfo", 0}};
+
+}  // namespace
+
+void ParamCommands::attach(ParamStorage* storage) {
+    storage_ = storage;
+    load_ = {};
+    if (storage_ == nullptr) return;
+    const auto blob = storage_->read();
+    if (!blob) return;
+    RobotConfig cfg = robot_.defaults();
+    load_ = decode_params(*blob, cfg);
+    robot_.reconfigure(cfg);
+}
+
+bool ParamCommands::handle(const std::vector<std::string_view>& w, Reply& reply) {
+    for (const auto& c : kCommands) {
+        if (w[0] != c.name) continue;
+        if (w.size() - 1 != c.args)
+            reply = Reply::error("wrong number of arguments: " + std::string(c.name) + " takes " +
+                                 std::to_string(c.args));
+        else if (c.name == "params") reply = list();
+        else if (c.name == "getParam") reply = get(w[1]);
+        else if (c.name == "setParam") reply = set(w[1], w[2]);
+        else if (c.name == "saveParams") reply = save();
+        else if (c.name == "resetParams") reply = reset();
+        else reply = info();
+        return true;
+    }
+    return false;
+}
+
+Reply ParamCommands::list() const {
+    std::string out;
+    for (const auto& p : param_table()) out += (out.empty() ? "" : " ") + describe(p, robot_.config());
+    return {out};
+}
+
+Reply ParamCommands::get(std::string_view name) const {
+    const ParamInfo* p = find_param(name);
+    if (p == nullptr) return Reply::error("unknown parameter: " + std::string(name.substr(0, 40)));
+    return {fmt(p->get(robot_.config()))};
+}
+
+Reply ParamCommands::set(std::string_view name, std::string_view value) {
+    const ParamInfo* p = find_param(name);
+    if (p == nullptr) return Reply::error("unknown parameter: " + std::string(name.substr(0, 40)));
+    const auto v = parse_number(value);
+    if (!v) return Reply::error("bad number: " + std::string(value.substr(0, 32)));
+    if (auto bad = check_value(*p, *v)) return Reply::error(*bad);
+    RobotConfig cfg = robot_.config();
+    p->set(cfg, *v);
+    if (auto bad = check_config(cfg)) return Reply::error(*bad);
+    robot_.reconfigure(cfg);
+    return Reply::ok();
+}
+
+Reply ParamCommands::save() {
+    if (storage_ == nullptr) return Reply::error("no parameter storage");
+    if (!storage_->write(encode_params(robot_.config()))) return Reply::error("save failed");
+    load_ = {true, kParamSchema, {}, {}};
+    return Reply::ok();
+}
+
+Reply ParamCommands::reset() {
+    robot_.reconfigure(robot_.defaults());
+    if (storage_ != nullptr && !storage_->erase()) return Reply::error("erase failed: defaults in use until restart");
+    load_ = {};
+    return Reply::ok();
+}
+
+// schema=N stored=S reset=NAME(why),... : what this firmware uses and what it read at boot.
+Reply ParamCommands::info() const {
+    std::string reset;
+    for (const auto& r : load_.reset) {
+        std::string item = r;
+        for (char& ch : item) if (ch == ' ') ch = '_';
+        reset += (reset.empty() ? "" : ",") + item;
+    }
+    return {"schema=" + std::to_string(kParamSchema) + " stored=" + std::to_string(load_.schema) +
+            " storage=" + (storage_ ? "yes" : "no") + " reset=" + (reset.empty() ? "none" : reset) +
+            (load_.error.empty() ? "" : " error=unreadable")};
+}
+
+}  // namespace robot
