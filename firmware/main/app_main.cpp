@@ -20,6 +20,7 @@
 #include "robot_crypto/crypto.hpp"
 #include "robot_hal_esp/battery_adc.hpp"
 #include "robot_hal_esp/mdns_advertise.hpp"
+#include "robot_hal_esp/nvs_params.hpp"
 #include "robot_hal_esp/status_strip.hpp"
 #include "robot_hal_esp/hal_esp.hpp"
 #include "robot_net/server.hpp"
@@ -120,6 +121,10 @@ extern "C" void app_main() {
     static robot::Encoder& right_enc = make_encoder(CONFIG_ROBOT_RIGHT_ENC_A, CONFIG_ROBOT_RIGHT_ENC_B);
     static robot_esp::EspClock clock;
     static robot::Robot bot(cfg, left, right, left_enc, right_enc, clock);
+    static robot_esp::NvsParamStorage params;
+    bot.set_param_storage(&params);  // what saveParams kept replaces the Kconfig defaults
+    for (const auto& r : bot.param_load().reset) ESP_LOGW(TAG, "parameters: reset %s", r.c_str());
+    if (!bot.param_load().error.empty()) ESP_LOGW(TAG, "parameters: %s", bot.param_load().error.c_str());
     static robot_esp::StatusStrip leds(CONFIG_ROBOT_LED_GPIO);
     static robot_esp::BatteryAdc battery(CONFIG_ROBOT_BATT_GPIO, CONFIG_ROBOT_BATT_DIVIDER_MILLI / 1000.0);
     bot.set_battery_sensor(&battery);

@@ -38,6 +38,7 @@ from .plan_worker import PlanWorker
 from .recording import SessionControls
 from .replanning import PlanningMixin
 from .robot_link import RobotLinkMixin
+from .robot_tools import RobotTools
 from .saving import SavingMixin
 from .status_line import STATUS_H, StatusLineMixin
 from .terrain import TerrainBrush
@@ -113,6 +114,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
+        self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status)  # Tuning, Plots, Faults
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
         self.generated = 0  # Generate's seed: a new map each press
         self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's
@@ -167,6 +169,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         keep = [(name, getattr(old, name).get_text()) for name in ("host", "port", "key", "new_w", "new_h")]
         old.c.kill()
         self.panel = Panel(self.manager, old.rect, options)
+        self.tools.panel = self.panel
         for name, text in keep:
             getattr(self.panel, name).set_text(text)
         self.animate = False
@@ -334,6 +337,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         if again:
             self.send_drive(again)
         self.light_drive_buttons()
+        self.tools.update()
 
     def follow_robot(self) -> None:
         """Centre the view on the robot: its reported pose when connected, else the disc."""

@@ -22,6 +22,8 @@ class InputMixin:
         if event.type == pygame.VIDEORESIZE:
             self.resize(event.w, event.h)
         consumed = self.manager.process_events(event)
+        if self.tools.handle(event):
+            return
         if event.type == pygame_gui.UI_BUTTON_PRESSED:
             if not self.on_prompt_button(event.ui_element):
                 self.on_button(event.ui_element)

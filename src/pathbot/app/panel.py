@@ -27,6 +27,11 @@ TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc
 HEURISTICS = {ui("heuristic." + h): h for h in ("euclidean", "manhattan", "octile", "chebyshev")}
 MANUAL_SPEED = (6.0, 0.5, 15.0)  # setWheelRadialSpeed, rad/s: the thesis's default, min, max
 TURN_SPEED = (1.5, 0.2, 6.0)     # wheel speed of A/D turns, rad/s: small corrections
+# robot-sim's simFault arguments (the first entry is the menu's caption)
+FAULTS = {ui("faults.caption"): "", ui("faults.clear"): "clear", ui("faults.dead_L"): "encoder-dead L",
+          ui("faults.dead_R"): "encoder-dead R", ui("faults.rev_L"): "encoder-reversed L",
+          ui("faults.rev_R"): "encoder-reversed R", ui("faults.slip"): "slip 0.3",
+          ui("faults.radius_L"): "radius L 1.03"}
 PANEL_W = 330                    # the panel's width in the window
 ROW = 30                         # the pitch of a row of 28-pixel widgets
 
@@ -84,6 +89,11 @@ class Panel:
         self.fwd, self.back, self.left, self.right, self.halt = self.buttons(
             "W", "S", "A", "D", "halt")
         self.speed, self.turn, self.estop = self.teleop_rows()
+        # the Tuning and Plots windows, and robot-sim's injected faults
+        self.tuning_open, self.plots_open = self.buttons("tuning_open", "plots_open", reserve=132)
+        self.faults_rect = pygame.Rect(self.x + self.w - 132, self.y - ROW, 132, 28)
+        self.faults = UIDropDownMenu(list(FAULTS), next(iter(FAULTS)), self.faults_rect, self.m,
+                                     container=self.c)
         self.link_state = UILabel(pygame.Rect(self.x + 18, self.y - 1, self.w - 18, 20),
                                   ui("link.not_connected"), self.m, container=self.c)
         self.y += 18  # the link's coloured dot is drawn left of the label, never under it
@@ -93,6 +103,12 @@ class Panel:
         self.y += 24
         self.content_h = self.y
         self.c.set_scrollable_area_dimensions((rect.w - 24, self.y))
+
+    def reset_faults(self) -> None:
+        """The Faults menu back at its caption, so that the same fault can be picked again."""
+        self.faults.kill()
+        self.faults = UIDropDownMenu(list(FAULTS), next(iter(FAULTS)), self.faults_rect, self.m,
+                                     container=self.c)
 
     @property
     def leds_rect(self) -> pygame.Rect:
@@ -153,7 +169,7 @@ class Panel:
         return out
 
     def time_scale_value(self) -> float:
-        return TIME_SCALES[_selected(self.time_scale)]
+        return TIME_SCALES[selected(self.time_scale)]
 
     def checks(self, *items: tuple[str, bool], split: int | None = None) -> list[UICheckBox]:
         """Checkboxes side by side; ``split``: where the second column starts (px)."""
@@ -269,22 +285,22 @@ class Panel:
 
     # -- reading the options ------------------------------------------------------------
     def algorithm_name(self) -> str:
-        return ALGORITHMS[_selected(self.algorithm)]
+        return ALGORITHMS[selected(self.algorithm)]
 
     def heuristic_name(self) -> str:
-        return HEURISTICS[_selected(self.heuristic)]
+        return HEURISTICS[selected(self.heuristic)]
 
     def objective_name(self) -> str:
-        return OBJECTIVES[_selected(self.objective)]
+        return OBJECTIVES[selected(self.objective)]
 
     def generator_name(self) -> str:
-        return GENERATORS[_selected(self.generator)]
+        return GENERATORS[selected(self.generator)]
 
 
 def _name(table: dict[str, str], value: str) -> str:
     return next((k for k, v in table.items() if v == value), next(iter(table)))
 
 
-def _selected(d: UIDropDownMenu) -> str:
+def selected(d: UIDropDownMenu) -> str:
     opt = d.selected_option
     return opt[0] if isinstance(opt, tuple) else opt

@@ -116,6 +116,8 @@ class RobotLinkMixin:
             self.set_status("robot_manual")
 
     def on_link_event(self, ev) -> None:
+        if self.tools.on_link_event(ev):
+            return
         handler = {"connected": self._on_connected, "disconnected": self._on_disconnected,
                    "error": self._on_link_error, "telemetry": self._on_telemetry}.get(ev.kind)
         if handler is not None:

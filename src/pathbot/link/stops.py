@@ -10,6 +10,15 @@ REASONS = {
     "disconnect": "the client driving it disconnected",
     "stop": "it was told to stop",
     "mode": "its mode was changed",
+    "test_done": "a wheel test ended",
+    "encoder_dead_left": "fault: the left wheel was driven but its encoder gave no pulses "
+                         "(encoder dead or unplugged, or the wheel stalled)",
+    "encoder_dead_right": "fault: the right wheel was driven but its encoder gave no pulses "
+                          "(encoder dead or unplugged, or the wheel stalled)",
+    "reversed_left": "fault: the left wheel turned the wrong way (encoder or motor reversed)",
+    "reversed_right": "fault: the right wheel turned the wrong way (encoder or motor reversed)",
+    "runaway_left": "fault: the left wheel ran far faster than its setpoint (runaway)",
+    "runaway_right": "fault: the right wheel ran far faster than its setpoint (runaway)",
 }
 
 

@@ -13,12 +13,13 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .client import LinkError, RobotClient, RobotError
-from .telemetry import TelemetrySampler
+from .telemetry import TelemetrySampler, parse_telemetry
 
 
 @dataclass
 class LinkEvent:
-    """What the worker reports: kind is connected, disconnected, telemetry, done or error."""
+    """What the worker reports: kind is connected, disconnected, telemetry, sample (getTelemetry,
+    while ``fast_interval`` is set), done or error."""
 
     kind: str
     data: dict[str, Any] = field(default_factory=dict)
@@ -29,6 +30,8 @@ class LinkWorker:
 
     def __init__(self, poll_interval: float = 0.25, timeout: float = 2.0) -> None:
         self.poll_interval = poll_interval
+        # getTelemetry this often (seconds) while a live plot is open; None: not polled
+        self.fast_interval: float | None = None
         self.timeout = timeout
         self._sampler: TelemetrySampler | None = None  # asks robot-sim only for its true pose
         self._jobs: queue.Queue = queue.Queue()
@@ -90,9 +93,11 @@ class LinkWorker:
             self._emit("disconnected", reason=reason)
 
     def _run(self) -> None:
-        next_poll = time.monotonic()
+        next_poll = next_fast = time.monotonic()
         while not self._stop.is_set():
-            wait = max(0.0, next_poll - time.monotonic()) if self._client else None
+            fast = self.fast_interval
+            due = min(next_poll, next_fast) if fast else next_poll
+            wait = max(0.0, due - time.monotonic()) if self._client else None
             try:
                 job, arg = self._jobs.get(timeout=wait)
             except queue.Empty:
@@ -101,6 +106,9 @@ class LinkWorker:
                 break
             if job is not None:
                 self._safely(job, arg)
+            if self._client is not None and fast and time.monotonic() >= next_fast:
+                self._safely("sample", None)  # the compact telemetry a plot draws
+                next_fast = time.monotonic() + fast
             if self._client is not None and time.monotonic() >= next_poll:
                 self._safely("poll", None)  # telemetry, also between a stream of jobs
                 next_poll = time.monotonic() + self.poll_interval
@@ -142,6 +150,12 @@ class LinkWorker:
             if self._client is None:
                 raise LinkError(f"{name}: not connected")
             self._emit("done", name=name, result=fn(self._client))
+        elif job == "sample" and self._client is not None:
+            try:
+                self._emit("sample", **parse_telemetry(self._client.request("getTelemetry")))
+            except RobotError:
+                self.fast_interval = None  # firmware without getTelemetry
+                self._emit("error", message="this robot has no getTelemetry: no live plots", job="sample")
         elif job == "poll" and self._client is not None:
             c = self._client
             rtt = c.ping()

@@ -102,4 +102,13 @@ Twist Follower::track(const Pose& pose) const {
     return t;
 }
 
+double Follower::cross_track(const Pose& pose) const {
+    if (!started_ || index_ >= path_.size()) return 0.0;
+    const Waypoint& b = path_[index_];
+    const double dx = b.x - from_.x, dy = b.y - from_.y;
+    const double len = std::hypot(dx, dy);
+    if (len < 1e-9) return 0.0;
+    return (dx * (pose.y - from_.y) - dy * (pose.x - from_.x)) / len;
+}
+
 }  // namespace robot

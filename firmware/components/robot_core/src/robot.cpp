@@ -16,7 +16,9 @@ constexpr const char* kHelp =
     "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
     "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
-    "getBattery getLeds getVersion hello auth(CNONCE TAG) help close";
+    "getBattery getLeds getVersion hello auth(CNONCE TAG) help close params getParam(NAME) "
+    "setParam(NAME,VALUE) saveParams resetParams paramsInfo stepTest(L|R,SPEED,MS) selfTest testResult "
+    "clearFault getTelemetry";
 
 struct Arity {
     std::string_view name;
@@ -31,7 +33,7 @@ constexpr Arity kArity[] = {
     {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
     {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
-    {"getVersion", 0},
+    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0},
 };
 
 // Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
@@ -57,6 +59,7 @@ const char* to_string(State s) {
         case State::Stopped: return "stopped";
         case State::Fault: return "fault";
         case State::Blocked: return "blocked";
+        case State::Testing: return "testing";
     }
     return "idle";
 }
@@ -117,11 +120,20 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         return {fmt(p.x) + " " + fmt(p.y) + " " + fmt(p.theta)};
     }
     if (cmd == "getStatus") return {status()};
+    if (cmd == "getTelemetry") return {telemetry()};
     if (cmd == "getBattery") return battery_reply();
     if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
     if (cmd == "getLeds") return {describe(leds(), led_pattern())};
+    if (cmd == "clearFault") {
+        if (fault_ == WheelFault::None) return Reply::error("no fault");
+        fault_ = WheelFault::None;
+        left_faults_.reset();
+        right_faults_.reset();
+        if (state_ == State::Fault) state_ = State::Idle;
+        return Reply::ok();
+    }
     if (cmd == "stop") {
-        if (state_ == State::Driving) reason_ = "stop";
+        if (state_ == State::Driving || state_ == State::Testing) reason_ = "stop";
         stop_all();
         return Reply::ok();
     }
@@ -168,7 +180,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
         if (auto err = parse_numbers(w, 1, 2, v)) return *err;
         return manual_drive(client, v[0], v[1]);
     }
-    if (Reply r; params_.handle(w, r)) return r;
+    if (Reply r; params_.handle(w, r) || tests_.handle(w, r)) return r;
     if (extension_) {
         Reply r;
         if (extension_(w, r)) return r;
@@ -176,8 +188,15 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     return Reply::error("unknown command: " + std::string(cmd.substr(0, 40)));
 }
 
+std::optional<std::string> Robot::motion_refused() const {
+    if (fault_ == WheelFault::None) return std::nullopt;
+    return "fault: " + fault_reason_ + " (check the wheel, then clearFault)";
+}
+
 Reply Robot::manual_drive(int client, double left, double right) {
     if (mode_ != Mode::Manual) return Reply::error("wrong mode: manual drive needs setMode manual");
+    if (state_ == State::Testing) return Reply::error("busy: a wheel test is running (stop ends it)");
+    if (auto no = motion_refused(); no && (left != 0.0 || right != 0.0)) return Reply::error(*no);
     if (battery_.level() == BatteryLevel::Cutoff && (left != 0.0 || right != 0.0))
         return Reply::error("battery cutoff: charge the pack");
     left_.set_target(left);
@@ -235,6 +254,7 @@ Reply Robot::queue_leg(const Leg& leg) {
 Reply Robot::path_start() {
     if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
     if (moves_.size() == 0) return Reply::error("empty path: add waypoints first");
+    if (auto no = motion_refused()) return Reply::error(*no);
     if (battery_.level() == BatteryLevel::Low || battery_.level() == BatteryLevel::Cutoff)
         return Reply::error("low battery");
     moves_.start(follower_);
@@ -254,6 +274,11 @@ void Robot::set_mode(Mode m) {
 }
 
 void Robot::stop_all() {
+    if (test_) {
+        test_.reset();
+        test_result_ = "aborted";
+        if (state_ == State::Testing) state_ = State::Stopped;
+    }
     left_.stop();
     right_.stop();
     follower_.clear();
@@ -320,6 +345,46 @@ void Robot::check_battery() {
     }
 }
 
+std::optional<std::string> Robot::start_test(std::unique_ptr<WheelTest> test) {
+    if (mode_ != Mode::Manual) return std::string("wrong mode: wheel tests need setMode manual");
+    if (state_ == State::Driving || state_ == State::Testing)
+        return std::string("busy: stop the robot first");
+    if (auto no = motion_refused()) return no;
+    if (battery_.level() == BatteryLevel::Cutoff) return std::string("battery cutoff: charge the pack");
+    left_.stop();
+    right_.stop();
+    test_ = std::move(test);
+    test_result_ = "running";
+    state_ = State::Testing;
+    reason_ = "none";
+    return std::nullopt;
+}
+
+void Robot::run_test(double dt) {
+    if (test_->step(left_, right_, dt)) return;
+    test_result_ = test_->result();
+    test_.reset();
+    left_.stop();
+    right_.stop();
+    state_ = State::Idle;
+    reason_ = "test_done";
+}
+
+// Each wheel over the period just measured; a fault stops everything and latches.
+void Robot::check_faults(double dt) {
+    if (test_ && !test_->closed_loop()) return;
+    const WheelFault l = left_faults_.step(cfg_, left_.setpoint(), left_.speed(), left_.duty(), left_.ticks(), dt);
+    const WheelFault r = right_faults_.step(cfg_, right_.setpoint(), right_.speed(), right_.duty(), right_.ticks(), dt);
+    if (l == WheelFault::None && r == WheelFault::None) return;
+    fault_ = l != WheelFault::None ? l : r;
+    fault_reason_ = std::string(to_string(fault_)) + (l != WheelFault::None ? "_left" : "_right");
+    const bool testing = test_ != nullptr;
+    stop_all();
+    if (testing) test_result_ = "aborted: " + fault_reason_;
+    state_ = State::Fault;
+    reason_ = fault_reason_.c_str();
+}
+
 void Robot::control_step() {
     check_battery();
     const uint64_t now = clock_.now_us();
@@ -327,12 +392,17 @@ void Robot::control_step() {
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
     odom_.update(left_.sense(dt), right_.sense(dt));
+    check_faults(dt);
     double fx, fy, fth;
     if (fix_ && fix_->take(now, fx, fy, fth)) {  // a share of each fix: its noise averages out
         const Pose& p = odom_.pose();
         const double g = cfg_.fix_gain;
         odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y),
                         p.theta + g * normalize_angle(fth - p.theta)});
+    }
+    if (test_) {
+        run_test(dt);
+        return;
     }
     if (mode_ == Mode::Manual && state_ == State::Driving && cfg_.deadman_ms > 0 &&
         seed_clients_.count(motion_owner_) == 0 &&
@@ -376,7 +446,8 @@ std::string Robot::status() const {
                     " battery_level=" + to_string(battery_.level()) +
                     " collisions=" + std::to_string(collisions_) +
                     " reason=" + reason_ + " late_ms=" + std::to_string(late_ms_) +
-                    " set_left=" + fmt(left_.setpoint()) + " set_right=" + fmt(right_.setpoint());
+                    " set_left=" + fmt(left_.setpoint()) + " set_right=" + fmt(right_.setpoint()) +
+                    " fault=" + (fault_ == WheelFault::None ? std::string("none") : fault_reason_);
     return s;
 }
 

@@ -49,6 +49,7 @@ LedPattern choose_pattern(const LedInputs& in) {
     if (!in.wifi) return LedPattern::NoWifi;
     if (in.battery == BatteryLevel::Low && in.state != State::Driving) return LedPattern::LowBattery;
     if (in.state == State::Driving) return in.mode == Mode::Auto ? LedPattern::Auto : LedPattern::Manual;
+    if (in.state == State::Testing) return LedPattern::Manual;
     if (in.state == State::Arrived) return LedPattern::Arrived;
     if (in.state == State::Stopped || in.state == State::Blocked) return LedPattern::Stopped;
     return in.clients > 0 ? LedPattern::Connected : LedPattern::Waiting;

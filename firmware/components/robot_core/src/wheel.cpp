@@ -34,6 +34,7 @@ int64_t Wheel::sense(double dt) {
     const int64_t now = encoder_.count();
     const int64_t delta = now - last_count_;
     last_count_ = now;
+    last_delta_ = delta;
     if (dt > 0) speed_ = static_cast<double>(delta) * 2.0 * kPi / cfg_.ticks_per_rev() / dt;
     return delta;
 }
@@ -65,6 +66,18 @@ double Wheel::feedforward() const {
     const double sign = setpoint_ > 0 ? 1.0 : -1.0;
     return 100.0 * sign * (cfg_.static_duty +
         (1.0 - cfg_.static_duty) * std::fabs(setpoint_) / cfg_.full_duty_speed);
+}
+
+void Wheel::drive_open(double duty) {
+    target_ = setpoint_ = 0.0;
+    pid_.reset();
+    drive_sign_ = 0;
+    if (duty != 0.0) {
+        direction_ = duty > 0 ? 1 : -1;
+        encoder_.direction_hint(direction_);
+    }
+    duty_ = std::clamp(duty, -1.0, 1.0);
+    motor_.set_duty(duty_);
 }
 
 void Wheel::stop() {

@@ -49,6 +49,9 @@ public:
     std::size_t size() const { return path_.size(); }
     const std::vector<Waypoint>& path() const { return path_; }
     FollowerParams& params() { return p_; }
+    // The signed distance of pose from the segment driven now (positive on its +y side,
+    // which seen from above is right of the direction of travel); 0 with nothing to follow.
+    double cross_track(const Pose& pose) const;
 
 private:
     bool passed(const Pose& pose) const;

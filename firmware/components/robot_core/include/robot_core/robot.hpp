@@ -5,6 +5,8 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <string_view>
@@ -12,6 +14,7 @@
 
 #include "robot_core/battery.hpp"
 #include "robot_core/config.hpp"
+#include "robot_core/fault_detector.hpp"
 #include "robot_core/follower.hpp"
 #include "robot_core/hal.hpp"
 #include "robot_core/kinematics.hpp"
@@ -21,12 +24,14 @@
 #include "robot_core/param_commands.hpp"
 #include "robot_core/protocol.hpp"
 #include "robot_core/status_leds.hpp"
+#include "robot_core/test_commands.hpp"
 #include "robot_core/wheel.hpp"
+#include "robot_core/wheel_test.hpp"
 
 namespace robot {
 
 enum class Mode { Manual, Auto };
-enum class State { Idle, Driving, Arrived, Stopped, Fault, Blocked };
+enum class State { Idle, Driving, Arrived, Stopped, Fault, Blocked, Testing };
 
 const char* to_string(Mode m);
 const char* to_string(State s);
@@ -68,11 +73,18 @@ public:
     void reconfigure(const RobotConfig& cfg);
     void set_param_storage(ParamStorage* s) { params_.attach(s); }
     const ParamLoad& param_load() const { return params_.load(); }
+    // A wheel test (stepTest, selfTest) takes the wheels until it is over: the reason it
+    // cannot start now, or nothing. testResult: "running", its result, or "none".
+    std::optional<std::string> start_test(std::unique_ptr<WheelTest> test);
+    const std::string& test_result() const { return test_result_; }
+    // A wheel fault latches: motion is refused until clearFault (fault_detector.hpp).
+    WheelFault fault() const { return fault_; }
 
     Mode mode() const { return mode_; }
     State state() const { return state_; }
     // Why the last motion ended (getStatus reason=): none, arrived, stop, deadman, watchdog,
-    // collision, battery_cutoff, disconnect, mode.
+    // collision, battery_cutoff, disconnect, mode, test_done, and a wheel fault such as
+    // encoder_dead_left (fault_detector.hpp).
     const char* reason() const { return reason_; }
     const Pose& pose() const { return odom_.pose(); }
     const std::vector<Waypoint>& path() const { return follower_.path(); }  // the group driven now
@@ -80,6 +92,8 @@ public:
     const Wheel& right() const { return right_; }
     uint32_t deadman_ms() const { return cfg_.deadman_ms; }
     std::string status() const;
+    // getTelemetry: the compact line to plot from (telemetry.cpp, docs/PROTOCOL.md).
+    std::string telemetry() const;
 
 private:
     Reply dispatch(int client, const std::vector<std::string_view>& w);
@@ -92,6 +106,9 @@ private:
     Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
     Reply queue_leg(const Leg& leg);
     void set_mode(Mode m);
+    std::optional<std::string> motion_refused() const;  // a latched fault
+    void check_faults(double dt);
+    void run_test(double dt);
 
     const RobotConfig defaults_;
     RobotConfig cfg_;                // the wheels and the battery read it live
@@ -105,6 +122,12 @@ private:
     State state_ = State::Idle;
     double manual_speed_;
     ParamCommands params_{*this};
+    TestCommands tests_{*this};
+    std::unique_ptr<WheelTest> test_;
+    std::string test_result_ = "none";
+    FaultDetector left_faults_, right_faults_;
+    WheelFault fault_ = WheelFault::None;
+    std::string fault_reason_;       // reason_ points into it while a fault is latched
     uint64_t last_manual_us_ = 0;
     int motion_owner_ = -1;          // client whose manual command is moving the robot
     std::set<int> seed_clients_;     // connections in seed framing: exempt from the deadman

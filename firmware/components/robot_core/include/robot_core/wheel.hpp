@@ -27,6 +27,10 @@ public:
     void actuate(double dt);
     void stop();                            // target 0 at once, PID reset, motor off (brake)
     void set_gains(const PidGains& g) { pid_.set_gains(g.kp, g.ki, g.kd); }
+    // selfTest: this duty straight to the motor, no PID (0 lets it run down, counting on
+    // in the direction it was driven).
+    void drive_open(double duty);
+    int64_t ticks() const { return last_delta_; }  // counted over the last period
 
 private:
     double feedforward() const;             // percent
@@ -37,6 +41,7 @@ private:
     Encoder& encoder_;
     Pid pid_;
     int64_t last_count_;
+    int64_t last_delta_ = 0;
     double target_ = 0.0;
     double setpoint_ = 0.0;
     double speed_ = 0.0;
