@@ -78,7 +78,7 @@ def test_the_model_has_the_firmwares_defaults():
                         ("k_slow", "k_slow"), ("min_speed", "min_speed"), ("corner_angle", "corner_angle"),
                         ("align_tolerance", "align_tolerance"), ("stop_tolerance", "stop_tolerance")):
         assert getattr(M, field) == _default("follower.hpp", name), field
-    accel = _default("config.hpp", "max_wheel_accel") * _default("config.hpp", "wheel_radius_m")
+    accel = _default("config.hpp", "max_wheel_accel") * _default("config.hpp", "wheel_radius_left_m")
     assert M.accel == pytest.approx(accel)
 
 

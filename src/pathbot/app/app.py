@@ -49,6 +49,7 @@ MIN_SIZE = (960, 600)  # fits a 1366x768 laptop screen with room for the title b
 THEME = {  # the emergency stop is big and red
     "#estop": {"colours": {"normal_bg": "#b3261e", "hovered_bg": "#d93025", "active_bg": "#7f1d1d",
                            "normal_text": "#ffffff", "hovered_text": "#ffffff"}},
+    "#faults": {"misc": {"expand_direction": "up"}},  # the panel's last row: its list opens upwards
 }
 IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same

@@ -93,7 +93,7 @@ class Panel:
         self.tuning_open, self.plots_open = self.buttons("tuning_open", "plots_open", reserve=132)
         self.faults_rect = pygame.Rect(self.x + self.w - 132, self.y - ROW, 132, 28)
         self.faults = UIDropDownMenu(list(FAULTS), next(iter(FAULTS)), self.faults_rect, self.m,
-                                     container=self.c)
+                                     container=self.c, object_id="#faults")
         self.link_state = UILabel(pygame.Rect(self.x + 18, self.y - 1, self.w - 18, 20),
                                   ui("link.not_connected"), self.m, container=self.c)
         self.y += 18  # the link's coloured dot is drawn left of the label, never under it
@@ -108,7 +108,7 @@ class Panel:
         """The Faults menu back at its caption, so that the same fault can be picked again."""
         self.faults.kill()
         self.faults = UIDropDownMenu(list(FAULTS), next(iter(FAULTS)), self.faults_rect, self.m,
-                                     container=self.c)
+                                     container=self.c, object_id="#faults")
 
     @property
     def leds_rect(self) -> pygame.Rect:

@@ -226,4 +226,10 @@ def plan_time(grid, start, goal, opts: PlanOptions, goals=()) -> PlanResult:
                         time.perf_counter() - t0, True, "astar", None, note, opts, work)
     result.drive_time = {"time": path_time(cells, model),
                          "length": path_time(base.path, model) if base.found else math.nan}
+    if result.drive_time["length"] < result.drive_time["time"]:
+        # the search's cost is the follower's model simplified (a stop at every turn); where
+        # the full prediction finds the shortest path faster, that one is driven
+        result.path, result.cost = list(base.path), base.cost
+        result.drive_time["time"] = result.drive_time["length"]
+        result.note += "; the shortest path is predicted faster here: kept it"
     return result

@@ -1,0 +1,120 @@
+"""The Tuning window, the live plots and the Faults menu, driven with real events against
+robot-sim: tune a gain, see the step response change, save it, restart robot-sim, find it kept."""
+
+from __future__ import annotations
+
+import time
+
+import pytest
+from conftest import RobotSim
+from gui import Driver, shown
+
+from pathbot.app.app import App
+
+
+def wait_frames(d: Driver, pred, seconds: float = 60) -> bool:
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        d.frames(1)
+        if pred():
+            return True
+        time.sleep(0.005)
+    return False
+
+
+@pytest.fixture
+def app():
+    a = App("maps/m02.json", save_on_close=False)
+    yield a
+    a.close()
+
+
+def connect(d: Driver, app, sim) -> None:
+    d.type_into(app.panel.port, str(sim.port))
+    d.click(app.panel.connect)
+    assert wait_frames(d, lambda: app.telemetry, 10), app.status
+
+
+def open_tuning(d: Driver, app):
+    d.click(app.panel.tuning_open)
+    assert wait_frames(d, lambda: app.tools.tuning is not None and app.tools.tuning.entries)
+    return app.tools.tuning
+
+
+def step(d: Driver, app, tuning) -> dict:
+    before = tuning.response
+    d.click(tuning.run)
+    assert wait_frames(d, lambda: tuning.response is not before and tuning.response is not None), app.status
+    return tuning.response.metrics()
+
+
+def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
+    d = Driver(app)
+    sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))
+    try:
+        connect(d, app, sim)
+        tuning = open_tuning(d, app)
+        soft = step(d, app, tuning)
+        assert "overshoot" in shown(tuning.metrics)
+        blank = tuning.plot_surface.copy()
+        d.type_into(tuning.entries["pid_kp"], "10")
+        d.click(tuning.apply)
+        assert wait_frames(d, lambda: "parameters set" in app.status), app.status
+        stiff = step(d, app, tuning)
+        assert stiff["overshoot_pct"] < soft["overshoot_pct"]  # the change shows at once
+        assert tuning.plot_surface.get_at((300, 100)) is not None and blank.get_size() == (600, 210)
+        d.click(tuning.save)
+        assert wait_frames(d, lambda: "saved" in app.status), app.status
+    finally:
+        sim.stop()
+    sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))
+    try:
+        d.click(app.panel.connect)  # the link was lost: Connect again, to the new robot-sim
+        d.type_into(app.panel.port, str(sim.port))
+        d.click(app.panel.connect)
+        assert wait_frames(d, lambda: app.link.connected and app.telemetry, 10), app.status
+        d.click(tuning.reload_b)
+        assert wait_frames(d, lambda: tuning.entries and tuning.entries["pid_kp"].get_text() == "10"), \
+            tuning.entries["pid_kp"].get_text()
+        d.click(tuning.reset)
+        assert wait_frames(d, lambda: "defaults" in app.status), app.status
+        assert tuning.entries["pid_kp"].get_text() == "0.610352"
+    finally:
+        sim.stop()
+
+
+def test_a_value_out_of_range_is_refused_in_the_window(app, fast_sim):
+    d = Driver(app)
+    connect(d, app, fast_sim)
+    tuning = open_tuning(d, app)
+    d.type_into(tuning.entries["top_speed"], "99")
+    d.click(tuning.apply)
+    assert app.status_error and "top_speed takes 0.5..50" in app.status
+
+
+def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_sim):
+    d = Driver(app)
+    connect(d, app, fast_sim)
+    d.click(app.panel.plots_open)
+    plots = app.tools.plots
+    assert app.link.fast_interval == pytest.approx(0.05)  # 20 samples a second asked for
+    d.key(__import__("pygame").K_w, up=False)
+    assert wait_frames(d, lambda: len(plots.samples) >= 20 and any(s["left"] > 1 for s in plots.samples))
+    d.key_up(__import__("pygame").K_w)
+    assert plots.samples[-1]["t_ms"] - plots.samples[0]["t_ms"] <= 30_000
+    d.click(app.panel.plots_open)
+    assert app.tools.plots is None and app.link.fast_interval is None
+
+
+def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robot_sim):
+    d = Driver(app)
+    connect(d, app, robot_sim)  # real time: the held W key outpaces the deadman
+    assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
+    d.choose(app.panel.faults, "left encoder dead")
+    assert wait_frames(d, lambda: "fault_injected" in app.status_log), app.status
+    assert "robot-sim: encoder-dead L" in app.status
+    d.key(__import__("pygame").K_w, up=False)
+    assert wait_frames(d, lambda: "fault" in shown(app.panel.link_state), 30), list(app.status_log)
+    d.key_up(__import__("pygame").K_w)
+    assert "robot_fault_why" in app.status_log
+    assert "left encoder gives no pulses" in shown(app.panel.link_state)
