@@ -95,7 +95,8 @@ def test_out_of_range_and_unknown_parameters_are_refused(fast_sim):
                              ("setParam pid_kp inf", "bad number: inf"),
                              ("setParam warp 1", "unknown parameter: warp"),
                              ("getParam warp", "unknown parameter: warp"),
-                             ("setParam battery_cutoff 15", "out of range: battery_cutoff must be below battery_low")]:
+                             ("setParam battery_cutoff 15",
+                              "out of range: battery_cutoff must be below battery_low")]:
             with pytest.raises(RobotError) as e:
                 c._ok(line)
             assert e.value.reason == reason
@@ -104,7 +105,8 @@ def test_out_of_range_and_unknown_parameters_are_refused(fast_sim):
             T.save_params(c)
 
 
-def wheel_step_trace(kp: float, ki: float, kd: float, target: float, seconds: float) -> list[tuple[float, float]]:
+def wheel_step_trace(kp: float, ki: float, kd: float, target: float,
+                     seconds: float) -> list[tuple[float, float]]:
     out = subprocess.run([str(WHEEL_STEP), "--kp", str(kp), "--ki", str(ki), "--kd", str(kd), "--target",
                           str(target), "--seconds", str(seconds), "--trace"],
                          capture_output=True, text=True, check=True).stdout.splitlines()
@@ -145,7 +147,8 @@ def test_step_test_refuses_what_it_cannot_do(fast_sim):
         for line, reason in [("stepTest X 8 1000", "out of range: stepTest takes the wheel L or R"),
                              ("stepTest L 99 1000", "out of range: stepTest takes a speed of 0 < |SPEED| "
                                                     "<= top_speed (15.000000)"),
-                             ("stepTest L 8 99999", "out of range: stepTest takes whole milliseconds 100..5000"),
+                             ("stepTest L 8 99999",
+                              "out of range: stepTest takes whole milliseconds 100..5000"),
                              ("stepTest L 8", "wrong number of arguments: stepTest takes 3")]:
             with pytest.raises(RobotError) as e:
                 c._ok(line)
@@ -219,12 +222,12 @@ def test_telemetry_is_compact_and_follows_the_wheels(fast_sim):
         c.set_speed(5.0, 5.0)
         time.sleep(0.05)
         first = parse_telemetry(c.request("getTelemetry"))
-        for _ in range(200):
+        for _ in range(2000):  # until the ramped setpoint is up and the wheel follows it
             t = parse_telemetry(c.request("getTelemetry"))
-            if t["left"] > 2.0:
+            if t["left"] > 2.0 and t["set_left"] == pytest.approx(5.0):
                 break
             c.set_speed(5.0, 5.0)
-        assert t["t_ms"] > first["t_ms"] and t["set_left"] == pytest.approx(5.0)
+        assert t["t_ms"] > first["t_ms"] and t["set_left"] == pytest.approx(5.0) and t["left"] > 2.0
         assert t["state"] == "driving" and 12.0 < t["battery"] < 17.0
         assert len(c.request("getTelemetry")) < 80
 
@@ -245,3 +248,51 @@ def test_with_a_key_parameters_need_authentication(tmp_path):
             assert c.request("getParam pid_kp") == "2.000000"
     finally:
         sim.stop()
+
+
+@pytest.mark.parametrize("fault", ["radius L 1.03", "radius R 0.98"])
+def test_umbmark_on_a_mis_set_radius_cuts_the_square_error_five_times(fault):
+    """robot-sim's left (right) wheel is really 3 % larger (2 % smaller) than configured;
+    after the guided run the square's return error is at least 5 times smaller."""
+    from pathbot.link import calibration as K
+    sim = RobotSim(time_scale=20.0)
+    try:
+        with RobotClient(sim.host, sim.port) as c:
+            c._ok("simFault " + fault)
+            rounds = K.run_umbmark(c)
+            after = K.square_error(c)
+            fix = c.request("getParam fix_gain")
+    finally:
+        sim.stop()
+    before = rounds[0].error
+    print(f"{fault}: return error {before * 100:.2f} cm -> {after * 100:.2f} cm ({before / after:.1f}x)")
+    assert before > 0.05 and after * 5 <= before
+    g = rounds[-1].correction.after
+    truth = 1.03 if fault.startswith("radius L") else 1 / 0.98  # left over right, really
+    assert g.left_radius / g.right_radius == pytest.approx(truth, rel=0.005)
+    assert fix == "0.100000"  # the pose fix is back on after the run
+
+
+def test_umbmark_formulas_recover_a_known_geometry():
+    """The closed form against a kinematic square driven on odometry: first order, so exact
+    for small errors."""
+    import math
+
+    from pathbot.link.calibration import Geometry, umbmark
+
+    def drive(side, cw, ratio, track_scale, b=0.15, n=400):
+        cl, cr = 2 / (ratio + 1), 2 / (1 / ratio + 1)
+        x = y = th = 0.0
+        for _ in range(4):
+            for dl, dr in [(side / n, side / n)] * n + [((1 if cw else -1) * math.pi / 4 * b / n,
+                                                         -(1 if cw else -1) * math.pi / 4 * b / n)] * n:
+                dl, dr = dl * cl, dr * cr
+                ds, dth = (dl + dr) / 2, (dl - dr) / (b * track_scale)
+                x, y, th = x + ds * math.cos(th + dth / 2), y + ds * math.sin(th + dth / 2), th + dth
+        return x, y
+
+    for ratio, scale in [(1.002, 1.0), (1.0, 1.004), (0.998, 0.997)]:
+        c = umbmark(drive(1.0, True, ratio, scale), drive(1.0, False, ratio, scale), 1.0,
+                    Geometry(0.032, 0.032, 0.15))
+        assert c.ratio == pytest.approx(ratio, abs=2e-4)
+        assert c.track_scale == pytest.approx(scale, abs=5e-4)

@@ -118,3 +118,22 @@ def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robo
     d.key_up(__import__("pygame").K_w)
     assert "robot_fault_why" in app.status_log
     assert "left encoder gives no pulses" in shown(app.panel.link_state)
+
+
+def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
+    d = Driver(app)
+    sim = RobotSim(time_scale=20.0)
+    try:
+        connect(d, app, sim)
+        assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
+        d.choose(app.panel.faults, "left radius +3 %")
+        assert wait_frames(d, lambda: "fault_injected" in app.status_log), app.status
+        tuning = open_tuning(d, app)
+        d.click(tuning.calibrate)
+        assert wait_frames(d, lambda: "calibrated" in app.status_log, 300), app.status
+        left = float(tuning.entries["wheel_radius_left"].get_text())
+        right = float(tuning.entries["wheel_radius_right"].get_text())
+        assert left / right == pytest.approx(1.03, rel=0.01)
+        assert "->" in shown(tuning.calibration)
+    finally:
+        sim.stop()

@@ -115,7 +115,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.doc = self._load(map_path)
         self.panel = Panel(self.manager, pygame.Rect(SIZE[0] - PANEL_W, 0, PANEL_W, SIZE[1]),
                            self.doc.options)
-        self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status)  # Tuning, Plots, Faults
+        self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status,  # Tuning, Plots, Faults
+                                resync_world=lambda: setattr(self, "world_sent", None))
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
         self.generated = 0  # Generate's seed: a new map each press
         self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's

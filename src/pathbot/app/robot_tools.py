@@ -16,8 +16,9 @@ from .tuning import TuningWindow
 
 class RobotTools:
     def __init__(self, manager: pygame_gui.UIManager, link: LinkWorker, panel: Panel,
-                 say: Callable[..., None]) -> None:
+                 say: Callable[..., None], resync_world: Callable[[], None] = lambda: None) -> None:
         self.m, self.link, self.panel, self.say = manager, link, panel, say
+        self.resync_world = resync_world
         self.tuning: TuningWindow | None = None
         self.plots: LivePlots | None = None
 
@@ -26,7 +27,7 @@ class RobotTools:
             self.say("not_connected", error=True)
             return
         if self.tuning is None or not self.tuning.alive:
-            self.tuning = TuningWindow(self.m, self.link, self.say)
+            self.tuning = TuningWindow(self.m, self.link, self.say, self.resync_world)
 
     def toggle_plots(self) -> None:
         if self.plots is not None and self.plots.alive:
@@ -70,7 +71,9 @@ class RobotTools:
             return True
         if ev.kind == "done" and self.tuning is not None and self.tuning.alive:
             return self.tuning.on_done(name, ev.data["result"])
-        if ev.kind == "error" and name in ("tuning.step", "tuning.self_test"):
+        if ev.kind == "error" and name in ("tuning.step", "tuning.self_test", "tuning.calibrate"):
+            if name == "tuning.calibrate" and self.tuning is not None and self.tuning.alive:
+                self.tuning.calibration.set_text("")
             self.say("test_failed", error=True, why=ev.data["message"])
             return True
         return False

@@ -16,7 +16,7 @@ from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
 from ..planning.result import OBJECTIVES
 from ..render_ascii import render
 from ..session import LogError
-from . import generate, plot, replay
+from . import calibrate, generate, plot, replay
 from .record import add_record_option, open_recorder
 
 
@@ -624,6 +624,7 @@ def build_parser() -> argparse.ArgumentParser:
     replay.add_parser(sub)
     plot.add_parser(sub)
     generate.add_parsers(sub)
+    calibrate.add_parser(sub)
     return parser
 
 

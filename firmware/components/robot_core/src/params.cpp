@@ -56,6 +56,7 @@ const std::vector<ParamInfo>& param_table() {
         PARAM_INT("fault_ms", "ms", 100, 5000, fault_ms, uint32_t),
         PARAM("runaway_margin", "rad/s", 0.5, 100, runaway_margin),
         PARAM("reverse_speed", "rad/s", 0.1, 50, reverse_speed),
+        PARAM("fix_gain", "1", 0, 1, fix_gain),
     };
     return table;
 }
