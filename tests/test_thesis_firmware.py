@@ -42,13 +42,44 @@ def test_the_thesis_console_gets_bare_replies(robot_sim):
         assert c.command("setMode manual") == "ok"
         assert c.command("forward") == "ok"
         assert c.command("noMovment") == "ok"
-        assert c.command("bogus").startswith("error unknown command")
+        assert c.command("bogus") == "Unknow command"  # the thesis's words, typo included
         assert c.command("setMode auto") == "ok"
         assert c.command("addForwardPath 10") == "ok"
         assert c.command("start") == "ok"
         assert c.command("close") == "ok"
     finally:
         c.close()
+
+
+def test_seed_connections_get_the_thesis_firmwares_leniency(robot_sim):
+    """What pathbot refuses on a line connection, the thesis firmware answered ok; so does
+    robot-sim on a seed-framed one (its System.cpp, firmware/README.md *Thesis parity*)."""
+    c = ThesisConsole(robot_sim.port)
+    watcher = Line(robot_sim.port)
+    try:
+        assert c.command("setMode fast") == "ok"           # the mode stays
+        assert "mode=manual" in watcher.ask("getStatus")
+        assert c.command("setMode") == "Unknow command"    # no argument: it fell through
+        assert c.command("ping now") == "pong"             # extra words were never read
+        assert c.command("setWheelRadialSpeed -3") == "ok"
+        assert c.command("forward 5") == "ok"              # ... and drives backwards, as atof(-3) did
+        time.sleep(0.5)
+        wheels = nums(watcher.ask("getWheelSpeed"))
+        assert wheels[0] < -1 and wheels[1] < -1
+        assert c.command("noMovment") == "ok"
+        assert c.command("setWheelRadialSpeed abc") == "ok"  # atof("abc") is 0
+        assert c.command("getTelemetry x").split()[-1] in ("idle", "stopped", "driving")
+    finally:
+        c.close()
+        watcher.close()
+    line = Line(robot_sim.port)  # a line connection keeps pathbot's errors
+    try:
+        assert line.ask("setMode fast").startswith("error out of range")
+        assert line.ask("setWheelRadialSpeed -3").startswith("error out of range")
+        assert line.ask("forward 5") == "error wrong number of arguments: forward takes 0"
+        assert line.ask("bogus") == "error unknown command: bogus"
+    finally:
+        line.close()
 
 
 def test_the_thesis_manual_window_drives_without_reading(robot_sim):
@@ -94,7 +125,8 @@ def test_wheel_and_motor_speeds(robot_sim):
         motor = nums(c.ask("getRadialEngineSpeed"))
         wheel = nums(c.ask("getWheelSpeed"))
         assert abs(wheel[0] - 4) < 0.4 and abs(wheel[1] + 2) < 0.4
-        assert abs(motor[0] / 50 - wheel[0]) < 0.3 and abs(motor[1] / 50 - wheel[1]) < 0.3
+        # the thesis's order: the GPIO 22/21 motor (the right wheel) first
+        assert abs(motor[1] / 50 - wheel[0]) < 0.3 and abs(motor[0] / 50 - wheel[1]) < 0.3
     finally:
         c.close()
 

@@ -14,11 +14,14 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "src"))
 
 from pathbot.link import LinkError, RobotClient, RobotError  # noqa: E402
+from pathbot.link import tuning as T  # noqa: E402
 from pathbot.link.keys import KeyFileError, resolve_key  # noqa: E402
 from pathbot.link.protocol import format_address, parse_address, safe_text  # noqa: E402
 
 PROMPT = "->> "
-LOCAL_HELP = "local commands: help (also asks the robot), quit, exit"
+LOCAL_HELP = ("local commands: help (also asks the robot), quit, exit; tune (the parameters as a "
+              "table), step L|R SPEED MS (stepTest, waits, prints the samples and rise, overshoot, "
+              "settling), selftest (waits, prints each wheel's pulses)")
 
 
 class BadInput(ValueError):
@@ -45,6 +48,9 @@ class Session:
             return False
         if line == "help":
             say(LOCAL_HELP)
+        words = line.split()
+        if words[0] in LOCAL:
+            return self.local(words)
         try:
             reply = self.client.request(line)
         except RobotError as e:
@@ -55,6 +61,48 @@ class Session:
             return False
         say(f"[server] {reply}")
         return line != "close"
+
+
+    def local(self, words: list[str]) -> bool:
+        """tune, step, selftest: several requests, printed as a table."""
+        try:
+            LOCAL[words[0]](self.client, words[1:])
+        except RobotError as e:
+            say(f"[server] error {e.reason}")
+        except (ValueError, TypeError) as e:
+            say(f"[console] {words[0]}: {e}", err=True)
+        except LinkError as e:
+            say(f"[console] {e}", err=True)
+            self.failed = True
+            return False
+        return True
+
+
+def tune(client: RobotClient, _args: list[str]) -> None:
+    for p in T.params(client):
+        say(f"{p.name:20} {p.value:>12.6g} {p.unit:10} {p.low:g}..{p.high:g}")
+    say("set one with: setParam NAME VALUE; keep them with: saveParams")
+
+
+def step(client: RobotClient, args: list[str]) -> None:
+    if len(args) != 3:
+        raise ValueError("takes L|R SPEED MS")
+    r = T.step_test(client, args[0], float(args[1]), int(args[2]))
+    say(f"{'t s':>6} {'setpoint':>9} {'speed':>9} {'duty':>6}")
+    for s in r.samples:
+        say(f"{s.t:6.2f} {s.setpoint:9.3f} {s.speed:9.3f} {s.duty:6.3f}")
+    m = r.metrics()
+    say("  ".join(f"{k}={'-' if v is None else f'{v:.3g}'}" for k, v in m.items()))
+
+
+def selftest(client: RobotClient, _args: list[str]) -> None:
+    r = T.self_test(client)
+    for w in ("L", "R"):
+        say(f"{w}: pulses forward,back {r[w]['pulses']}  direction {r[w]['dir']}  "
+            f"pulses a motor turn {r[w]['ppr']} (configured {r['robot']['configured_ppr']})")
+
+
+LOCAL = {"tune": tune, "step": step, "selftest": selftest}
 
 
 def check_line(text: str, where: str) -> str:

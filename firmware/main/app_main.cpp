@@ -109,7 +109,6 @@ extern "C" void app_main() {
         err = nvs_flash_init();
     }
     ESP_ERROR_CHECK(err);
-    robot_esp::heartbeat_start(CONFIG_ROBOT_HEARTBEAT_GPIO, CONFIG_ROBOT_HEARTBEAT_MS);
 
     static robot::RobotConfig cfg = make_config();
     robot_esp::ledc_timer_init();
@@ -158,6 +157,9 @@ extern "C" void app_main() {
         ESP_LOGW(TAG, "no link key (CONFIG_ROBOT_AUTH_KEY): anyone on this network can drive the robot");
     static robot_net::Server server(io, bot, cfg, "0.0.0.0", cfg.port, auth);
     ESP_LOGI(TAG, "command server listening on port %u", server.port());
+    // as the thesis did: the GPIO 2 heartbeat starts once the server is up (the status LEDs
+    // show the boot and the Wi-Fi before it)
+    robot_esp::heartbeat_start(CONFIG_ROBOT_HEARTBEAT_GPIO, CONFIG_ROBOT_HEARTBEAT_MS);
 
     watchdog.feed(clock.now_us());
     start_periodic("control", [](void*) {

@@ -77,7 +77,7 @@ TEST(Commands, RadialEngineSpeedIsTheMotorShaftAndWheelSpeedTheWheel) {
     r.cmd("setSpeed 5 -3");
     r.run_ms(2000);
     double ml, mr, wl, wr;
-    ASSERT_EQ(std::sscanf(r.cmd("getRadialEngineSpeed").c_str(), "%lf %lf", &ml, &mr), 2);
+    ASSERT_EQ(std::sscanf(r.cmd("getRadialEngineSpeed").c_str(), "%lf %lf", &mr, &ml), 2);  // 22/21 first
     ASSERT_EQ(std::sscanf(r.cmd("getWheelSpeed").c_str(), "%lf %lf", &wl, &wr), 2);
     EXPECT_NEAR(wl, 5.0, 0.3);
     EXPECT_NEAR(wr, -3.0, 0.3);

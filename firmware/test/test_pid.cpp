@@ -116,3 +116,15 @@ TEST(Pid, ThesisReferenceSaturatesAt8192) {
     for (int k = 0; k < 50; ++k) thesis.update(700.0, 0.0);
     EXPECT_EQ(thesis.duty, 8192.0);
 }
+
+TEST(Pid, AStalledWheelGetsTheFullDutyAsTheThesisDid) {
+    // the thesis's gains on a wheel that never turns: the output reaches 100 %, not a step
+    // short of it (the integral stops where the output meets the limit)
+    const robot::PidGains g = robot::PidGains::from_thesis(8.0, 0.1, 0.1, 0.1, 0.02);
+    robot::Pid pid(g.kp, g.ki, g.kd, 0.0, 100.0);
+    double out = 0;
+    for (int i = 0; i < 20; ++i) out = pid.update(i == 0 ? 3.0 : 4.8, 0.0, 0.1);
+    EXPECT_DOUBLE_EQ(out, 100.0);
+    // and it comes off the limit at once when the wheel catches up
+    EXPECT_LT(pid.update(4.8, 6.0, 0.1), 100.0);
+}

@@ -242,8 +242,10 @@ class RobotClient:
         return P.parse_floats(self.request("getWheelSpeed"), 2)
 
     def motor_speeds(self) -> tuple[float, float]:
-        """Motor-shaft speeds in rad/s (the thesis's getRadialEngineSpeed)."""
-        return P.parse_floats(self.request("getRadialEngineSpeed"), 2)
+        """Motor-shaft speeds in rad/s, left and right (the thesis's getRadialEngineSpeed,
+        which answers in its order: the GPIO 22/21 motor, the right wheel, first)."""
+        right, left = P.parse_floats(self.request("getRadialEngineSpeed"), 2)
+        return left, right
 
     def set_mode(self, mode: str) -> None:
         self._ok(f"setMode {mode}")

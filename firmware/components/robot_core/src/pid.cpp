@@ -14,8 +14,11 @@ double Pid::update(double setpoint, double measurement, double dt, double feedfo
     const double unclamped_no_i = feedforward + kp_ * error + kd_ * deriv;
     const double candidate = integral_ + ki_ * error * dt;
     const double out = unclamped_no_i + candidate;
-    // conditional integration: keep the new integral unless it drives further into a limit
-    if (!((out > max_ && error > 0) || (out < min_ && error < 0))) integral_ = candidate;
+    // conditional integration: the integral grows up to where the output meets its limit and
+    // no further (a stalled wheel gets the full duty, as the thesis's did, and no windup)
+    if (out > max_ && error > 0) integral_ = std::max(integral_, max_ - unclamped_no_i);
+    else if (out < min_ && error < 0) integral_ = std::min(integral_, min_ - unclamped_no_i);
+    else integral_ = candidate;
     return std::clamp(unclamped_no_i + integral_, min_, max_);
 }
 

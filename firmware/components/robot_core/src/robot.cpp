@@ -11,6 +11,11 @@ namespace robot {
 
 namespace {
 
+struct Arity {
+    std::string_view name;
+    std::size_t args;
+};
+
 constexpr const char* kHelp =
     "commands: ping getRadialEngineSpeed getWheelSpeed setMode(manual|auto) "
     "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
@@ -20,10 +25,6 @@ constexpr const char* kHelp =
     "setParam(NAME,VALUE) saveParams resetParams paramsInfo stepTest(L|R,SPEED,MS) selfTest testResult "
     "clearFault getTelemetry";
 
-struct Arity {
-    std::string_view name;
-    std::size_t args;
-};
 
 // Commands with a fixed number of arguments; path is checked on its own.
 constexpr Arity kArity[] = {
@@ -48,6 +49,12 @@ std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::
 }
 
 }  // namespace
+
+std::optional<std::size_t> fixed_arity(std::string_view command) {
+    for (const auto& a : kArity)
+        if (a.name == command) return a.args;
+    return std::nullopt;
+}
 
 const char* to_string(Mode m) { return m == Mode::Manual ? "manual" : "auto"; }
 
@@ -98,12 +105,9 @@ Reply Robot::frame_error(FrameError e) {
 Reply Robot::handle(int client, std::string_view line) {
     const auto words = split_words(line);
     if (words.empty()) return Reply::error("empty line");
-    for (const auto& a : kArity) {
-        if (a.name == words[0] && words.size() - 1 != a.args) {
-            return Reply::error("wrong number of arguments: " + std::string(a.name) + " takes " +
-                                std::to_string(a.args));
-        }
-    }
+    if (seed_clients_.count(client)) return seed_handle(client, words);
+    if (const auto n = fixed_arity(words[0]); n && words.size() - 1 != *n)
+        return Reply::error("wrong number of arguments: " + std::string(words[0]) + " takes " + std::to_string(*n));
     return dispatch(client, words);
 }
 
@@ -112,8 +116,9 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     if (cmd == "ping") return {"pong"};
     if (cmd == "help") return {kHelp};
     if (cmd == "close") return {"ok", true};
-    // motor-shaft rad/s, left then right, as the thesis answered; getWheelSpeed at the wheel
-    if (cmd == "getRadialEngineSpeed") return {fmt(left_.motor_speed()) + " " + fmt(right_.motor_speed())};
+    // motor-shaft rad/s in the thesis's order: its "left" motor first, the one on GPIO 22/21,
+    // which is the right-hand wheel (firmware/README.md, Wiring); getWheelSpeed: left, right
+    if (cmd == "getRadialEngineSpeed") return {fmt(right_.motor_speed()) + " " + fmt(left_.motor_speed())};
     if (cmd == "getWheelSpeed") return {fmt(left_.speed()) + " " + fmt(right_.speed())};
     if (cmd == "getPose") {
         const Pose& p = odom_.pose();

@@ -46,6 +46,8 @@ std::string StepTest::result() const {
 
 bool SelfTest::step(Wheel& left, Wheel& right, double dt) {
     Wheel* wheels[2] = {&left, &right};
+    measured_[0] = left.knows_direction();
+    measured_[1] = right.knows_direction();
     if (started_) phases_[phase_].ticks += wheels[phase_ / 2]->ticks();  // the last period's
     started_ = true;
     const double phase_s = kDriveS + kPauseS;
@@ -66,7 +68,7 @@ bool SelfTest::step(Wheel& left, Wheel& right, double dt) {
     return true;
 }
 
-// selfTest L pulses=F,B dir=ok|reversed|none ppr=N R ...: per wheel, the pulses counted
+// selfTest L pulses=F,B dir=ok|reversed|driven|none ppr=N R ...: per wheel, the pulses counted
 // forward and backward, which way the count went, and the pulses a motor turn estimated
 // from the no-load speed at kDuty (feedforward's static_duty and full_duty_speed).
 std::string SelfTest::result() const {
@@ -77,6 +79,7 @@ std::string SelfTest::result() const {
         const Phase& f = phases_[2 * w];
         const Phase& b = phases_[2 * w + 1];
         const char* dir = f.ticks == 0 && b.ticks == 0 ? "none"
+                        : !measured_[w]                ? "driven"
                         : f.ticks > 0 && b.ticks < 0   ? "ok"
                         : f.ticks < 0 && b.ticks > 0   ? "reversed"
                                                        : "unclear";

@@ -44,6 +44,13 @@ bool try_network(const WifiNetwork& n, uint32_t timeout_ms) {
     std::memset(&cfg, 0, sizeof cfg);
     std::strncpy(reinterpret_cast<char*>(cfg.sta.ssid), n.ssid, sizeof cfg.sta.ssid - 1);
     std::strncpy(reinterpret_cast<char*>(cfg.sta.password), n.password, sizeof cfg.sta.password - 1);
+    // As the thesis set it: only a WPA2 (or better) network is joined, unless menuconfig
+    // allows an open one; a downgraded access point cannot take the robot.
+#ifdef CONFIG_ROBOT_WIFI_ALLOW_OPEN
+    cfg.sta.threshold.authmode = WIFI_AUTH_OPEN;
+#else
+    cfg.sta.threshold.authmode = WIFI_AUTH_WPA2_PSK;
+#endif
     ESP_LOGI(TAG, "trying \"%s\"", n.ssid);
     esp_wifi_disconnect();
     ESP_ERROR_CHECK(esp_wifi_set_config(WIFI_IF_STA, &cfg));

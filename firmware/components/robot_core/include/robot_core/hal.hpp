@@ -19,6 +19,8 @@ public:
     virtual int64_t count() = 0;
     // The direction the wheel is being driven in (+1 or -1), for encoders that cannot tell.
     virtual void direction_hint(int /*sign*/) {}
+    // Whether the count's sign is measured (two channels) rather than taken from the hint.
+    virtual bool knows_direction() const { return true; }
 };
 
 // A raw edge counter on one encoder channel: it counts, it cannot tell the direction.

@@ -34,6 +34,8 @@ enum class Mode { Manual, Auto };
 enum class State { Idle, Driving, Arrived, Stopped, Fault, Blocked, Testing };
 
 const char* to_string(Mode m);
+// How many arguments a command of fixed arity takes (nothing for the others: path, the units').
+std::optional<std::size_t> fixed_arity(std::string_view command);
 const char* to_string(State s);
 
 class Robot {
@@ -97,6 +99,8 @@ public:
 
 private:
     Reply dispatch(int client, const std::vector<std::string_view>& w);
+    // A connection in the thesis's seed framing gets the thesis's leniency (seed_dialect.cpp).
+    Reply seed_handle(int client, std::vector<std::string_view> w);
     Reply manual_drive(int client, double left, double right);
     Reply path_command(const std::vector<std::string_view>& w);
     Reply path_add(const std::vector<std::string_view>& w);

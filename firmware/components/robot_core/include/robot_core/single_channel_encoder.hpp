@@ -21,6 +21,7 @@ public:
         last_ = now;
         return total_;
     }
+    bool knows_direction() const override { return false; }
     // Pulses counted so far belong to the old direction; later ones to the new.
     void direction_hint(int sign) override {
         if (sign == 0 || (sign > 0) == (sign_ > 0)) return;

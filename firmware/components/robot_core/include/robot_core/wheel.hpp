@@ -31,6 +31,7 @@ public:
     // in the direction it was driven).
     void drive_open(double duty);
     int64_t ticks() const { return last_delta_; }  // counted over the last period
+    bool knows_direction() const { return encoder_.knows_direction(); }
 
 private:
     double feedforward() const;             // percent

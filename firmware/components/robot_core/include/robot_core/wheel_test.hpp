@@ -45,8 +45,9 @@ private:
 };
 
 // Each wheel in turn: a low open-loop duty forward, a pause, the same backward, a pause.
-// Per wheel: the pulses forward and backward, the direction the count went (two-channel
-// encoders), and the pulses a motor turn estimated from the no-load speed at that duty.
+// Per wheel: the pulses forward and backward, the direction the count went (dir=ok or
+// reversed with two channels; channel A only signs its pulses by the drive, so dir=driven),
+// and the pulses a motor turn estimated from the no-load speed at that duty.
 class SelfTest : public WheelTest {
 public:
     explicit SelfTest(const RobotConfig& cfg) : cfg_(cfg) {}
@@ -69,6 +70,7 @@ private:
     double t_ = 0.0;
     bool started_ = false;
     Phase phases_[4];
+    bool measured_[2] = {true, true};  // the wheel's encoder tells the direction itself
 };
 
 }  // namespace robot
