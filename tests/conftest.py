@@ -10,6 +10,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 os.environ["LC_ALL"] = "C.UTF-8"  # the window's language follows the locale: tests read English
+# a robot-sim that pathbot sim starts keeps its parameters here, not in the user's own state
+os.environ["XDG_STATE_HOME"] = __import__("tempfile").mkdtemp(prefix="pathbot-state-")
 MOVINGAI = ROOT.parent / "shared" / "benchmarks" / "movingai"
 
 

@@ -296,3 +296,24 @@ def test_umbmark_formulas_recover_a_known_geometry():
                     Geometry(0.032, 0.032, 0.15))
         assert c.ratio == pytest.approx(ratio, abs=2e-4)
         assert c.track_scale == pytest.approx(scale, abs=5e-4)
+
+
+def test_the_robot_sim_that_pathbot_sim_starts_keeps_its_parameters(tmp_path, monkeypatch):
+    """make run's robot-sim keeps saveParams in ~/.local/state/pathbot/robot-sim (here a
+    temporary XDG_STATE_HOME): a restart finds them, as a robot finds them in flash."""
+    from pathbot.cli import _start_robot_sim, robot_sim_state_dir
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path))
+    exe = str(ROOT / "build" / "host" / "robot-sim")
+    for expect in (None, "3.000000"):
+        proc, port = _start_robot_sim(exe, port=0)
+        try:
+            with RobotClient("127.0.0.1", port) as c:
+                if expect is None:
+                    T.set_param(c, "pid_kp", 3.0)
+                    T.save_params(c)
+                else:
+                    assert c.request("getParam pid_kp") == expect
+        finally:
+            proc.terminate()
+            proc.wait(5)
+    assert (robot_sim_state_dir() / "params.txt").is_file()

@@ -252,7 +252,7 @@ def cmd_sim(args: argparse.Namespace) -> int:
     advert = None
     if args.robot_sim:
         world = _world_doc(map_path)
-        sim, port = _start_robot_sim(args.robot_sim, world=world)
+        sim, port = _start_robot_sim(args.robot_sim, world=world, state_dir=args.robot_sim_state)
         address = ("127.0.0.1", port)
         advert = _advertise_robot_sim(port)
         if world is not None:
@@ -296,14 +296,29 @@ def _world_args(doc) -> list[str]:
     return ["--map", tmp, "--cell-size", repr(doc.cell_size), "--radius", repr(doc.robot.radius)]
 
 
-def _start_robot_sim(exe: str, port: int = 3333, world=None):
+def robot_sim_state_dir() -> Path:
+    """Where the started robot-sim keeps its saved parameters, as a robot keeps them in flash:
+    $XDG_STATE_HOME/pathbot/robot-sim (~/.local/state/pathbot/robot-sim)."""
+    base = os.environ.get("XDG_STATE_HOME") or str(Path.home() / ".local" / "state")
+    return Path(base) / "pathbot" / "robot-sim"
+
+
+def _start_robot_sim(exe: str, port: int = 3333, world=None, state_dir: str | None = None):
     """Start robot-sim on 127.0.0.1 (port 3333, or any free one if taken), knowing the walls
-    of the map ``world`` when one is given; (process, port)."""
+    of the map ``world`` when one is given, keeping saveParams in ``state_dir`` (default
+    robot_sim_state_dir(); "none": not kept); (process, port)."""
     import subprocess
     extra = []
+    state = None if state_dir == "none" else Path(state_dir) if state_dir else robot_sim_state_dir()
+    if state is not None:
+        try:
+            state.mkdir(parents=True, exist_ok=True)
+            extra += ["--state-dir", str(state)]
+        except OSError as e:
+            print(f"robot-sim keeps no parameters: {state}: {e.strerror}", file=sys.stderr)
     if world is not None:
         try:
-            extra = _world_args(world)
+            extra += _world_args(world)
         except (MapError, OSError) as e:
             print(f"robot-sim runs without walls: {e}", file=sys.stderr)
     for p in (port, 0):
@@ -543,6 +558,9 @@ def build_parser() -> argparse.ArgumentParser:
     s.add_argument("--robot", type=_address, help="robot address for the Connect button, HOST:PORT")
     s.add_argument("--robot-sim", help="start this robot-sim binary first (its address fills the "
                                       "robot panel)")
+    s.add_argument("--robot-sim-state", metavar="DIR",
+                   help="where that robot-sim keeps its saved parameters (saveParams), as the robot "
+                        "keeps them in flash (default ~/.local/state/pathbot/robot-sim; none: not kept)")
     s.add_argument("--connect", action="store_true", help="connect to the robot at start")
     s.add_argument("--key-file", help=KEY_HELP)
     s.add_argument("--lang", choices=tuple(LANGUAGES), help=LANG_HELP)
