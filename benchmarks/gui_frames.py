@@ -91,9 +91,38 @@ def interactive(map_path: Path) -> list[tuple[str, float, float]]:
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(cells[-1]), button=1))
         app.frame()
         out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.frame_stats()))
+        out.append(("live plots, 30 s of 20 Hz telemetry", *live_plots(app)))
     finally:
         app.close()
     return out
+
+
+def live_plots(app) -> tuple[float, float]:
+    """The Plots window open and full (600 samples of three plots), a new sample every third
+    frame as 20 Hz telemetry arrives at 60 frames a second: frame median and p95 (ms)."""
+    from pathbot.app.live_plots import LivePlots
+    plots = app.tools.plots = LivePlots(app.manager, app.link)
+    try:
+        for i in range(600):
+            plots.add(sample(i))
+        app.frame_times.clear()
+        for f in range(300):
+            if f % 3 == 0:
+                plots.add(sample(600 + f // 3))
+            app.frame()
+        return app.frame_stats()
+    finally:
+        plots.close()
+        app.tools.plots = None
+        app.link.fast_interval = None
+
+
+def sample(i: int) -> dict:
+    import math
+    t = i * 50
+    return {"t_ms": t, "set_left": 6.0, "left": 6 + math.sin(i / 7), "duty_left": 0.4, "set_right": 5.0,
+            "right": 5 + math.cos(i / 5), "duty_right": 0.35, "xtrack": 0.01 * math.sin(i / 20),
+            "battery": 16.5 - i * 1e-4, "state": "driving"}
 
 
 MAZE = ROOT.parent / "shared" / "benchmarks" / "movingai" / "maze512-32-9.map"

@@ -90,17 +90,17 @@ class Panel:
             "W", "S", "A", "D", "halt")
         self.speed, self.turn, self.estop = self.teleop_rows()
         # the Tuning and Plots windows, and robot-sim's injected faults
-        self.tuning_open, self.plots_open = self.buttons("tuning_open", "plots_open", reserve=132)
-        self.faults_rect = pygame.Rect(self.x + self.w - 132, self.y - ROW, 132, 28)
+        self.tuning_open, self.plots_open = self.buttons("tuning_open", "plots_open", reserve=150)
+        self.faults_rect = pygame.Rect(self.x + self.w - 150, self.y - ROW, 150, 28)
         self.faults = UIDropDownMenu(list(FAULTS), next(iter(FAULTS)), self.faults_rect, self.m,
                                      container=self.c, object_id="#faults")
         self.link_state = UILabel(pygame.Rect(self.x + 18, self.y - 1, self.w - 18, 20),
                                   ui("link.not_connected"), self.m, container=self.c)
-        self.y += 18  # the link's coloured dot is drawn left of the label, never under it
+        self.y += 17  # the link's coloured dot is drawn left of the label, never under it
         self.telemetry = [self.label("") for _ in range(2)]
         self.leds_anchor = UILabel(pygame.Rect(self.x, self.y + 2, self.w, 22), "", self.m,
                                    container=self.c)  # the LEDs and battery are drawn over it
-        self.y += 24
+        self.y += 22
         self.content_h = self.y
         self.c.set_scrollable_area_dimensions((rect.w - 24, self.y))
 
@@ -140,11 +140,11 @@ class Panel:
     def section(self, title: str) -> None:
         self.y += 2
         UILabel(pygame.Rect(self.x, self.y - 1, self.w, 20), ui("panel." + title), self.m, container=self.c)
-        self.y += 20
+        self.y += 18
 
     def label(self, text: str) -> UILabel:
         lab = UILabel(pygame.Rect(self.x, self.y - 1, self.w, 20), text, self.m, container=self.c)
-        self.y += 18
+        self.y += 17
         return lab
 
     def dropdown(self, options: list[str], start: str, caption: str) -> UIDropDownMenu:
@@ -250,20 +250,20 @@ class Panel:
     def teleop_rows(self) -> tuple[UIHorizontalSlider, UIHorizontalSlider, UIButton]:
         """Drive speed (setWheelRadialSpeed) and turn speed sliders, rad/s, each with its value,
         under the big red STOP (also Esc) across the panel."""
-        stop = UIButton(pygame.Rect(self.x, self.y, self.w, 40), ui("panel.estop"), self.m,
+        stop = UIButton(pygame.Rect(self.x, self.y, self.w, 32), ui("panel.estop"), self.m,
                         container=self.c, object_id="#estop")
         sliders = []
         self.captions: dict[UIHorizontalSlider, UILabel] = {}  # each slider's "Speed 6.0" label
         for row, (name, (start, low, high)) in enumerate((("drive_speed", MANUAL_SPEED),
                                                           ("turn_speed", TURN_SPEED))):
-            y = self.y + 44 + 30 * row
+            y = self.y + 34 + 28 * row
             label = UILabel(pygame.Rect(self.x, y, 92, 28), ui("panel." + name), self.m,
                             container=self.c, text_kwargs={"v": f"{start:.1f}"})
             s = UIHorizontalSlider(pygame.Rect(self.x + 94, y + 1, self.w - 94, 26), start,
                                    (low, high), self.m, container=self.c, click_increment=0.1)
             self.captions[s] = label
             sliders.append(s)
-        self.y += 104
+        self.y += 90
         return sliders[0], sliders[1], stop
 
     def show_value(self, slider: UIHorizontalSlider) -> float:
