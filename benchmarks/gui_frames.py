@@ -91,16 +91,23 @@ def interactive(map_path: Path) -> list[tuple[str, float, float]]:
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(cells[-1]), button=1))
         app.frame()
         out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.frame_stats()))
-        out.append(("live plots, 30 s of 20 Hz telemetry", *live_plots(app)))
+        med, p95, worst, bare = live_plots(app)
+        out.append((f"live plots, 30 s of 20 Hz telemetry (max {worst:.1f} ms; {bare:.1f} ms with "
+                    f"the plots closed)", med, p95))
     finally:
         app.close()
     return out
 
 
-def live_plots(app) -> tuple[float, float]:
+def live_plots(app) -> tuple[float, float, float, float]:
     """The Plots window open and full (600 samples of three plots), a new sample every third
-    frame as 20 Hz telemetry arrives at 60 frames a second: frame median and p95 (ms)."""
+    frame as 20 Hz telemetry arrives at 60 frames a second: frame median, p95 and max (ms),
+    and the max of as many frames with the plots closed (what the rest of the frame costs)."""
     from pathbot.app.live_plots import LivePlots
+    app.frame_times.clear()
+    for _ in range(300):
+        app.frame()
+    bare = max(app.frame_times[5:]) * 1000
     plots = app.tools.plots = LivePlots(app.manager, app.link)
     try:
         for i in range(600):
@@ -110,7 +117,7 @@ def live_plots(app) -> tuple[float, float]:
             if f % 3 == 0:
                 plots.add(sample(600 + f // 3))
             app.frame()
-        return app.frame_stats()
+        return (*app.frame_stats(), max(app.frame_times[5:]) * 1000, bare)
     finally:
         plots.close()
         app.tools.plots = None

@@ -35,7 +35,7 @@ class LivePlots:
                                container=self.window) for i, s in enumerate(self.surfaces)]
         self.rate = UILabel(pygame.Rect(8, 8 + 3 * (PLOT[1] + 8), PLOT[0], 22), ui("plots.waiting"), manager,
                             container=self.window)
-        self.dirty = True
+        self.dirty = [True, True, True]  # each plot waits for its redraw
         link.fast_interval = 1.0 / LIVE_HZ
 
     @property
@@ -47,7 +47,7 @@ class LivePlots:
         end = sample["t_ms"] / 1000.0
         while self.samples and self.samples[0]["t_ms"] / 1000.0 < end - WINDOW_S:
             self.samples.popleft()
-        self.dirty = True
+        self.dirty = [True, True, True]
 
     def rate_hz(self) -> float:
         if len(self.samples) < 2:
@@ -60,26 +60,29 @@ class LivePlots:
         return Series([(s["t_ms"] / 1000.0 - end, s[key] * scale) for s in self.samples], colour, dashed)
 
     def update(self) -> None:
-        """Redraw the plots when samples came since the last frame (a few polylines)."""
-        if not self.dirty or not self.alive:
+        """Redraw one plot that new samples changed: one a frame, so that no frame pays for
+        all three (a sample comes every third frame at 20 Hz and 60 frames a second)."""
+        if not self.alive or not any(self.dirty):
             return
-        self.dirty = False
-        x = (-WINDOW_S, 0.0)
-        wheels = [self.series("set_left", LEFT_WHEEL, dashed=True),
-                  self.series("set_right", RIGHT_WHEEL, dashed=True),
-                  self.series("left", LEFT_WHEEL), self.series("right", RIGHT_WHEEL)]
-        rect = self.surfaces[0].get_rect()
-        draw_plot(self.surfaces[0], rect, self.font, tr("plots.wheels"), wheels, x,
-                  value_range(wheels, floor=1.0))
-        xt = [self.series("xtrack", OTHER, 100.0)]
-        draw_plot(self.surfaces[1], rect, self.font, tr("plots.xtrack"), xt, x, value_range(xt, floor=1.0))
-        bat = [self.series("battery", (230, 210, 90))]
-        lo, hi = value_range(bat, floor=0.2)
-        draw_plot(self.surfaces[2], rect, self.font, tr("plots.battery"), bat, x,
-                  (lo, hi) if all(math.isfinite(v) for v in (lo, hi)) else (0, 17))
-        for img, s in zip(self.images, self.surfaces):
-            img.set_image(s)
-        if self.samples:
+        i = self.dirty.index(True)
+        self.dirty[i] = False
+        surface = self.surfaces[i]
+        rect, x = surface.get_rect(), (-WINDOW_S, 0.0)
+        if i == 0:
+            wheels = [self.series("set_left", LEFT_WHEEL, dashed=True),
+                      self.series("set_right", RIGHT_WHEEL, dashed=True),
+                      self.series("left", LEFT_WHEEL), self.series("right", RIGHT_WHEEL)]
+            draw_plot(surface, rect, self.font, tr("plots.wheels"), wheels, x, value_range(wheels, floor=1.0))
+        elif i == 1:
+            xt = [self.series("xtrack", OTHER, 100.0)]
+            draw_plot(surface, rect, self.font, tr("plots.xtrack"), xt, x, value_range(xt, floor=1.0))
+        else:
+            bat = [self.series("battery", (230, 210, 90))]
+            lo, hi = value_range(bat, floor=0.2)
+            draw_plot(surface, rect, self.font, tr("plots.battery"), bat, x,
+                      (lo, hi) if all(math.isfinite(v) for v in (lo, hi)) else (0, 17))
+        self.images[i].set_image(surface)
+        if self.samples and i == 2:
             self.rate.set_text(ui("plots.rate"), text_kwargs={"hz": f"{self.rate_hz():.0f}"})
 
     def close(self) -> None:

@@ -74,8 +74,9 @@ def draw_plot(surface: pygame.Surface, rect: pygame.Rect, font: pygame.font.Font
     pygame.draw.rect(surface, AXIS, area, 1)
     clip = surface.get_clip()
     surface.set_clip(area)
+    sx, sy = area.w / (x1 - x0), area.h / (y1 - y0)
     for s in series:
-        pts = [px(x, y) for x, y in s.points if math.isfinite(y)]
+        pts = [(area.x + (x - x0) * sx, area.bottom - (y - y0) * sy) for x, y in s.points if math.isfinite(y)]
         if len(pts) < 2:
             continue
         if s.dashed:
