@@ -167,3 +167,14 @@ TEST(ParamCommands, CalibratedRadiiChangeTheOdometry) {
     }
     EXPECT_GT(r.bot.pose().theta, 0.01);  // the left wheel is believed bigger: turns to +y
 }
+
+TEST(ParamCommands, OtherParametersLeaveTheSessionsManualSpeed) {
+    SimRobot r;
+    ASSERT_EQ(r.cmd("setWheelRadialSpeed 3"), "ok");
+    ASSERT_EQ(r.cmd("setParam pid_kp 2"), "ok");
+    EXPECT_NE(r.cmd("getStatus").find("speed=3.000000"), std::string::npos);
+    ASSERT_EQ(r.cmd("setParam manual_speed 5"), "ok");
+    EXPECT_NE(r.cmd("getStatus").find("speed=5.000000"), std::string::npos);
+    ASSERT_EQ(r.cmd("setParam top_speed 4"), "ok");  // and the top speed still bounds it
+    EXPECT_NE(r.cmd("getStatus").find("speed=4.000000"), std::string::npos);
+}

@@ -83,6 +83,9 @@ Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Enco
 }
 
 void Robot::reconfigure(const RobotConfig& cfg) {
+    // the session's setWheelRadialSpeed stands until manual_speed itself is set
+    const bool new_manual = !configured_ || cfg.default_manual_speed != cfg_.default_manual_speed;
+    configured_ = true;
     cfg_ = cfg;
     left_.set_gains(cfg_.pid);
     right_.set_gains(cfg_.pid);
@@ -94,7 +97,7 @@ void Robot::reconfigure(const RobotConfig& cfg) {
     fp.max_yaw_rate = cfg_.follower_max_yaw;
     fp.waypoint_tolerance = cfg_.waypoint_tolerance;
     fp.goal_tolerance = cfg_.goal_tolerance;
-    manual_speed_ = std::min(cfg_.default_manual_speed, cfg_.max_wheel_speed);
+    manual_speed_ = std::min(new_manual ? cfg_.default_manual_speed : manual_speed_, cfg_.max_wheel_speed);
 }
 
 Reply Robot::frame_error(FrameError e) {
