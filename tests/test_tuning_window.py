@@ -3,23 +3,12 @@ robot-sim: tune a gain, see the step response change, save it, restart robot-sim
 
 from __future__ import annotations
 
-import time
-
 import pytest
 from conftest import RobotSim
 from gui import Driver, shown
+from test_app_link import connect, wait_frames
 
 from pathbot.app.app import App
-
-
-def wait_frames(d: Driver, pred, seconds: float = 60) -> bool:
-    end = time.monotonic() + seconds
-    while time.monotonic() < end:
-        d.frames(1)
-        if pred():
-            return True
-        time.sleep(0.005)
-    return False
 
 
 @pytest.fixture
@@ -29,22 +18,17 @@ def app():
     a.close()
 
 
-def connect(d: Driver, app, sim) -> None:
-    d.type_into(app.panel.port, str(sim.port))
-    d.click(app.panel.connect)
-    assert wait_frames(d, lambda: app.telemetry, 10), app.status
-
-
 def open_tuning(d: Driver, app):
     d.click(app.panel.tuning_open)
-    assert wait_frames(d, lambda: app.tools.tuning is not None and app.tools.tuning.entries)
+    assert wait_frames(d, lambda: app.tools.tuning is not None and app.tools.tuning.entries, 60)
     return app.tools.tuning
 
 
 def step(d: Driver, app, tuning) -> dict:
     before = tuning.response
     d.click(tuning.run)
-    assert wait_frames(d, lambda: tuning.response is not before and tuning.response is not None), app.status
+    assert wait_frames(d, lambda: tuning.response is not before and tuning.response is not None, 60), \
+        app.status
     return tuning.response.metrics()
 
 
@@ -59,12 +43,12 @@ def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
         blank = tuning.plot_surface.copy()
         d.type_into(tuning.entries["pid_kp"], "10")
         d.click(tuning.apply)
-        assert wait_frames(d, lambda: "parameters set" in app.status), app.status
+        assert wait_frames(d, lambda: "parameters set" in app.status, 60), app.status
         stiff = step(d, app, tuning)
         assert stiff["overshoot_pct"] < soft["overshoot_pct"]  # the change shows at once
         assert tuning.plot_surface.get_at((300, 100)) is not None and blank.get_size() == (600, 210)
         d.click(tuning.save)
-        assert wait_frames(d, lambda: "saved" in app.status), app.status
+        assert wait_frames(d, lambda: "saved" in app.status, 60), app.status
     finally:
         sim.stop()
     sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))
@@ -74,10 +58,10 @@ def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
         d.click(app.panel.connect)
         assert wait_frames(d, lambda: app.link.connected and app.telemetry, 10), app.status
         d.click(tuning.reload_b)
-        assert wait_frames(d, lambda: tuning.entries and tuning.entries["pid_kp"].get_text() == "10"), \
+        assert wait_frames(d, lambda: tuning.entries and tuning.entries["pid_kp"].get_text() == "10", 60), \
             tuning.entries["pid_kp"].get_text()
         d.click(tuning.reset)
-        assert wait_frames(d, lambda: "defaults" in app.status), app.status
+        assert wait_frames(d, lambda: "defaults" in app.status, 60), app.status
         assert tuning.entries["pid_kp"].get_text() == "0.610352"
     finally:
         sim.stop()
@@ -99,7 +83,7 @@ def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_s
     plots = app.tools.plots
     assert app.link.fast_interval == pytest.approx(0.05)  # 20 samples a second asked for
     d.key(__import__("pygame").K_w, up=False)
-    assert wait_frames(d, lambda: len(plots.samples) >= 20 and any(s["left"] > 1 for s in plots.samples))
+    assert wait_frames(d, lambda: len(plots.samples) >= 20 and any(s["left"] > 1 for s in plots.samples), 60)
     d.key_up(__import__("pygame").K_w)
     assert plots.samples[-1]["t_ms"] - plots.samples[0]["t_ms"] <= 30_000
     d.click(app.panel.plots_open)
@@ -111,7 +95,7 @@ def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robo
     connect(d, app, robot_sim)  # real time: the held W key outpaces the deadman
     assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
     d.choose(app.panel.faults, "left encoder dead")
-    assert wait_frames(d, lambda: "fault_injected" in app.status_log), app.status
+    assert wait_frames(d, lambda: "fault_injected" in app.status_log, 60), app.status
     assert "robot-sim: encoder-dead L" in app.status
     d.key(__import__("pygame").K_w, up=False)
     assert wait_frames(d, lambda: "fault" in shown(app.panel.link_state), 30), list(app.status_log)
@@ -127,7 +111,7 @@ def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
         connect(d, app, sim)
         assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
         d.choose(app.panel.faults, "left radius +3 %")
-        assert wait_frames(d, lambda: "fault_injected" in app.status_log), app.status
+        assert wait_frames(d, lambda: "fault_injected" in app.status_log, 60), app.status
         tuning = open_tuning(d, app)
         d.click(tuning.calibrate)
         assert wait_frames(d, lambda: "calibrated" in app.status_log, 300), app.status

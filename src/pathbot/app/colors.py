@@ -35,3 +35,7 @@ I_COST = [I_FREE, I_FREE] + list(range(6, 6 + len(COST_RAMP)))  # by level 0..9
 # what an explored cell shows, by the index under it: a cost cell keeps its level, tinted
 EXPLORED_OVER = bytes(i + len(COST_RAMP) if 6 <= i < 6 + len(COST_RAMP) else I_EXPLORED
                       for i in range(256))
+# the plots (Tuning, Plots): axes, grid lines, labels, and the series
+PLOT_AXIS, PLOT_GRID, PLOT_TEXT = (150, 150, 160), (60, 62, 70), (220, 220, 225)
+PLOT_LEFT, PLOT_RIGHT = (90, 170, 250), (250, 150, 70)
+PLOT_OTHER, PLOT_BATTERY = (120, 220, 120), (230, 210, 90)

@@ -12,6 +12,7 @@ import pygame_gui
 from pygame_gui.elements import UIImage, UILabel, UIWindow
 
 from ..link import LinkWorker
+from . import colors as C
 from .lang import tr, ui
 from .plots import LEFT_WHEEL, OTHER, RIGHT_WHEEL, Series, draw_plot, value_range
 
@@ -77,7 +78,7 @@ class LivePlots:
             xt = [self.series("xtrack", OTHER, 100.0)]
             draw_plot(surface, rect, self.font, tr("plots.xtrack"), xt, x, value_range(xt, floor=1.0))
         else:
-            bat = [self.series("battery", (230, 210, 90))]
+            bat = [self.series("battery", C.PLOT_BATTERY)]
             lo, hi = value_range(bat, floor=0.2)
             draw_plot(surface, rect, self.font, tr("plots.battery"), bat, x,
                       (lo, hi) if all(math.isfinite(v) for v in (lo, hi)) else (0, 17))

@@ -18,17 +18,18 @@ namespace {
 
 }  // namespace
 
-std::string fmt_exact(double v) {
+namespace {
+
+std::string printf_double(const char* format, double v) {
     char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
+    std::snprintf(buf, sizeof buf, format, v);
     return buf;
 }
 
-std::string fmt_short(double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
+}  // namespace
+
+std::string fmt_exact(double v) { return printf_double("%.17g", v); }
+std::string fmt_short(double v) { return printf_double("%g", v); }
 
 const std::vector<ParamInfo>& param_table() {
     static const std::vector<ParamInfo> table = {
