@@ -5,7 +5,8 @@ Runs ``pathbot sim MAP --plan --simulate --frames N --frame-stats`` in a subproc
 (under Xvfb when ``xvfb-run`` is there and no display is set, else the SDL dummy driver).
 Then, in this process, on the largest map: the animated search playing (default speed) and a
 live marker drag (the goal dragged a cell a frame, re-planning on every move), with real
-pygame events. Target: p95 at or under 16.7 ms on all four.
+pygame events, and the live plots open and full. Target: p95 at or under 16.7 ms on all
+five, and with the live plots every frame.
 
 Then on MovingAI's maze512-32-9 (from ../shared; skipped without it) a paint stroke, with
 JPS and with A*: the time from the mouse release to the frame that shows the new plan
@@ -55,7 +56,7 @@ def measure(map_path: Path, frames: int) -> tuple[float, float, str]:
     return float(m.group(1)), float(m.group(2)), how
 
 
-def interactive(map_path: Path) -> list[tuple[str, float, float]]:
+def interactive(map_path: Path) -> list[tuple[str, float, float, float | None]]:
     """Frame-time median and p95 (ms) while the search animates and while a marker is dragged."""
     if not os.environ.get("DISPLAY"):
         os.environ["SDL_VIDEODRIVER"] = "dummy"
@@ -72,7 +73,7 @@ def interactive(map_path: Path) -> list[tuple[str, float, float]]:
         app.frame_times.clear()
         while app.animating and len(app.frame_times) < 3000:
             app.frame()
-        out.append(("animated search", *app.frame_stats()))
+        out.append(("animated search", *app.frame_stats(), None))
         app.toggle_animation()
         app.toggle_edit()
         gx, gy = app.doc.goal
@@ -90,10 +91,10 @@ def interactive(map_path: Path) -> list[tuple[str, float, float]]:
             app.frame()
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(cells[-1]), button=1))
         app.frame()
-        out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.frame_stats()))
+        out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.frame_stats(), None))
         med, p95, worst, bare = live_plots(app)
-        out.append((f"live plots, 30 s of 20 Hz telemetry (max {worst:.1f} ms; {bare:.1f} ms with "
-                    f"the plots closed)", med, p95))
+        out.append((f"live plots, 30 s of 20 Hz telemetry ({bare:.1f} ms the worst frame with them "
+                    f"closed)", med, p95, worst))
     finally:
         app.close()
     return out
@@ -237,11 +238,13 @@ def main() -> int:
         verdict = "ok" if p95 <= TARGET_MS else "OVER"
         ok &= p95 <= TARGET_MS
         print(f"{path.name:16} 600 frames ({how}): median {med:.2f} ms, p95 {p95:.2f} ms  [{verdict}]")
-    for what, med, p95 in interactive(largest_map()):
-        verdict = "ok" if p95 <= TARGET_MS else "OVER"
-        ok &= p95 <= TARGET_MS
-        print(f"{largest_map().name:16} {what}: median {med:.2f} ms, p95 {p95:.2f} ms  [{verdict}]")
-    print("target p95 <= 16.7 ms: " + ("met" if ok else "MISSED"))
+    for what, med, p95, worst in interactive(largest_map()):
+        good = p95 <= TARGET_MS and (worst is None or worst <= TARGET_MS)  # the plots: every frame
+        ok &= good
+        most = "" if worst is None else f", max {worst:.2f} ms"
+        print(f"{largest_map().name:16} {what}: median {med:.2f} ms, p95 {p95:.2f} ms{most}  "
+              f"[{'ok' if good else 'OVER'}]")
+    print("target p95 <= 16.7 ms (the live plots: every frame): " + ("met" if ok else "MISSED"))
     if MAZE.exists():
         for algorithm, target in (("jps", 100.0), ("astar", None)):
             shown, p95, n = stroke(algorithm)
