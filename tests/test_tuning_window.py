@@ -113,11 +113,54 @@ def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
         d.choose(app.panel.faults, "left radius +3 %")
         assert wait_frames(d, lambda: "fault_injected" in app.status_log, 60), app.status
         tuning = open_tuning(d, app)
-        d.click(tuning.calibrate)
+        d.click(tuning.calibration.button)
         assert wait_frames(d, lambda: "calibrated" in app.status_log, 300), app.status
         left = float(tuning.entries["wheel_radius_left"].get_text())
         right = float(tuning.entries["wheel_radius_right"].get_text())
         assert left / right == pytest.approx(1.03, rel=0.01)
-        assert "->" in shown(tuning.calibration)
+        assert "->" in shown(tuning.calibration.label)
     finally:
         sim.stop()
+
+
+def test_calibrate_on_a_real_robot_asks_where_it_stopped(monkeypatch):
+    """Without robot-sim's true pose (a real robot) the window drives one square, asks where
+    the robot stopped, drives the other, asks again and sets the correction. Here robot-sim
+    plays the real robot, and the test measures its true pose as a person would, with a tape."""
+    import math
+
+    from pathbot.link import RobotClient, RobotError
+
+    def no_true_pose(self):
+        raise RobotError("simTruePose", "unknown command: simTruePose")
+    monkeypatch.setattr(RobotClient, "true_pose", no_true_pose)
+    app = App(None, save_on_close=False, ask_on_close=False)  # a blank 3.5 m floor
+    sim = RobotSim(time_scale=20.0)
+    try:
+        d = Driver(app)
+        connect(d, app, sim)
+        tape = RobotClient(sim.host, sim.port).connect()
+        tape._ok("simFault radius L 1.03")
+        tape._ok("setPose 1.75 1.75 0")
+        tape._ok("setParam fix_gain 0")  # a real robot has no pose fix
+        tuning = open_tuning(d, app)
+        for direction in ("cw", "ccw"):
+            if direction == "cw":
+                d.click(tuning.calibration.button)
+            assert wait_frames(d, lambda want=direction: tuning.calibration.asking == want, 120), app.status
+            assert "calibrate_measure" in app.status_log
+            x, y, _ = (float(v) for v in tape.request("simTruePose").split())
+            d.type_into(tuning.calibration.forward, f"{(x - 1.75) * 100:.1f}")  # the start faced +x
+            d.type_into(tuning.calibration.right, f"{(y - 1.75) * 100:.1f}")
+            d.click(tuning.calibration.ok)
+            if direction == "cw":
+                tape._ok("setPose 1.75 1.75 0")  # back on the start mark, as a person would put it
+        assert wait_frames(d, lambda: "calibrated" in app.status_log, 60), app.status
+        left = float(tuning.entries["wheel_radius_left"].get_text())
+        right = float(tuning.entries["wheel_radius_right"].get_text())
+        assert left / right == pytest.approx(1.03, rel=0.01)
+        assert math.isfinite(float(tuning.entries["track_width"].get_text()))
+        tape.close()
+    finally:
+        sim.stop()
+        app.close()

@@ -71,9 +71,11 @@ class RobotTools:
             return True
         if ev.kind == "done" and self.tuning is not None and self.tuning.alive:
             return self.tuning.on_done(name, ev.data["result"])
-        if ev.kind == "error" and name in ("tuning.step", "tuning.self_test", "tuning.calibrate"):
-            if name == "tuning.calibrate" and self.tuning is not None and self.tuning.alive:
-                self.tuning.calibration.set_text("")
+        if ev.kind == "error" and name in ("tuning.step", "tuning.self_test", "tuning.calibrate",
+                                           "tuning.square", "tuning.corrected"):
+            calibrating = name not in ("tuning.step", "tuning.self_test")
+            if calibrating and self.tuning is not None and self.tuning.alive:
+                self.tuning.calibration.failed()
             self.say("test_failed", error=True, why=ev.data["message"])
             return True
         return False

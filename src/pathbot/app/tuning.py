@@ -20,12 +20,12 @@ from pygame_gui.elements import (
 
 from ..link import LinkWorker
 from ..link import tuning as T
+from .calibration_guide import CalibrationGuide
 from .lang import tr, ui
 from .panel import selected
 from .plots import LEFT_WHEEL, OTHER, Series, draw_plot, value_range
 
 SIZE = (640, 676)
-FLOOR, FLOOR_CELL = (40, 40), 0.25  # robot-sim's open floor while calibrating: 10 m square
 PLOT = (600, 210)
 ROW = 30
 
@@ -62,8 +62,7 @@ class TuningWindow:
         self.self_test = UIButton(pygame.Rect(x + 438, y, w - 438, 28), ui("tuning.self_test"), m,
                                   container=c)
         y += ROW + 4
-        self.calibrate = UIButton(pygame.Rect(x, y, 200, 28), ui("tuning.calibrate"), m, container=c)
-        self.calibration = UILabel(pygame.Rect(x + 204, y, w - 204, 28), "", m, container=c)
+        self.calibration = CalibrationGuide(m, c, x, y, w, self.link, self.say, self.resync_world, self._fill)
         y += ROW + 4
         self.plot_surface = pygame.Surface(PLOT)
         self.plot = UIImage(pygame.Rect((x, y), PLOT), self.plot_surface, m, container=c)
@@ -151,39 +150,6 @@ class TuningWindow:
             return T.self_test(c)
         self.link.call("tuning.self_test", job)
 
-    def do_calibrate(self) -> None:
-        """UMBmark on robot-sim (its true pose is where the robot stopped); a real robot needs
-        the distances measured: ``pathbot calibrate`` asks for them."""
-        def job(c):
-            from ..link.calibration import run_umbmark, square_error
-            try:
-                c.true_pose()
-            except Exception as e:
-                raise RuntimeError(tr("tuning.calibrate_real")) from e
-            home = c.pose()
-            # open floor for the squares: robot-sim's world is cleared, the map's walls come
-            # back afterwards (the window sends them again)
-            c.load_world([[False] * FLOOR[0]] * FLOOR[1], FLOOR_CELL, 0.07)
-            c.set_pose(FLOOR[0] * FLOOR_CELL / 2, FLOOR[1] * FLOOR_CELL / 2, 0.0)
-            try:
-                rounds = run_umbmark(c)
-                after = square_error(c)
-            finally:
-                c.stop()
-                c.set_pose(*home)
-                self.resync_world()
-            return rounds, after, T.params(c)
-        self.calibration.set_text(tr("tuning.calibrating"))
-        self.link.call("tuning.calibrate", job)
-
-    def show_calibration(self, rounds, after: float) -> str:
-        first, g = rounds[0], rounds[-1].correction.after
-        text = tr("tuning.calibrated", before=f"{first.error * 100:.1f}", after=f"{after * 100:.2f}",
-                  left=f"{g.left_radius * 1000:.2f}", right=f"{g.right_radius * 1000:.2f}",
-                  track=f"{g.track * 1000:.1f}")
-        self.calibration.set_text(text)
-        return text
-
     def _draw_plot(self) -> None:
         s, r = self.plot_surface, self.response
         rect = s.get_rect()
@@ -219,12 +185,11 @@ class TuningWindow:
         if event.type != pygame_gui.UI_BUTTON_PRESSED:
             return False
         actions = {self.reload_b: self.reload, self.apply: self.do_apply, self.save: self.do_save,
-                   self.reset: self.do_reset, self.run: self.do_step, self.self_test: self.do_self_test,
-                   self.calibrate: self.do_calibrate}
+                   self.reset: self.do_reset, self.run: self.do_step, self.self_test: self.do_self_test}
         fn = actions.get(event.ui_element)
         if fn is not None:
             fn()
-        return fn is not None
+        return fn is not None or self.calibration.handle(event)
 
     def on_done(self, name: str, result) -> bool:
         if name == "tuning.params":
@@ -241,10 +206,8 @@ class TuningWindow:
         elif name == "tuning.step":
             text = self.show_response(result)
             self.say("step_done", wheel=result.wheel, speed=f"{result.target:g}", metrics=text)
-        elif name == "tuning.calibrate":
-            rounds, after, params = result
-            self._fill(params)
-            self.say("calibrated", text=self.show_calibration(rounds, after))
+        elif self.calibration.on_done(name, result):
+            pass
         elif name == "tuning.self_test":
             self.say("self_test_done", result=describe_self_test(result))
         else:
