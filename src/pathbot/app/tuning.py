@@ -31,7 +31,7 @@ ROW = 30
 
 
 class TuningWindow:
-    """One window; ``handle`` its events, ``on_done`` / ``on_error`` the worker's replies."""
+    """One window; ``handle`` takes its events, ``on_done`` the worker's replies to its jobs."""
 
     def __init__(self, manager: pygame_gui.UIManager, link: LinkWorker,
                  say: Callable[..., None], resync_world: Callable[[], None] = lambda: None) -> None:
