@@ -219,9 +219,9 @@ def test_a_reversed_encoder_is_a_fault_on_a_two_channel_robot_and_refused_on_cha
 
 def test_telemetry_is_compact_and_follows_the_wheels(fast_sim):
     with RobotClient(fast_sim.host, fast_sim.port) as c:
-        c.set_speed(5.0, 5.0)
-        time.sleep(0.05)
         first = parse_telemetry(c.request("getTelemetry"))
+        assert first["state"] == "idle" and first["set_left"] == 0
+        c.set_speed(5.0, 5.0)
         for _ in range(2000):  # until the ramped setpoint is up and the wheel follows it
             t = parse_telemetry(c.request("getTelemetry"))
             if t["left"] > 2.0 and t["set_left"] == pytest.approx(5.0):
