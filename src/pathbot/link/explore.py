@@ -18,6 +18,8 @@ from ..sim.rangefinder import SensorSpec, cast
 from .client import LinkError, RobotClient
 from .protocol import format_address
 
+STILL_POLLS = 500  # true-pose reads at most while waiting for the robot to stand still
+
 
 class RobotExplorer(Explorer):
     """An Explorer whose sensing and driving go over the link."""
@@ -28,10 +30,26 @@ class RobotExplorer(Explorer):
         self.free_grid = Grid(grid.width, grid.height)  # for tracing rays; walls are from scans
         super().__init__(grid, start, goal, options, sensor, cell_size)
 
+    def _still_pose(self) -> tuple[float, float, float]:
+        """robot-sim's true pose once the robot stands still: after it arrives its wheels run
+        down for a moment, and a scan taken while it still turns puts the walls it sees in
+        the wrong cells (more so on a busy host, whose requests lag further behind)."""
+        last = self.client.true_pose()
+        for _ in range(STILL_POLLS):
+            time.sleep(0.002)
+            now = self.client.true_pose()
+            if now == last:
+                return now
+            last = now
+        return last
+
     def _scan(self, rays: int, fov: float) -> list[tuple[Cell, bool]]:
-        x, y, theta = self.client.true_pose()
+        for _ in range(5):  # the pose the rays are traced from is the one they were cast from
+            x, y, theta = self._still_pose()
+            words = self.client.request(f"simScan {rays} {fov:g} {self.sensor.range_m:g}").split()
+            if self.client.true_pose() == (x, y, theta):
+                break
         px, py = x / self.cell_size, y / self.cell_size
-        words = self.client.request(f"simScan {rays} {fov:g} {self.sensor.range_m:g}").split()
         spec = SensorSpec(rays, fov, self.sensor.range_m)
         seen, walls = [], []
         for angle, word in zip(spec.angles(theta), words):
