@@ -61,6 +61,7 @@ void SimPulses::turn(double motor_radians) {
     angle_ += motor_radians;
     const double after = std::floor(angle_ / kTwoPi * ppr_);
     pulses_ += static_cast<int64_t>(std::fabs(after - before));
+    signed_.store(static_cast<int64_t>(after));
 }
 
 robot::BridgeConfig left_bridge(const robot::RobotConfig& cfg) {
@@ -75,7 +76,7 @@ SimWorld::SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed)
     : left_motor(p, left_bridge(cfg), cfg.gear_ratio, &battery),
       right_motor(p, right_bridge(cfg), cfg.gear_ratio, &battery),
       left_pulses(cfg.encoder_pulses), right_pulses(cfg.encoder_pulses),
-      left_quadrature(cfg.encoder_pulses), right_quadrature(cfg.encoder_pulses), cfg_(cfg), p_(p),
+      cfg_(cfg), p_(p),
       rng_(seed) {}
 
 void SimWorld::advance(uint64_t dt_us) {
@@ -113,18 +114,8 @@ void SimWorld::advance(uint64_t dt_us) {
 void SimWorld::turn_encoders(double ml, double mr) {
     const double m[2] = {ml, mr};
     SimPulses* pulses[2] = {&left_pulses, &right_pulses};
-    SimQuadrature* quad[2] = {&left_quadrature, &right_quadrature};
-    for (int i = 0; i < 2; ++i) {
-        if (faults.dead[i].load()) continue;
-        const double seen = faults.reversed[i].load() ? -m[i] : m[i];
-        pulses[i]->turn(seen);
-        quad[i]->turn(seen);
-    }
-}
-
-void SimQuadrature::turn(double motor_radians) {
-    angle_ += motor_radians;
-    count_.store(static_cast<int64_t>(std::floor(angle_ * ppr_ / (2.0 * 3.14159265358979323846))));
+    for (int i = 0; i < 2; ++i)
+        if (!faults.dead[i].load()) pulses[i]->turn(faults.reversed[i].load() ? -m[i] : m[i]);
 }
 
 void SimFaults::clear() {

@@ -94,29 +94,29 @@ private:
 };
 
 // Channel A of a Hall encoder on the motor shaft: it counts falling edges either way round.
+// It also keeps the signed count that channels A and B together give (SimQuadrature).
 class SimPulses : public robot::PulseCounter {
 public:
     explicit SimPulses(int32_t pulses_per_rev) : ppr_(pulses_per_rev) {}
     void turn(double motor_radians);
     int64_t pulses() override { return pulses_.load(); }
+    int64_t signed_count() const { return signed_.load(); }
 
 private:
     int32_t ppr_;
     double angle_ = 0.0;
     std::atomic<int64_t> pulses_{0};
+    std::atomic<int64_t> signed_{0};
 };
 
 // Channels A and B: a signed count of A's edges, as the ESP32's PcntQuadrature counts them.
 class SimQuadrature : public robot::Encoder {
 public:
-    explicit SimQuadrature(int32_t pulses_per_rev) : ppr_(pulses_per_rev) {}
-    void turn(double motor_radians);
-    int64_t count() override { return count_.load(); }
+    explicit SimQuadrature(const SimPulses& shaft) : shaft_(shaft) {}
+    int64_t count() override { return shaft_.signed_count(); }
 
 private:
-    int32_t ppr_;
-    double angle_ = 0.0;
-    std::atomic<int64_t> count_{0};
+    const SimPulses& shaft_;
 };
 
 // The faults robot-sim can inject (simFault, docs/PROTOCOL.md): index 0 left, 1 right.
@@ -168,7 +168,7 @@ public:
     SimMotor left_motor, right_motor;
     SimPulses left_pulses, right_pulses;
     robot::SingleChannelEncoder left_encoder{left_pulses}, right_encoder{right_pulses};
-    SimQuadrature left_quadrature, right_quadrature;  // robot-sim --encoder ab
+    SimQuadrature left_quadrature{left_pulses}, right_quadrature{right_pulses};  // robot-sim --encoder ab
     SimClock clock;
     SimFaults faults;
 

@@ -6,17 +6,6 @@
 
 namespace robot {
 
-namespace {
-
-struct Command {
-    std::string_view name;
-    std::size_t args;
-};
-
-constexpr Command kCommands[] = {{"params", 0},     {"getParam", 1},    {"setParam", 2},
-                                 {"saveParams", 0}, {"resetParams", 0}, {"paramsInfo", 0}};
-
-}  // namespace
 
 void ParamCommands::attach(ParamStorage* storage) {
     storage_ = storage;
@@ -29,21 +18,17 @@ void ParamCommands::attach(ParamStorage* storage) {
     robot_.reconfigure(cfg);
 }
 
+// The number of arguments is checked before (robot.cpp's table of fixed arities).
 bool ParamCommands::handle(const std::vector<std::string_view>& w, Reply& reply) {
-    for (const auto& c : kCommands) {
-        if (w[0] != c.name) continue;
-        if (w.size() - 1 != c.args)
-            reply = Reply::error("wrong number of arguments: " + std::string(c.name) + " takes " +
-                                 std::to_string(c.args));
-        else if (c.name == "params") reply = list();
-        else if (c.name == "getParam") reply = get(w[1]);
-        else if (c.name == "setParam") reply = set(w[1], w[2]);
-        else if (c.name == "saveParams") reply = save();
-        else if (c.name == "resetParams") reply = reset();
-        else reply = info();
-        return true;
-    }
-    return false;
+    const std::string_view cmd = w[0];
+    if (cmd == "params") reply = list();
+    else if (cmd == "getParam") reply = get(w[1]);
+    else if (cmd == "setParam") reply = set(w[1], w[2]);
+    else if (cmd == "saveParams") reply = save();
+    else if (cmd == "resetParams") reply = reset();
+    else if (cmd == "paramsInfo") reply = info();
+    else return false;
+    return true;
 }
 
 Reply ParamCommands::list() const {

@@ -1,7 +1,6 @@
 #include "robot_core/params.hpp"
 
 #include <cmath>
-#include <cstdio>
 
 #include "robot_core/protocol.hpp"
 
@@ -18,18 +17,8 @@ namespace {
 
 }  // namespace
 
-namespace {
-
-std::string printf_double(const char* format, double v) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, format, v);
-    return buf;
-}
-
-}  // namespace
-
-std::string fmt_exact(double v) { return printf_double("%.17g", v); }
-std::string fmt_short(double v) { return printf_double("%g", v); }
+std::string fmt_exact(double v) { return fmt_digits(v, 17); }
+std::string fmt_short(double v) { return fmt_digits(v, 6); }
 
 const std::vector<ParamInfo>& param_table() {
     static const std::vector<ParamInfo> table = {

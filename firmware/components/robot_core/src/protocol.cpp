@@ -40,4 +40,10 @@ std::string fmt(double v) {
     return buf;
 }
 
+std::string fmt_digits(double v, int digits) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.*g", digits, v == 0.0 ? 0.0 : v);
+    return buf;
+}
+
 }  // namespace robot

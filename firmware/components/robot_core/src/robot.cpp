@@ -35,6 +35,9 @@ constexpr Arity kArity[] = {
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
     {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
     {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0},
+    // the units' commands (param_commands, test_commands): checked here, for them
+    {"params", 0}, {"getParam", 1}, {"setParam", 2}, {"saveParams", 0}, {"resetParams", 0},
+    {"paramsInfo", 0}, {"stepTest", 3}, {"selfTest", 0}, {"testResult", 0},
 };
 
 // Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
@@ -76,7 +79,8 @@ Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Enco
     : defaults_(cfg), cfg_(cfg), clock_(clock), left_(cfg_, left, left_enc), right_(cfg_, right, right_enc),
       odom_(cfg.wheel_radius_left_m, cfg.track_width_m, cfg.ticks_per_rev()),
       drive_{cfg.wheel_radius_left_m, cfg.wheel_radius_right_m, cfg.track_width_m},
-      manual_speed_(0.0), last_step_us_(clock.now_us()), battery_(cfg_) {
+      manual_speed_(std::min(cfg.default_manual_speed, cfg.max_wheel_speed)),
+      last_step_us_(clock.now_us()), battery_(cfg_) {
     reconfigure(cfg);
     left_.stop();
     right_.stop();
@@ -84,8 +88,7 @@ Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Enco
 
 void Robot::reconfigure(const RobotConfig& cfg) {
     // the session's setWheelRadialSpeed stands until manual_speed itself is set
-    const bool new_manual = !configured_ || cfg.default_manual_speed != cfg_.default_manual_speed;
-    configured_ = true;
+    const bool new_manual = cfg.default_manual_speed != cfg_.default_manual_speed;
     cfg_ = cfg;
     left_.set_gains(cfg_.pid);
     right_.set_gains(cfg_.pid);

@@ -1,5 +1,4 @@
 // getTelemetry: one short line a client can poll ten or more times a second to plot from.
-#include <cstdio>
 #include <string>
 
 #include "robot_core/robot.hpp"
@@ -8,11 +7,7 @@ namespace robot {
 
 namespace {
 
-std::string g(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.4g", v == 0.0 ? 0.0 : v);
-    return buf;
-}
+std::string g(double v) { return fmt_digits(v, 4); }
 
 }  // namespace
 

@@ -17,21 +17,17 @@ Reply started(const std::optional<std::string>& refused) {
 
 }  // namespace
 
+// The number of arguments is checked before (robot.cpp's table of fixed arities).
 bool TestCommands::handle(const std::vector<std::string_view>& w, Reply& reply) {
     const std::string_view cmd = w[0];
     if (cmd == "stepTest") reply = step_test(w);
-    else if (cmd == "selfTest")
-        reply = w.size() != 1 ? Reply::error("wrong number of arguments: selfTest takes 0")
-                              : started(robot_.start_test(std::make_unique<SelfTest>(robot_.config())));
-    else if (cmd == "testResult")
-        reply = w.size() != 1 ? Reply::error("wrong number of arguments: testResult takes 0")
-                              : Reply{robot_.test_result()};
+    else if (cmd == "selfTest") reply = started(robot_.start_test(std::make_unique<SelfTest>(robot_.config())));
+    else if (cmd == "testResult") reply = Reply{robot_.test_result()};
     else return false;
     return true;
 }
 
 Reply TestCommands::step_test(const std::vector<std::string_view>& w) {
-    if (w.size() != 4) return Reply::error("wrong number of arguments: stepTest takes 3");
     if (w[1] != "L" && w[1] != "R") return Reply::error("out of range: stepTest takes the wheel L or R");
     double v[2];
     for (int i = 0; i < 2; ++i) {

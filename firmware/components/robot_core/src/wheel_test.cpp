@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 
 #include "robot_core/kinematics.hpp"
@@ -12,11 +11,7 @@ namespace robot {
 
 namespace {
 
-std::string num(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.5g", std::fabs(v) < 5e-6 ? 0.0 : v);
-    return buf;
-}
+std::string num(double v) { return fmt_digits(std::fabs(v) < 5e-6 ? 0.0 : v, 5); }
 
 }  // namespace
 

@@ -19,7 +19,7 @@ public:
     // Reads what storage holds into the robot (at boot); the report stays for paramsInfo.
     void attach(ParamStorage* storage);
     const ParamLoad& load() const { return load_; }
-    // True if w is a parameter command; reply is then its answer.
+    // True if w is a parameter command (its arguments counted already); reply is its answer.
     bool handle(const std::vector<std::string_view>& w, Reply& reply);
 
 private:

@@ -16,6 +16,8 @@ std::optional<double> parse_number(std::string_view word);
 
 // Formats a double the way every reply does (fixed, 6 decimals; -0 becomes 0).
 std::string fmt(double v);
+// A double to `digits` significant digits (%g; -0 becomes 0): the compact replies.
+std::string fmt_digits(double v, int digits);
 
 struct Reply {
     std::string text;      // without the newline

@@ -125,7 +125,6 @@ private:
     Mode mode_ = Mode::Manual;
     State state_ = State::Idle;
     double manual_speed_;
-    bool configured_ = false;        // reconfigure() has run once (the constructor's)
     ParamCommands params_{*this};
     TestCommands tests_{*this};
     std::unique_ptr<WheelTest> test_;
