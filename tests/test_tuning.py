@@ -47,7 +47,7 @@ def test_every_parameter_is_set_saved_kept_over_a_restart_and_reset(tmp_path):
                     v = defaults["battery_low"].value - 1.0
                 T.set_param(c, p.name, v)
                 wanted[p.name] = v
-            got = {p.name: p.value for p in T.params(c)}
+            got = T.param_values(c)
             for name, v in wanted.items():
                 assert got[name] == pytest.approx(v, abs=1e-6), name
             T.save_params(c)
@@ -57,13 +57,13 @@ def test_every_parameter_is_set_saved_kept_over_a_restart_and_reset(tmp_path):
     sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))
     try:
         with RobotClient(sim.host, sim.port) as c:
-            kept = {p.name: p.value for p in T.params(c)}
+            kept = T.param_values(c)
             for name, v in wanted.items():
                 assert kept[name] == pytest.approx(v, abs=1e-6), name
             assert c.request("paramsInfo") == "schema=1 stored=1 storage=yes reset=none"
             assert c.status()["deadman"] == str(int(wanted["deadman_ms"]))  # in force, not only listed
             T.reset_params(c)
-            assert {p.name: p.value for p in T.params(c)} == {n: p.value for n, p in defaults.items()}
+            assert T.param_values(c) == {n: p.value for n, p in defaults.items()}
     finally:
         sim.stop()
     assert not (tmp_path / "params.txt").exists()
@@ -119,7 +119,7 @@ def test_the_step_test_matches_the_wheel_step_benchmark(fast_sim, kp):
     control period (what a 14-pulse encoder sees), within its quantisation and noise."""
     with RobotClient(fast_sim.host, fast_sim.port) as c:
         T.set_param(c, "pid_kp", kp)
-        gains = {p.name: p.value for p in T.params(c)}
+        gains = T.param_values(c)
         r = T.step_test(c, "L", 8.0, 1500)
         assert c.status()["state"] == "idle" and c.status()["reason"] == "test_done"
     assert len(r.samples) == 15

@@ -9,10 +9,11 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Callable
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 from .client import RobotClient
-from .tuning import params, set_param
+from .tuning import param_values, set_param
 
 Pose = tuple[float, float, float]
 # (client, "cw" | "ccw", start pose) -> where the robot really stopped, from its start, in the
@@ -61,7 +62,7 @@ def umbmark(cw: tuple[float, float], ccw: tuple[float, float], side: float, g: G
 
 
 def geometry(client: RobotClient) -> Geometry:
-    p = {x.name: x.value for x in params(client)}
+    p = param_values(client)
     return Geometry(p["wheel_radius_left"], p["wheel_radius_right"], p["track_width"])
 
 
@@ -69,6 +70,19 @@ def set_geometry(client: RobotClient, g: Geometry) -> None:
     set_param(client, "wheel_radius_left", g.left_radius)
     set_param(client, "wheel_radius_right", g.right_radius)
     set_param(client, "track_width", g.track)
+
+
+@contextmanager
+def odometry_alone(client: RobotClient):
+    """Any pose fix switched off meanwhile (``fix_gain`` 0), and back on after."""
+    fix = param_values(client).get("fix_gain")
+    if fix:
+        set_param(client, "fix_gain", 0.0)
+    try:
+        yield
+    finally:
+        if fix:
+            set_param(client, "fix_gain", fix)
 
 
 def wait_arrived(client: RobotClient, timeout: float = 600.0) -> None:
@@ -140,11 +154,8 @@ def run_umbmark(client: RobotClient, side: float = 1.0, runs: int = 1, rounds: i
     then the corrected geometry set on the robot; again, up to ``rounds`` times, while the
     return error is above ``good_enough`` metres. The closed form is first order in the
     errors: a second round removes what the first one left of a large error."""
-    fix = {p.name: p.value for p in params(client)}.get("fix_gain")
-    if fix:
-        set_param(client, "fix_gain", 0.0)
     done: list[Round] = []
-    try:
+    with odometry_alone(client):
         for _ in range(rounds):
             g = geometry(client)
             cw = mean([drive_square(client, side, True, measure) for _ in range(runs)])
@@ -156,19 +167,10 @@ def run_umbmark(client: RobotClient, side: float = 1.0, runs: int = 1, rounds: i
             if r.error <= good_enough:
                 break
             set_geometry(client, r.correction.after)
-    finally:
-        if fix:
-            set_param(client, "fix_gain", fix)
     return done
 
 
 def square_error(client: RobotClient, side: float = 1.0, measure: Measure = true_pose_measure) -> float:
     """The larger of the clockwise and counter-clockwise return errors, metres (odometry alone)."""
-    fix = {p.name: p.value for p in params(client)}.get("fix_gain")
-    if fix:
-        set_param(client, "fix_gain", 0.0)
-    try:
+    with odometry_alone(client):
         return max(math.hypot(*drive_square(client, side, cw, measure)) for cw in (True, False))
-    finally:
-        if fix:
-            set_param(client, "fix_gain", fix)

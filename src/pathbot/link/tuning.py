@@ -45,6 +45,11 @@ def params(client: RobotClient) -> list[Param]:
     return parse_params(client.request("params"))
 
 
+def param_values(client: RobotClient) -> dict[str, float]:
+    """Every parameter's value by name."""
+    return {p.name: p.value for p in params(client)}
+
+
 def set_param(client: RobotClient, name: str, value: float) -> None:
     client._ok(f"setParam {name} {number(value)}")
 
