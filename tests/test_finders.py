@@ -230,3 +230,15 @@ def test_of_several_goals_the_unusable_ones_are_left_out_and_said():
     assert r.found and r.reached == (9, 0) and "5,2 is inside the inflation" in r.note
     only = plan(g, (0, 0), (4, 1), PlanOptions())
     assert not only.found and only.reason == NoPath.GOAL_BLOCKED
+
+
+@pytest.mark.parametrize("algorithm", ["theta", "lazy-theta"])
+def test_lazy_theta_queues_a_cell_again_when_its_line_proves_blocked(algorithm):
+    # found by hypothesis in CI: Lazy Theta* assumed the line (7,0)-(5,1), found it blocked on
+    # expansion, took the dear diagonal through the cost-4 cell and stopped at 6.04 > 6.0
+    walls = [[True] * 5 + [False] * 3, [True] * 5 + [False, True, True]] + [[True] * 8] * 4
+    costs = [[1] * 8 for _ in range(6)]
+    costs[0][6] = 4
+    r = plan(build(walls, costs), (7, 0), (5, 1), PlanOptions(algorithm=algorithm, corner_correction=False))
+    assert r.cost == pytest.approx(6.0)
+    assert r.path == [(7, 0), (5, 0), (5, 1)]

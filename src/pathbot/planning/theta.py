@@ -9,7 +9,9 @@ length, each cell's part of it times that cell's cost on a weighted map, and is 
 where it costs no more than the way through the neighbour. The heuristic is
 Euclidean (times the smallest cell cost). Any-angle paths are not optimal on the grid's
 graph, but never longer than the 8-connected optimum: a cell's cost is always at most what
-the grid moves give, and a cell whose cost improves after it was closed is opened again.
+the grid moves give, a cell whose cost improves after it was closed is opened again, and
+(Lazy Theta*) a cell whose assumed line proves blocked is queued again at its real cost
+instead of being expanded out of order.
 """
 
 from __future__ import annotations
@@ -75,11 +77,15 @@ def theta_star(space: SearchSpace, start: int, budget: Budget, corner_correction
     heap = [(space.h(start), 0.0, start)]
     expanded: list[int] = []
     while heap:
-        _, _, cur = heappop(heap)
-        if cur in closed:
-            continue
-        if lazy and not _set_vertex(space, lines, cur, g, parent, closed):
-            continue
+        _, neg_g, cur = heappop(heap)
+        if cur in closed or -neg_g > g.get(cur, math.inf) + 1e-12:
+            continue  # closed, or a stale entry: a cheaper one for this cell is queued
+        if lazy:
+            if not _set_vertex(space, lines, cur, g, parent, closed):
+                continue
+            if g[cur] > -neg_g + 1e-12:  # its line was blocked: queue it again at its real cost
+                heappush(heap, (g[cur] + space.h(cur), -g[cur], cur))
+                continue
         closed.add(cur)
         expanded.append(cur)
         budget.spend()
