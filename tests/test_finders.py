@@ -242,3 +242,13 @@ def test_lazy_theta_queues_a_cell_again_when_its_line_proves_blocked(algorithm):
     r = plan(build(walls, costs), (7, 0), (5, 1), PlanOptions(algorithm=algorithm, corner_correction=False))
     assert r.cost == pytest.approx(6.0)
     assert r.path == [(7, 0), (5, 0), (5, 1)]
+
+
+def test_lazy_theta_never_lets_an_expanded_cells_cost_rise():
+    # found by hypothesis: a cell expanded once, reopened along an unchecked line that proved
+    # blocked, rose above the cost its children were built on: a 6.83 path reported as 6.65
+    walls = [[True] * 7, [False] + [True] * 6, [False] + [True] * 6, [True, False, False] + [True] * 4,
+             [True, True, False, False, False, False, True], [True] * 7]
+    r = plan(build(walls, None), (5, 4), (0, 1), PlanOptions(algorithm="lazy-theta", corner_correction=False))
+    assert r.cost == pytest.approx(sum(math.dist(a, b) for a, b in zip(r.path, r.path[1:])))
+    assert r.cost == pytest.approx(6.650281539872885)

@@ -11,7 +11,8 @@ Euclidean (times the smallest cell cost). Any-angle paths are not optimal on the
 graph, but never longer than the 8-connected optimum: a cell's cost is always at most what
 the grid moves give, a cell whose cost improves after it was closed is opened again, and
 (Lazy Theta*) a cell whose assumed line proves blocked is queued again at its real cost
-instead of being expanded out of order.
+instead of being expanded out of order; a cell expanded before is improved only along a
+line already checked.
 """
 
 from __future__ import annotations
@@ -74,6 +75,7 @@ def theta_star(space: SearchSpace, start: int, budget: Budget, corner_correction
     g = {start: 0.0}
     parent = {start: -1}
     closed: set[int] = set()
+    settled: set[int] = set()  # expanded at least once: has children, so its cost may not rise
     heap = [(space.h(start), 0.0, start)]
     expanded: list[int] = []
     while heap:
@@ -87,6 +89,7 @@ def theta_star(space: SearchSpace, start: int, budget: Budget, corner_correction
                 heappush(heap, (g[cur] + space.h(cur), -g[cur], cur))
                 continue
         closed.add(cur)
+        settled.add(cur)
         expanded.append(cur)
         budget.spend()
         if space.is_goal(cur):
@@ -94,9 +97,10 @@ def theta_star(space: SearchSpace, start: int, budget: Budget, corner_correction
         up = parent[cur]
         for nb, step in space.neighbours(cur):
             src, ng = cur, g[cur] + step  # path 1: through this cell
-            # path 2: straight from its parent (Lazy Theta* assumes the line is clear and checks
-            # when nb is expanded); on a weighted map only where it is cheaper
-            if up >= 0 and (lazy or lines.visible(up, nb)):
+            # path 2: straight from its parent, on a weighted map only where it is cheaper. Lazy
+            # Theta* assumes the line is clear and checks when nb is expanded, but not for a
+            # cell expanded before: its children's costs rest on its own, which must not rise
+            if up >= 0 and ((lazy and nb not in settled) or lines.visible(up, nb)):
                 via = g[up] + lines.cost(up, nb)
                 if via <= ng + 1e-12:
                     src, ng = up, via
