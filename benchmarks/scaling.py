@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Random maps of 25 % walls at 512², 1024² and 2048²: pathbot's A* and JPS against tcod's A*
 (compiled C, the ``bench`` extra) on the same queries, and each planner's peak memory per
-cell, measured as a fresh process's peak RSS over the cells (as issue 22 measured it).
+cell, measured as a fresh process's peak RSS over the cells (as issue 22 measured it). Each
+time is the fastest of --repeat interleaved runs.
 
 Targets (issue 22): JPS never slower than pathbot's A*; at most 40 bytes a cell at 2048² for
 A* and JPS; A* within 4x of the compiled A* at 2048²."""
@@ -58,6 +59,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--sizes", type=int, nargs="*", default=[512, 1024, 2048])
     ap.add_argument("--queries", type=int, default=3)
+    ap.add_argument("--repeat", type=int, default=3, help="interleaved runs; the fastest counts")
     args = ap.parse_args()
     from planner_vs_peers import run_pathbot, run_tcod
 
@@ -70,12 +72,17 @@ def main() -> int:
         doc = generate("random", size, size, density=0.25, seed=size)
         scens = [Scenario(i, 0, "", size, size, a, b, 0.0, "0") for i, (a, b) in
                  enumerate(queries(doc.grid, args.queries, size))]
-        ca, ta = run_pathbot(doc.grid, scens, "astar")
-        cj, tj = run_pathbot(doc.grid, scens, "jps")
-        try:
-            ct, tt = run_tcod(doc.grid, scens)
-        except ImportError:
-            ct, tt = ca, float("nan")
+        ta = tj = tt = float("inf")
+        for _ in range(args.repeat):  # interleaved, the fastest of each: load on the host only adds
+            ca, t = run_pathbot(doc.grid, scens, "astar")
+            ta = min(ta, t)
+            cj, t = run_pathbot(doc.grid, scens, "jps")
+            tj = min(tj, t)
+            try:
+                ct, t = run_tcod(doc.grid, scens)
+                tt = min(tt, t)
+            except ImportError:
+                ct, tt = ca, float("nan")
         assert all(abs(x - y) < 1e-6 for x, y in zip(ca, cj)), (ca, cj)
         assert all(abs(x - y) <= 1e-5 * x for x, y in zip(ca, ct)), (ca, ct)  # tcod: integer costs
         with tempfile.TemporaryDirectory() as tmp:

@@ -7,7 +7,10 @@ and the diagonal; after a straight move it keeps straight on, plus a side move a
 the diagonal towards that side only where the side cell is free and the one behind
 it is blocked (a forced neighbour). Every pruned move has an equally short
 diagonal-first alternative, so JPS returns the same cost as A* (the property tests
-check it against an independent search).
+check it against an independent search). A diagonal jump does not queue the cells where
+its straight scans find jump points (intermediate nodes, Harabor and Grastien 2014): it
+files those jump points itself, with the ray cell as their parent, and goes on; on random
+25 % maps that expands a third fewer nodes.
 
 Straight jumps never loop over cells in Python: the per-grid index (gridindex)
 marks the cells where a jump along a row must stop, and a jump is one
@@ -17,6 +20,7 @@ generated once per heuristic with every jump inline.
 
 from __future__ import annotations
 
+import textwrap
 from array import array
 from functools import cache
 from heapq import heappop, heappush
@@ -112,34 +116,70 @@ ng = gc + (tcur - t)
 nb = cur - (tcur - t) * stride''',
 }
 
-# A diagonal jump steps while both cells it passes are free, and stops at the goal or
-# where a straight jump along either of its components would find a jump point.
-# The cells it looks at come from the neighbourhood byte: one lookup for all three.
-_DIAGONAL = '''nb = cur
+# A diagonal jump steps while both cells it passes are free. Where a straight scan along
+# either of its components finds a jump point (or the goal), the ray cell is not queued as
+# an intermediate node, to be expanded later only to repeat those scans: it takes its cost
+# and parent at once, the scans' jump points are filed with it as their parent, and the ray
+# goes on (Harabor and Grastien 2014, "Improving Jump Point Search"). A ray cell already
+# reached as cheaply another way ends the ray, as its queued node would have: that way
+# scans on. The cells a step looks at come from the neighbourhood byte: one lookup for all
+# three.
+_DIAGONAL = '''p = cur
 t = tcur
 steps = 0
-n = nbhd[nb]
+n = nbhd[p]
 while n & {M} == {M}:
-    nb += {XY}
+    p += {XY}
     t += {TXY}
     steps += 1
-    if nb == goal:
+    if p == goal:
+        nb = p
+        ng = gc + steps * SQRT2
+        {RELAX_GOAL}
         break
-    n = nbhd[nb]
+    n = nbhd[p]
+    found = 0
     if n & {BX}:
         {HSCAN}
     if n & {BY}:
         {VSCAN}
-else:
-    continue
-ng = gc + steps * SQRT2'''
+    if found:
+        gp = gc + steps * SQRT2
+        if gp >= g[p]:
+            break
+        g[p] = gp
+        parent[p] = cur
+        heading[p] = d
+        if found & 1:
+            {HGEN}
+        if found & 2:
+            {VGEN}
+continue'''
 
-# A scan that stops at once (the next cell is a stop: common among scattered walls) skips
-# the find.
-_HSCAN = {1: "q = nb + 1 if fwd[nb + 1] else efind(1, nb + 2)\nif cells[q] or nb < goal < q:\n    break",
-          -1: "q = nb - 1 if back[nb - 1] else wfind(1, 0, nb - 1)\nif cells[q] or q < goal < nb:\n    break"}
-_VSCAN = {1: "q = t + 1 if tfwd[t + 1] else sfind(1, t + 2)\nif tcells[q] or t < tgoal < q:\n    break",
-          -1: "q = t - 1 if tback[t - 1] else nfind(1, 0, t - 1)\nif tcells[q] or q < tgoal < t:\n    break"}
+# The scans from a ray cell p: q (a row index) and u (a column index of the transposed
+# copy) are the jump point found, or the goal where the scan passes it.
+_SCAN = """{V} = {FIND}
+if {BETWEEN}:
+    {V} = {GOAL}
+    found |= {BIT}
+elif {CELLS}[{V}]:
+    found |= {BIT}"""
+
+
+def _scan(v: str, find: str, between: str) -> str:
+    """A scan from the ray cell setting ``v`` (q along the row, u along the column)."""
+    goal, cells, bit = ("goal", "cells", "1") if v == "q" else ("tgoal", "tcells", "2")
+    return (_SCAN.replace("{V}", v).replace("{FIND}", find).replace("{BETWEEN}", between)
+            .replace("{GOAL}", goal).replace("{CELLS}", cells).replace("{BIT}", bit))
+
+
+_HSCAN = {1: _scan("q", "p + 1 if fwd[p + 1] else efind(1, p + 2)", "p < goal < q"),
+          -1: _scan("q", "p - 1 if back[p - 1] else wfind(1, 0, p - 1)", "q < goal < p")}
+_VSCAN = {1: _scan("u", "t + 1 if tfwd[t + 1] else sfind(1, t + 2)", "t < tgoal < u"),
+          -1: _scan("u", "t - 1 if tback[t - 1] else nfind(1, 0, t - 1)", "u < tgoal < t")}
+_HSTEP = {1: "nb = q\nng = gp + (q - p)", -1: "nb = q\nng = gp + (p - q)"}
+_VSTEP = {1: "nb = p + (u - t) * stride\nng = gp + (u - t)",
+          -1: "nb = p - (t - u) * stride\nng = gp + (t - u)"}
 
 
 def _block(code: str, spaces: int) -> str:
@@ -147,32 +187,42 @@ def _block(code: str, spaces: int) -> str:
     return "\n".join(pad + line for line in code.splitlines())
 
 
-def _jump(d: int) -> str:
-    """The code that sets ``nb`` and ``ng`` for a jump in direction ``d`` (or continues)."""
+def _jump(d: int, heuristic: str, consistent: bool) -> str:
+    """The code that sets ``nb`` and ``ng`` for a straight jump in direction ``d`` (or
+    continues); a diagonal jump files what it finds itself and continues."""
     if d < 4:
         return _STRAIGHT[d]
     dx, dy = DIRECTIONS[d]
     name = ("S" if dy > 0 else "N") + ("E" if dx > 0 else "W")
     bx, by = 1 << _BIT[dx, 0], 1 << _BIT[0, dy]
+
+    def filed(step: str, parent: str, head: str) -> str:
+        code = relax(heuristic, "ng", consistent, f"heading[nb] = {head}", parent=parent)
+        return _block(step + "\n" + textwrap.dedent(code).strip("\n"), 12).strip()
+
     return _DIAGONAL.format(
         M=str(bx | by | 1 << d), BX=str(bx), BY=str(by), XY=name, TXY="T" + name,
-        HSCAN=_block(_HSCAN[dx], 8).strip(), VSCAN=_block(_VSCAN[dy], 8).strip())
+        HSCAN=_block(_HSCAN[dx], 8).strip(), VSCAN=_block(_VSCAN[dy], 8).strip(),
+        RELAX_GOAL=_block(textwrap.dedent(relax(heuristic, "ng", consistent, "heading[nb] = d"))
+                          .strip("\n"), 8).strip(),
+        HGEN=filed(_HSTEP[dx], "p", str(_BIT[dx, 0])), VGEN=filed(_VSTEP[dy], "p", str(_BIT[0, dy])))
 
 
-def _dispatch(ds: range, spaces: int) -> str:
+def _dispatch(ds: range, spaces: int, heuristic: str, consistent: bool) -> str:
     """The jumps for headings ``ds`` as a binary decision on d (3 tests, not up to 8)."""
     pad = " " * spaces
     if len(ds) == 1:
-        return _block(_jump(ds[0]), spaces)
+        return _block(_jump(ds[0], heuristic, consistent), spaces)
     mid = ds[len(ds) // 2]
-    return (f"{pad}if d < {mid}:\n{_dispatch(ds[:len(ds) // 2], spaces + 4)}\n"
-            f"{pad}else:\n{_dispatch(ds[len(ds) // 2:], spaces + 4)}")
+    lo, hi = (_dispatch(part, spaces + 4, heuristic, consistent)
+              for part in (ds[:len(ds) // 2], ds[len(ds) // 2:]))
+    return f"{pad}if d < {mid}:\n{lo}\n{pad}else:\n{hi}"
 
 
 @cache
 def _compile(heuristic: str, consistent: bool):
     """Build the search function for one heuristic."""
-    jumps = [_dispatch(range(8), 12)]
+    jumps = [_dispatch(range(8), 12, heuristic, consistent)]
     src = (_HEAD.replace("{SETUP}", setup(heuristic))
            + (LOOP_CONSISTENT if consistent else LOOP_GENERAL)
            + _BODY.replace("{JUMPS}", "\n".join(jumps))

@@ -96,11 +96,11 @@ _SETUP = '''
     record = expanded.append
 '''
 
-# Improve cell nb to cost {G} from cur and file it in the open list (12 spaces deep).
+# Improve cell nb to cost {G} from {P} and file it in the open list (12 spaces deep).
 _RELAX = '''
             if {G} < g[nb]:
                 g[nb] = {G}
-                parent[nb] = cur
+                parent[nb] = {P}
 {EXTRA}
 {H}
                 nf = {G} + hv
@@ -118,10 +118,12 @@ def setup(heuristic: str) -> str:
             .replace("{H}", indent(HEURISTIC[heuristic], 4)))
 
 
-def relax(heuristic: str, cost: str, consistent: bool, *extra: str) -> str:
-    """The generated code that lowers g[nb] to ``cost`` and pushes nb; reopens if inconsistent."""
+def relax(heuristic: str, cost: str, consistent: bool, *extra: str, parent: str = "cur") -> str:
+    """The generated code that lowers g[nb] to ``cost`` from ``parent`` and pushes nb;
+    reopens if inconsistent."""
     lines = [*extra, *([] if consistent else ["closed[nb] = 0"])]
-    return (_RELAX.replace("{G}", cost).replace("{H}", indent(HEURISTIC[heuristic], 16))
+    return (_RELAX.replace("{G}", cost).replace("{P}", parent)
+            .replace("{H}", indent(HEURISTIC[heuristic], 16))
             .replace("{EXTRA}", indent("; ".join(lines), 16) if lines else ""))
 
 
