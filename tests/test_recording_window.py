@@ -53,6 +53,26 @@ def test_record_button_logs_the_map_plans_edits_and_the_disc(app, tmp_path):
     assert s.events[-1]["kind"] == "end"
 
 
+def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(app, tmp_path):
+    import pygame
+
+    from pathbot.session.events import map_grid
+    d = Driver(app)
+    d.frames(2)
+    d.click(app.session.record_button)
+    log = next(tmp_path.glob("pathbot-session-*.jsonl"))
+    d.key(pygame.K_7, char="7")
+    d.drag(d.cell_pos(20, 5), d.cell_pos(24, 5))  # a cost-7 stroke: free cells, dearer
+    d.frames(2)
+    d.click(app.session.record_button)
+    maps = read_log(log).of("map")
+    assert len(maps) == 2 and "costs" not in maps[0]
+    assert maps[0]["rows"] == maps[1]["rows"]  # no wall: only the costs changed
+    grid = map_grid(maps[1])
+    assert [grid.cost(x, 5) for x in range(19, 26)] == [1, 7, 7, 7, 7, 7, 1]
+    assert grid == app.doc.grid
+
+
 def test_record_button_logs_the_robot_link_and_telemetry(app, tmp_path):
     from conftest import RobotSim
     sim = RobotSim(time_scale=4.0)

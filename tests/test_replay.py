@@ -177,3 +177,36 @@ def test_explore_record_replays_its_run(tmp_path):
     assert float(s["distance"].split()[0]) == pytest.approx(float(distance), abs=0.006)
     replans = re.search(r"replans (\d+)", p.stdout)[1]
     assert read_log(log).of("explore")[-1]["replans"] == int(replans)
+
+
+def test_the_replay_window_draws_a_weighted_maps_costs(tmp_path):
+    from pathbot.app import colors as C
+    from pathbot.app.replay import Replay
+    from pathbot.maps.loader import load_any
+    from pathbot.session import Recorder, map_event
+    doc = load_any("maps/m02.json")
+    for x in range(5, 12):
+        doc.grid.set_cost(x, 3, 7)
+    log = tmp_path / "w.jsonl"
+    rec = Recorder(log, "test")
+    rec.event("map", **map_event(doc))
+    rec.event("status", text="painted", error=False)
+    rec.close()
+    r = Replay(Timeline(read_log(log)), speed=1.0)
+    d = Driver(r)
+    try:
+        d.frames(2, dt=0.1)
+        w = doc.grid.width
+        row = [r.view.index[3 * w + x] for x in (4, 5, 11, 12)]
+        assert row == [C.I_FREE, C.I_COST[7], C.I_COST[7], C.I_FREE]
+    finally:
+        pygame.quit()
+
+
+def test_the_plots_trail_panel_shades_costlier_cells_greyer():
+    from pathbot.session.plot import _shades
+    m = {"rows": ["..#.", "...."], "costs": ["1 2 1 9", "5 9 200 1"]}
+    (a, b, wall, c), (d, e, f, g) = _shades(m)
+    assert a == g == 0.0 and wall == 1.0
+    assert 0 < b < d < e == f == c < wall
+    assert _shades({"rows": [".#"]}) == [[0.0, 1.0]]

@@ -11,6 +11,7 @@ import pytest
 from pathbot.maps.loader import load_any
 from pathbot.planning import plan, plan_waypoints
 from pathbot.session import LogError, Recorder, map_event, plan_event, read_log
+from pathbot.session.events import map_grid
 from pathbot.session.summary import summarize
 from pathbot.session.timeline import Timeline, distance_to_polyline
 
@@ -87,6 +88,10 @@ def test_a_log_cut_at_every_byte_of_its_last_line_replays_what_it_holds(tmp_path
      "map event: 2 rows for a 2x1 map"),
     (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": [".x"]}\n',
      "every row is 2 of"),
+    (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": [".."], '
+     b'"costs": ["1 300"]}\n', "map event: costs row 1: cost '300' at column 2"),
+    (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": [".."], '
+     b'"costs": [3]}\n', "map event: costs must be rows of numbers"),
     (b'{"t": 0.0, "kind": "status"}\n', "time goes back"),
     (b'\xff\xfe\n', "not UTF-8"),
 ])
@@ -160,3 +165,20 @@ def test_distance_to_a_polyline():
     assert distance_to_polyline((2.0, 1.0), line) == pytest.approx(1.0)
     assert distance_to_polyline((-3.0, 4.0), line) == pytest.approx(5.0)
     assert distance_to_polyline((0.3, 0.4), [(0.0, 0.0)]) == pytest.approx(0.5)
+
+
+def test_a_weighted_maps_costs_are_logged_and_read_back(tmp_path):
+    doc = load_any("maps/m02.json")
+    for x in range(5, 12):
+        doc.grid.set_cost(x, 3, 7)
+    doc.grid.set_cost(2, 20, 255)
+    path = tmp_path / "s.jsonl"
+    rec = Recorder(path, "test")
+    rec.event("map", **map_event(doc))
+    rec.close()
+    event = read_log(path).events[0]
+    grid = map_grid(event)
+    assert grid == doc.grid and grid.weighted
+    assert [grid.cost(x, 3) for x in range(4, 13)] == [1] + [7] * 7 + [1]
+    assert grid.cost(2, 20) == 255
+    assert "costs" not in map_event(load_any("maps/m02.json"))  # a uniform map logs none

@@ -12,6 +12,7 @@ import pygame_gui
 from pygame_gui.elements import UIButton, UIDropDownMenu, UIHorizontalSlider, UILabel
 
 from ..planning import Grid
+from ..session.events import map_grid
 from ..session.timeline import Moment, Timeline
 from . import colors as C
 from .lang import choose, tr, translation_paths, ui
@@ -139,7 +140,7 @@ class Replay:
         if key == self._shown or m.map is None:
             return
         if id(m.map) != self._shown[0]:
-            self._grid = Grid.from_rows(m.map["rows"])
+            self._grid = map_grid(m.map)
             self.view.fit(self._grid)
         self._shown = key
         if m.explore is not None:

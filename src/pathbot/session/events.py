@@ -5,16 +5,31 @@ from __future__ import annotations
 from dataclasses import asdict
 from typing import Any
 
+from ..maps.costs import format_costs, parse_costs
+from ..planning.grid import Grid
+
 MAX_EXPLORED = 200_000  # explored cells kept in a plan event; beyond, only their count
 
 
 def map_event(doc) -> dict[str, Any]:
-    """A map in full: its grid as rows of ``.`` and ``#``, cell size, markers, robot section."""
+    """A map in full: its grid as rows of ``.`` and ``#``, cell size, markers, robot section,
+    and on a weighted map its cost layer (rows as in the map's ``.costs.txt``)."""
     g = doc.grid
-    return {"name": str(doc.path) if doc.path else None, "width": g.width, "height": g.height,
-            "cell_size": doc.cell_size, "start": list(doc.start) if doc.start else None,
-            "goal": list(doc.goal) if doc.goal else None, "robot": asdict(doc.robot),
-            "rows": g.to_rows("#", ".")}
+    event = {"name": str(doc.path) if doc.path else None, "width": g.width, "height": g.height,
+             "cell_size": doc.cell_size, "start": list(doc.start) if doc.start else None,
+             "goal": list(doc.goal) if doc.goal else None, "robot": asdict(doc.robot),
+             "rows": g.to_rows("#", ".")}
+    if g.weighted:
+        event["costs"] = format_costs(g).splitlines()
+    return event
+
+
+def map_grid(event: dict[str, Any], path: str = "session log") -> Grid:
+    """The grid of a map event, its costs included (MapError for a bad cost row)."""
+    grid = Grid.from_rows(event["rows"])
+    if event.get("costs") is not None:
+        parse_costs("\n".join(event["costs"]), grid, path)
+    return grid
 
 
 def plan_event(result, waypoints: list[tuple[int, int]], cell_size: float) -> dict[str, Any]:

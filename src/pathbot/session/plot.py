@@ -38,11 +38,25 @@ def plot_session(tl: Timeline) -> Figure:
     return fig
 
 
+def _shades(m: dict) -> list[list[float]]:
+    """Walls dark, free cells white, costlier cells greyer by level (2..9 and up), as the
+    window's ramp runs from light to dark."""
+    costs = [row.split() for row in m["costs"]] if m.get("costs") else None
+    out = []
+    for y, row in enumerate(m["rows"]):
+        line = []
+        for x, c in enumerate(row):
+            level = min(int(costs[y][x]), 9) if costs else 1
+            line.append(1.0 if c == "#" else 0.1 + 0.5 * (level - 2) / 7 if level > 1 else 0.0)
+        out.append(line)
+    return out
+
+
 def _trail_panel(ax, tl: Timeline) -> None:
     end = tl.at(tl.duration)
     m = end.map
     if m is not None:
-        walls = [[1.0 if c == "#" else 0.0 for c in row] for row in m["rows"]]
+        walls = _shades(m)
         size = m["cell_size"]
         ax.imshow(walls, cmap="Greys", vmin=0, vmax=1.4, interpolation="nearest",
                   extent=(0, m["width"] * size, m["height"] * size, 0))

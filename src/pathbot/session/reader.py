@@ -11,6 +11,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from ..maps.errors import MapError
+from .events import map_grid
 from .recorder import FORMAT, VERSION
 
 MAX_LOG_BYTES = 1024 * 1024 * 1024  # a log is read in full; past this it is refused
@@ -109,6 +111,14 @@ def _check_map(path: Path, number: int, e: dict[str, Any]) -> None:
         raise LogError(path, f"map event: every row is {w} of '.' and '#'", number)
     if not (math.isfinite(e["cell_size"]) and e["cell_size"] > 0):
         raise LogError(path, "map event: cell_size must be > 0", number)
+    costs = e.get("costs")
+    if costs is not None:
+        if not (isinstance(costs, list) and all(isinstance(r, str) for r in costs)):
+            raise LogError(path, "map event: costs must be rows of numbers", number)
+        try:
+            map_grid(e, str(path))
+        except MapError as err:
+            raise LogError(path, f"map event: costs row {err.line}: {err.message}", number) from None
 
 
 def read_log(path: str | Path) -> Session:
