@@ -13,7 +13,9 @@ import pytest
 from conftest import ROOT, RobotSim
 from test_robot_sim import Line, status, wait_until
 
+from pathbot.maps.loader import load_any
 from pathbot.planning import Grid
+from pathbot.session import read_log
 from pathbot.sim.rangefinder import SensorSpec, cast
 
 
@@ -145,10 +147,17 @@ def test_explore_end_to_end_against_robot_sim(tmp_path):
     sim = RobotSim(time_scale=10.0, extra=("--map", str(world), "--cell-size", "0.1",
                                            "--radius", "0.07"))
     try:
-        p = run_cli("explore", "maps/m02.json", "--robot", sim.address, timeout=240)
+        log = tmp_path / "explore.jsonl"
+        p = run_cli("explore", "maps/m02.json", "--robot", sim.address, "--record", log, timeout=240)
         r = report(p.stdout)
         assert p.returncode == 0, p.stdout + p.stderr
         assert r["reached"] == "yes" and r["collisions"] == "0"
+        # every wall learned from simScan is a wall of the true map (a ray clipping a corner
+        # once put false walls in the free cells beside them)
+        truth = load_any("maps/m02.json").grid
+        learned = [tuple(c) for e in read_log(log).of("explore") for c in e["walls"]]
+        assert len(learned) > 100
+        assert [c for c in learned if truth.is_free(*c)] == []
         c = Line(sim.port)
         assert status(c)["collisions"] == "0"
         x, y, _ = (float(v) for v in c.ask("simTruePose").split())

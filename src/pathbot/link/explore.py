@@ -8,7 +8,6 @@ to graze walls (8 contacts seen in one run before the correction)."""
 
 from __future__ import annotations
 
-import math
 import sys
 import time
 
@@ -19,6 +18,8 @@ from .client import LinkError, RobotClient
 from .protocol import format_address
 
 STILL_POLLS = 500  # true-pose reads at most while waiting for the robot to stand still
+# cells either side of a ray's reported end: simScan and simTruePose give micrometres
+HIT_TOLERANCE = 1e-3
 
 
 class RobotExplorer(Explorer):
@@ -57,12 +58,20 @@ class RobotExplorer(Explorer):
             ray = cast(self.free_grid, px, py, angle, d)
             seen += ray.seen
             if d < self.sensor.range_m / self.cell_size - 1e-6:
-                inside = d + 0.5  # half a cell past the hit: inside the wall despite drift
-                hx, hy = math.floor(px + math.cos(angle) * inside), math.floor(py + math.sin(angle) * inside)
-                if self.truth.in_bounds(hx, hy):
-                    walls.append((hx, hy))
+                hit = self._entered(px, py, angle, d)
+                if hit is not None:
+                    walls.append(hit)
         wall_set = set(walls)
         return self.observe([c for c in seen if c not in wall_set], walls)
+
+    def _entered(self, px: float, py: float, angle: float, d: float) -> Cell | None:
+        """The cell a ray that stopped after ``d`` cells entered there: the wall it met. None
+        where it entered two at once (through a corner: which one stopped it is unknown).
+        A point a fixed way past the hit is not enough: a ray clipping a wall's corner comes
+        out in the free cell beside it (25 false walls on one run of m02)."""
+        before = set(cast(self.free_grid, px, py, angle, d - HIT_TOLERANCE).seen)
+        new = [c for c in cast(self.free_grid, px, py, angle, d + HIT_TOLERANCE).seen if c not in before]
+        return new[0] if len(new) == 1 else None
 
     def sense(self) -> list[tuple[Cell, bool]]:
         return self._scan(self.sensor.rays, self.sensor.fov)
