@@ -157,7 +157,8 @@ while n & {M} == {M}:
 continue'''
 
 # The scans from a ray cell p: q (a row index) and u (a column index of the transposed
-# copy) are the jump point found, or the goal where the scan passes it.
+# copy) are the jump point found, or the goal where the scan passes it. A scan that stops
+# at once (the next cell is a stop: common among scattered walls) skips the find.
 _SCAN = """{V} = {FIND}
 if {BETWEEN}:
     {V} = {GOAL}
