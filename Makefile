@@ -44,7 +44,6 @@ run: setup
 ctest: firmware
 	ctest --test-dir $(BUILD) --output-on-failure
 
-# Compile firmware/ against the real ESP-IDF v5.5.5 (bundle in ../shared/esp-idf).
 # Compile the firmware against an ESP-IDF tree: IDF_PATH, or make firmware-check IDF=/path.
 # Without one it prints "firmware-check: skipped (no ESP-IDF: set IDF_PATH)", as in CI.
 IDF ?= $(IDF_PATH)
