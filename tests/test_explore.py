@@ -164,3 +164,32 @@ def test_explore_end_to_end_against_robot_sim(tmp_path):
         assert math.hypot(x - 3.15, y - 1.75) < 0.1  # at the goal cell (31, 17)
     finally:
         sim.stop()
+
+
+class _ScanOnly:
+    """robot-sim's true pose and one simScan reply, as fixed answers."""
+
+    def __init__(self, pose, reply):
+        self.pose, self.reply = pose, reply
+
+    def true_pose(self):
+        return self.pose
+
+    def request(self, line):
+        assert line.startswith("simScan")
+        return self.reply
+
+
+@pytest.mark.parametrize("angle, reply, wall", [
+    (0.0, "0.050000", (1, 0)),                    # straight at the face of (1, 0)
+    (math.pi / 4, "0.070711", None),              # through the corner (1, 1): three cells at once
+])
+def test_a_scan_marks_the_cell_a_ray_stopped_in_and_nothing_at_a_corner(angle, reply, wall):
+    from pathbot.link.explore import RobotExplorer
+    from pathbot.planning import PlanOptions
+    e = RobotExplorer(_ScanOnly((0.05, 0.05, angle), reply), Grid(4, 4), (0, 0), (3, 3),
+                      PlanOptions(), SensorSpec(1, 10.0, 1.0), 0.1)
+    learned = e._scan(1, 10.0)
+    assert learned == ([] if wall is None else [(wall, True)])
+    observed = {(i % 4, i // 4) for i, v in enumerate(e.observed) if v}
+    assert observed == {(0, 0)} | ({wall} if wall else set())  # a corner's cells stay unseen

@@ -55,23 +55,26 @@ class RobotExplorer(Explorer):
         seen, walls = [], []
         for angle, word in zip(spec.angles(theta), words):
             d = float(word) / self.cell_size
-            ray = cast(self.free_grid, px, py, angle, d)
-            seen += ray.seen
             if d < self.sensor.range_m / self.cell_size - 1e-6:
-                hit = self._entered(px, py, angle, d)
+                free, hit = self._stopped(px, py, angle, d)
+                seen += free
                 if hit is not None:
                     walls.append(hit)
+            else:
+                seen += cast(self.free_grid, px, py, angle, d).seen
         wall_set = set(walls)
         return self.observe([c for c in seen if c not in wall_set], walls)
 
-    def _entered(self, px: float, py: float, angle: float, d: float) -> Cell | None:
-        """The cell a ray that stopped after ``d`` cells entered there: the wall it met. None
-        where it entered two at once (through a corner: which one stopped it is unknown).
-        A point a fixed way past the hit is not enough: a ray clipping a wall's corner comes
-        out in the free cell beside it (25 false walls on one run of m02)."""
-        before = set(cast(self.free_grid, px, py, angle, d - HIT_TOLERANCE).seen)
+    def _stopped(self, px: float, py: float, angle: float, d: float) -> tuple[list[Cell], Cell | None]:
+        """A ray that stopped after ``d`` cells: the cells it crossed before (free), and the
+        cell it entered there, the wall it met; None where it entered two at once (through a
+        corner: which one stopped it is unknown, so neither counts as seen). A point a fixed
+        way past the hit is not enough: a ray clipping a wall's corner comes out in the free
+        cell beside it (25 false walls on one run of m02)."""
+        free = cast(self.free_grid, px, py, angle, d - HIT_TOLERANCE).seen
+        before = set(free)
         new = [c for c in cast(self.free_grid, px, py, angle, d + HIT_TOLERANCE).seen if c not in before]
-        return new[0] if len(new) == 1 else None
+        return free, new[0] if len(new) == 1 else None
 
     def sense(self) -> list[tuple[Cell, bool]]:
         return self._scan(self.sensor.rays, self.sensor.fov)
