@@ -62,7 +62,6 @@ class Session:
         say(f"[server] {reply}")
         return line != "close"
 
-
     def local(self, words: list[str]) -> bool:
         """tune, step, selftest: several requests, printed as a table."""
         try:

@@ -12,7 +12,7 @@ import pygame
 import pygame_gui
 from pygame_gui.elements import UIButton, UILabel, UITextEntryLine
 
-from ..link import LinkWorker, RobotError
+from ..link import LinkWorker
 from ..link import calibration as K
 from ..link import tuning as T
 from .lang import tr, ui
@@ -49,9 +49,7 @@ class CalibrationGuide:
         self.label.set_text(tr("tuning.calibrating"))
 
         def job(c):
-            try:
-                c.true_pose()
-            except RobotError:
+            if not K.is_robot_sim(c):
                 return "real", K.geometry(c)
             home = c.pose()
             c.load_world([[False] * FLOOR[0]] * FLOOR[1], FLOOR_CELL, 0.07)  # open floor
@@ -132,7 +130,7 @@ class CalibrationGuide:
         elif name == "tuning.corrected":
             corr, params = result
             self.refill(params)
-            before = max(abs(complex(*self.errors["cw"])), abs(complex(*self.errors["ccw"])))
+            before = K.return_error(self.errors["cw"], self.errors["ccw"])
             self.say("calibrated", text=self._show(before, None, corr.after))
         else:
             return False

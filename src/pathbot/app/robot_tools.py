@@ -13,6 +13,9 @@ from .live_plots import LivePlots
 from .panel import FAULTS, Panel, selected
 from .tuning import TuningWindow
 
+WHEEL_TESTS = ("tuning.step", "tuning.self_test")
+CALIBRATION_JOBS = ("tuning.calibrate", "tuning.square", "tuning.corrected")  # calibration_guide's
+
 
 class RobotTools:
     def __init__(self, manager: pygame_gui.UIManager, link: LinkWorker, panel: Panel,
@@ -71,10 +74,8 @@ class RobotTools:
             return True
         if ev.kind == "done" and self.tuning is not None and self.tuning.alive:
             return self.tuning.on_done(name, ev.data["result"])
-        if ev.kind == "error" and name in ("tuning.step", "tuning.self_test", "tuning.calibrate",
-                                           "tuning.square", "tuning.corrected"):
-            calibrating = name not in ("tuning.step", "tuning.self_test")
-            if calibrating and self.tuning is not None and self.tuning.alive:
+        if ev.kind == "error" and name in WHEEL_TESTS + CALIBRATION_JOBS:
+            if name in CALIBRATION_JOBS and self.tuning is not None and self.tuning.alive:
                 self.tuning.calibration.failed()
             self.say("test_failed", error=True, why=ev.data["message"])
             return True

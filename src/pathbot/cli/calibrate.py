@@ -36,15 +36,6 @@ def ask_position(_client, direction: str, _start) -> tuple[float, float]:
             print("two numbers, e.g. '3.5 -1.2'", file=sys.stderr)
 
 
-def is_sim(client) -> bool:
-    from ..link import RobotError
-    try:
-        client.true_pose()
-        return True
-    except RobotError:
-        return False
-
-
 def run(args: argparse.Namespace) -> int:
     from ..link import LinkError, RobotClient
     from ..link import calibration as K
@@ -54,7 +45,7 @@ def run(args: argparse.Namespace) -> int:
     host, port = parse_address(args.robot)
     try:
         with RobotClient(host, port, key=resolve_key(args.key_file)) as c:
-            measure = K.true_pose_measure if is_sim(c) and not args.measure else ask_position
+            measure = K.true_pose_measure if K.is_robot_sim(c) and not args.measure else ask_position
             print(f"UMBmark, {args.side:g} m squares, up to {args.rounds} rounds "
                   f"({'true pose of robot-sim' if measure is K.true_pose_measure else 'measured by you'})")
 

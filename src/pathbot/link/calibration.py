@@ -12,7 +12,7 @@ from collections.abc import Callable
 from contextlib import contextmanager
 from dataclasses import dataclass
 
-from .client import RobotClient
+from .client import RobotClient, RobotError
 from .tuning import param_values, set_param
 
 Pose = tuple[float, float, float]
@@ -108,6 +108,15 @@ def from_frame(start: Pose, u: float, v: float) -> tuple[float, float]:
     return start[0] + u * c - v * s, start[1] + u * s + v * c
 
 
+def is_robot_sim(client: RobotClient) -> bool:
+    """Whether the robot is robot-sim: it alone knows its true pose (simTruePose)."""
+    try:
+        client.true_pose()
+        return True
+    except RobotError:
+        return False
+
+
 def true_pose_measure(client: RobotClient, _direction: str, start: Pose) -> tuple[float, float]:
     """robot-sim: where the robot really is."""
     x, y, _ = client.true_pose()
@@ -144,7 +153,12 @@ class Round:
 
     @property
     def error(self) -> float:
-        return max(math.hypot(*self.cw), math.hypot(*self.ccw))
+        return return_error(self.cw, self.ccw)
+
+
+def return_error(cw: tuple[float, float], ccw: tuple[float, float]) -> float:
+    """The larger of the two squares' return errors, metres."""
+    return max(math.hypot(*cw), math.hypot(*ccw))
 
 
 def run_umbmark(client: RobotClient, side: float = 1.0, runs: int = 1, rounds: int = 3,
@@ -173,4 +187,4 @@ def run_umbmark(client: RobotClient, side: float = 1.0, runs: int = 1, rounds: i
 def square_error(client: RobotClient, side: float = 1.0, measure: Measure = true_pose_measure) -> float:
     """The larger of the clockwise and counter-clockwise return errors, metres (odometry alone)."""
     with odometry_alone(client):
-        return max(math.hypot(*drive_square(client, side, cw, measure)) for cw in (True, False))
+        return return_error(*(drive_square(client, side, cw, measure) for cw in (True, False)))
