@@ -19,7 +19,7 @@ target_compile_options(robot_core PRIVATE ${WARNINGS})
 target_compile_options(robot_net PRIVATE ${WARNINGS})
 target_compile_options(robot_crypto PRIVATE ${WARNINGS})
 
-add_library(sim_hal STATIC sim_hal.cpp world_map.cpp map_upload.cpp input_file.cpp)
+add_library(sim_hal STATIC sim_hal.cpp sim_lidar.cpp world_map.cpp map_upload.cpp input_file.cpp)
 target_include_directories(sim_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_hal PUBLIC robot_core)
 target_compile_options(sim_hal PRIVATE ${WARNINGS})
@@ -36,7 +36,7 @@ file(GLOB CORE_SRCS ${FW}/components/robot_core/src/*.cpp)
 file(GLOB TEST_SRCS ${FW}/test/*.cpp)
 
 if(ROBOT_FUZZ)
-    add_executable(fuzz_protocol ${FW}/test/fuzz/fuzz_protocol.cpp ${CORE_SRCS} sim_hal.cpp world_map.cpp map_upload.cpp input_file.cpp)
+    add_executable(fuzz_protocol ${FW}/test/fuzz/fuzz_protocol.cpp ${CORE_SRCS} sim_hal.cpp sim_lidar.cpp world_map.cpp map_upload.cpp input_file.cpp)
     target_include_directories(fuzz_protocol PRIVATE ${FW}/components/robot_core/include
                                ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(fuzz_protocol PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined)
@@ -56,7 +56,7 @@ gtest_discover_tests(robot_tests)
 if(ROBOT_SANITIZE_TESTS)
     # The same core and tests again, instrumented: one ctest entry that runs them all.
     set(SAN -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-    add_executable(robot_tests_sanitized ${TEST_SRCS} ${CORE_SRCS} sim_hal.cpp world_map.cpp map_upload.cpp input_file.cpp
+    add_executable(robot_tests_sanitized ${TEST_SRCS} ${CORE_SRCS} sim_hal.cpp sim_lidar.cpp world_map.cpp map_upload.cpp input_file.cpp
                    ${FW}/components/robot_crypto/src/crypto.cpp)
     target_include_directories(robot_tests_sanitized PRIVATE ${FW}/components/robot_core/include
                                ${CMAKE_CURRENT_SOURCE_DIR})

@@ -40,10 +40,12 @@ struct Options {
     std::string map;
     double cell_size = 0.1;
     double radius = 0.07;
-    double fix_interval = 0.2;
+    double fix_interval = 0.0;
     double fix_sigma = 0.01;
     std::string state_dir;
     bool two_channel = false;
+    bool lidar = true;
+    bool ideal_wheels = false;
 };
 
 [[noreturn]] void usage(int code) {
@@ -52,6 +54,7 @@ struct Options {
                  "                 [--max-clients N] [--idle-evict-ms MS] [--auth-timeout-ms MS]\n"
                  "                 [--key-file PATH]\n"
                  "                 [--seed-framing] [--map FILE [--cell-size M] [--radius M]]\n"
+                 "                 [--lidar ld06|none] [--ideal-wheels] [--fix-interval S]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
@@ -67,9 +70,12 @@ struct Options {
                  "                  robot, a disc, stops where it would touch a wall\n"
                  "  --cell-size M   metres per map cell (default 0.1)\n"
                  "  --radius M      the robot disc's radius (default 0.07)\n"
-                 "  --fix-interval S  a pose fix (the true pose plus noise) every S\n"
-                 "                  simulated seconds, the stand-in for a localization system\n"
-                 "                  (default 0.2; 0: none, odometry alone)\n"
+                 "  --lidar ld06|none  an LD06 lidar on the robot's UART (default ld06)\n"
+                 "  --ideal-wheels  the true wheels are exactly as configured (default: the\n"
+                 "                  radii 0.5 %% apart and the track 1.5 %% wider, uncalibrated)\n"
+                 "  --fix-interval S  an oracle for tests: a pose fix (the true pose plus\n"
+                 "                  noise) every S simulated seconds (default 0: none, as on\n"
+                 "                  the real robot)\n"
                  "  --fix-sigma M   the fix's noise, metres (default 0.01)\n"
                  "  --state-dir DIR keep the saved parameters (saveParams) in DIR/params.txt,\n"
                  "                  as the ESP32 keeps them in NVS (default: none, not kept)\n"
@@ -103,6 +109,12 @@ Options parse(int argc, char** argv) {
             else if (a == "--radius") o.radius = std::stod(value());
             else if (a == "--fix-interval") o.fix_interval = std::stod(value());
             else if (a == "--fix-sigma") o.fix_sigma = std::stod(value());
+            else if (a == "--ideal-wheels") o.ideal_wheels = true;
+            else if (a == "--lidar") {
+                const std::string l = value();
+                if (l != "ld06" && l != "none") usage(2);
+                o.lidar = l == "ld06";
+            }
             else if (a == "--state-dir") o.state_dir = value();
             else if (a == "--encoder") {
                 const std::string e = value();
@@ -169,7 +181,8 @@ int main(int argc, char** argv) {
     cfg.max_clients = opt.max_clients;
     cfg.idle_evict_ms = static_cast<uint32_t>(opt.idle_evict_ms);
     cfg.auth_timeout_ms = static_cast<uint32_t>(opt.auth_timeout_ms);
-    sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed);
+    sim::SimWorld world(cfg, sim::MotorParams{}, opt.seed,
+                        opt.ideal_wheels ? sim::WheelErrors::none() : sim::WheelErrors{});
     robot::Encoder& left_enc = opt.two_channel ? static_cast<robot::Encoder&>(world.left_quadrature)
                                                : world.left_encoder;
     robot::Encoder& right_enc = opt.two_channel ? static_cast<robot::Encoder&>(world.right_quadrature)
@@ -194,6 +207,7 @@ int main(int argc, char** argv) {
     bot.set_battery_sensor(&world.battery);
     sim::SimPositionFix fix(world, opt.fix_interval, opt.fix_sigma, opt.seed + 1);
     bot.set_position_fix(&fix);
+    if (opt.lidar) bot.set_lidar(&world.lidar);
     sim::LockStep* clock_ptr = nullptr;  // set once the clock runs, before io.run()
     // Each control step runs on the io thread, when the simulated clock reaches it.
     uint64_t last_step_us = world.clock.now_us();
@@ -232,6 +246,25 @@ int main(int argc, char** argv) {
             else {
                 const auto p = world.true_pose();
                 r = {robot::fmt(p.x) + " " + robot::fmt(p.y) + " " + robot::fmt(p.theta)};
+            }
+            return true;
+        }
+        if (w[0] == "simKidnap") {
+            // the true robot is carried elsewhere; its odometry is not told
+            double v[3];
+            bool ok = w.size() == 4;
+            for (int i = 0; ok && i < 3; ++i) {
+                const auto n = robot::parse_number(w[i + 1]);
+                ok = n.has_value() && std::fabs(*n) <= 1e5;
+                if (ok) v[i] = *n;
+            }
+            const auto map = world.world();
+            if (!ok) r = robot::Reply::error("out of range: simKidnap takes X Y THETA (|x|,|y| <= 100000 m)");
+            else if (map && map->disc_hits(v[0], v[1], world.radius()))
+                r = robot::Reply::error("out of range: simKidnap would put the robot in a wall");
+            else {
+                world.set_true_pose({v[0], v[1], robot::normalize_angle(v[2])});
+                r = robot::Reply::ok();
             }
             return true;
         }
@@ -329,6 +362,8 @@ int main(int argc, char** argv) {
                  " xtrack_x=" + robot::fmt(xtrack.at().x) + " xtrack_y=" + robot::fmt(xtrack.at().y) +
                  " run_s=" + robot::fmt(xtrack.run_seconds()) +
                  " fixes=" + std::to_string(fix.fixes()) +
+                 " lidar_packets=" + std::to_string(world.lidar.packets()) +
+                 " lidar_overflow=" + std::to_string(world.lidar.overflowed()) +
                  " battery_ocv=" + robot::fmt(world.battery.open_circuit()) +
                  " battery_a=" + robot::fmt(world.battery.current()) +
                  " battery_charge=" + robot::fmt(world.battery.charge())};

@@ -8,7 +8,7 @@ namespace {
 
 constexpr const char* kUsage =
     "out of range: simFault takes encoder-dead L|R, encoder-reversed L|R, slip F (0..0.9), "
-    "radius L|R F (0.5..1.5) or clear";
+    "radius L|R F (0.5..1.5), track F (0.5..1.5), lidar-stopped, lidar-noise or clear";
 
 int wheel(std::string_view w) { return w == "L" ? 0 : w == "R" ? 1 : -1; }
 
@@ -20,6 +20,9 @@ std::string describe(const SimFaults& f) {
         if (f.reversed[i]) out += std::string(" encoder-reversed:") + side[i];
         if (f.radius[i] != 1.0) out += std::string(" radius:") + side[i] + ":" + robot::fmt(f.radius[i]);
     }
+    if (f.lidar_stopped) out += " lidar-stopped";
+    if (f.lidar_noise) out += " lidar-noise";
+    if (f.track != 1.0) out += " track:" + robot::fmt(f.track);
     if (f.slip != 0.0) out += " slip:" + robot::fmt(f.slip);
     return out.empty() ? "none" : out.substr(1);
 }
@@ -41,9 +44,17 @@ robot::Reply fault_command(SimFaults& f, bool two_channel, const std::vector<std
         else f.reversed[wheel(w[2])] = true;
         return robot::Reply::ok();
     }
+    if ((kind == "lidar-stopped" || kind == "lidar-noise") && w.size() == 2) {
+        (kind == "lidar-stopped" ? f.lidar_stopped : f.lidar_noise) = true;
+        return robot::Reply::ok();
+    }
     const double v = w.size() >= 3 ? robot::parse_number(w.back()).value_or(-1.0) : -1.0;
     if (kind == "slip" && w.size() == 3 && v >= 0 && v <= 0.9) {
         f.slip = v;
+        return robot::Reply::ok();
+    }
+    if (kind == "track" && w.size() == 3 && v >= 0.5 && v <= 1.5) {
+        f.track = v;
         return robot::Reply::ok();
     }
     if (kind == "radius" && w.size() == 4 && wheel(w[2]) >= 0 && v >= 0.5 && v <= 1.5) {

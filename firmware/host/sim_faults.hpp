@@ -10,7 +10,8 @@
 
 namespace sim {
 
-// simFault encoder-dead L|R, encoder-reversed L|R, slip F, radius L|R F, clear; with no
+// simFault encoder-dead L|R, encoder-reversed L|R, slip F, radius L|R F, track F,
+// lidar-stopped, lidar-noise, clear; with no
 // argument, the faults in force. two_channel: the robot counts with --encoder ab.
 robot::Reply fault_command(SimFaults& faults, bool two_channel, const std::vector<std::string_view>& w);
 

@@ -72,11 +72,11 @@ robot::BridgeConfig right_bridge(const robot::RobotConfig& cfg) {
     return {cfg.pwm_invert, cfg.right_reversed};
 }
 
-SimWorld::SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed)
+SimWorld::SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed, WheelErrors errors)
     : left_motor(p, left_bridge(cfg), cfg.gear_ratio, &battery),
       right_motor(p, right_bridge(cfg), cfg.gear_ratio, &battery),
       left_pulses(cfg.encoder_pulses), right_pulses(cfg.encoder_pulses),
-      cfg_(cfg), p_(p),
+      lidar(LidarParams{}, seed + 7), errors(errors), cfg_(cfg), p_(p),
       rng_(seed) {}
 
 void SimWorld::advance(uint64_t dt_us) {
@@ -89,13 +89,14 @@ void SimWorld::advance(uint64_t dt_us) {
         battery.step(PackParams{}.idle_a + left_motor.supply_amps() + right_motor.supply_amps(), dt);
         turn_encoders(ml, mr);
         const double lose = 1.0 - faults.slip.load();  // simFault slip: the floor gives way
-        const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_left_m * faults.radius[0].load() * lose *
-                          (1.0 + slip(rng_));
-        const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_right_m * faults.radius[1].load() * lose *
-                          (1.0 + slip(rng_));
+        const double dl = ml * cfg_.gear_ratio * cfg_.wheel_radius_left_m * errors.radius[0] *
+                          faults.radius[0].load() * lose * (1.0 + slip(rng_));
+        const double dr = mr * cfg_.gear_ratio * cfg_.wheel_radius_right_m * errors.radius[1] *
+                          faults.radius[1].load() * lose * (1.0 + slip(rng_));
         {
             std::lock_guard<std::mutex> lock(pose_mutex_);
-            const robot::Pose next = robot::integrate_arc(pose_, dl, dr, cfg_.track_width_m);
+            const double track = cfg_.track_width_m * errors.track * faults.track.load();
+            const robot::Pose next = robot::integrate_arc(pose_, dl, dr, track);
             // standing still neither touches anything new nor ends a contact
             if (dl != 0.0 || dr != 0.0) {
                 const bool hits = world_ != nullptr && world_->disc_hits(next.x, next.y, radius_);
@@ -105,6 +106,10 @@ void SimWorld::advance(uint64_t dt_us) {
             }
         }
         clock.advance_us(step);
+        {
+            std::lock_guard<std::mutex> lock(pose_mutex_);
+            lidar.advance(clock.now_us(), pose_, world_.get(), faults.lidar_stopped.load(), faults.lidar_noise.load());
+        }
         dt_us -= step;
     }
 }
@@ -124,7 +129,10 @@ void SimFaults::clear() {
         reversed[i] = false;
         radius[i] = 1.0;
     }
+    track = 1.0;
     slip = 0.0;
+    lidar_stopped = false;
+    lidar_noise = false;
 }
 
 bool SimPositionFix::take(uint64_t now_us, double& x, double& y, double& theta) {

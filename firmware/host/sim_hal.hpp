@@ -17,6 +17,7 @@
 #include "robot_core/hal.hpp"
 #include "robot_core/odometry.hpp"
 #include "robot_core/single_channel_encoder.hpp"
+#include "sim_lidar.hpp"
 #include "world_map.hpp"
 
 namespace sim {
@@ -124,8 +125,20 @@ struct SimFaults {
     std::atomic<bool> dead[2] = {false, false};      // the encoder gives no pulses
     std::atomic<bool> reversed[2] = {false, false};  // it counts the other way round
     std::atomic<double> radius[2] = {1.0, 1.0};      // the true radius is this times the configured one
+    std::atomic<double> track{1.0};                  // the true track is this times the configured one
     std::atomic<double> slip{0.0};                   // share of the wheels' travel lost on the floor
+    std::atomic<bool> lidar_stopped{false};          // the lidar's head stops turning
+    std::atomic<bool> lidar_noise{false};            // bytes flipped on the lidar's UART
     void clear();
+};
+
+// How the true robot differs from its configuration before anyone calibrates it: the two
+// tyres 0.5 % apart (UMBmark's type A) and the wheels' contact points 1.5 % wider apart than
+// measured (type B). robot-sim --ideal-wheels: none. simFault radius/track multiply on top.
+struct WheelErrors {
+    double radius[2] = {1.0025, 0.9975};
+    double track = 1.015;
+    static WheelErrors none() { return {{1.0, 1.0}, 1.0}; }
 };
 
 class SimClock : public robot::Clock {
@@ -142,7 +155,7 @@ robot::BridgeConfig right_bridge(const robot::RobotConfig& cfg);
 
 class SimWorld {
 public:
-    SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed);
+    SimWorld(const robot::RobotConfig& cfg, MotorParams p, uint32_t seed, WheelErrors errors = {});
     // Integrate the physics for dt_us microseconds of simulated time (1 ms sub-steps).
     void advance(uint64_t dt_us);
     robot::Pose true_pose() const { std::lock_guard<std::mutex> l(pose_mutex_); return pose_; }
@@ -171,6 +184,8 @@ public:
     SimQuadrature left_quadrature{left_pulses}, right_quadrature{right_pulses};  // robot-sim --encoder ab
     SimClock clock;
     SimFaults faults;
+    SimLidar lidar;
+    const WheelErrors errors;
 
 private:
     void turn_encoders(double motor_left, double motor_right);

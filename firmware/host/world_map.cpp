@@ -102,6 +102,12 @@ bool WorldMap::disc_hits(double x, double y, double r) const {
 
 // Amanatides & Woo's traversal, in cell units.
 double WorldMap::cast(double x, double y, double angle, double max_range) const {
+    double incidence;
+    return cast(x, y, angle, max_range, incidence);
+}
+
+double WorldMap::cast(double x, double y, double angle, double max_range, double& incidence) const {
+    incidence = 1.0;
     const double px = x / cell_, py = y / cell_, reach = max_range / cell_;
     const double dx = std::cos(angle), dy = std::sin(angle);
     int col = static_cast<int>(std::floor(px)), row = static_cast<int>(std::floor(py));
@@ -114,14 +120,18 @@ double WorldMap::cast(double x, double y, double angle, double max_range) const 
     while (true) {
         const double t = std::min(tx, ty);
         if (t > reach) return max_range;
-        if (tx < ty) {
+        const bool across_x = tx < ty;  // the ray enters the next cell through a vertical face
+        if (across_x) {
             col += sx;
             tx += tdx;
         } else {
             row += sy;
             ty += tdy;
         }
-        if (blocked(col, row)) return t * cell_;
+        if (blocked(col, row)) {
+            incidence = std::fabs(across_x ? dx : dy);
+            return t * cell_;
+        }
     }
 }
 

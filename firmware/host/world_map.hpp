@@ -25,6 +25,9 @@ public:
     bool disc_hits(double x, double y, double r) const;
     // Distance (metres) from (x, y) along angle to the first blocked cell, at most max_range.
     double cast(double x, double y, double angle, double max_range) const;
+    // The same, and the cosine of the angle between the ray and the face it hit (1 head on,
+    // 0 grazing; 1 when nothing was hit).
+    double cast(double x, double y, double angle, double max_range, double& incidence) const;
 
 private:
     int w_, h_;

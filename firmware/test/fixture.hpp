@@ -9,7 +9,8 @@
 struct SimRobot {
     robot::RobotConfig cfg;
     uint32_t seed_ = 7;
-    sim::SimWorld world{cfg, sim::MotorParams{}, seed_};
+    // ideal wheels: the units test the core; robot-sim's uncalibrated wheels are its own default
+    sim::SimWorld world{cfg, sim::MotorParams{}, seed_, sim::WheelErrors::none()};
     robot::Robot bot{cfg, world.left_motor, world.right_motor, world.left_encoder,
                      world.right_encoder, world.clock};
 

@@ -47,6 +47,7 @@ const std::vector<ParamInfo>& param_table() {
         PARAM("runaway_margin", "rad/s", 0.5, 100, runaway_margin),
         PARAM("reverse_speed", "rad/s", 0.1, 50, reverse_speed),
         PARAM("fix_gain", "1", 0, 1, fix_gain),
+        PARAM("correction_gain", "1", 0, 1, correction_gain),
     };
     return table;
 }

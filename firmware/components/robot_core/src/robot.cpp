@@ -23,7 +23,7 @@ constexpr const char* kHelp =
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
     "getBattery getLeds getVersion hello auth(CNONCE TAG) help close params getParam(NAME) "
     "setParam(NAME,VALUE) saveParams resetParams paramsInfo stepTest(L|R,SPEED,MS) selfTest testResult "
-    "clearFault getTelemetry";
+    "clearFault getTelemetry getScan correctPose(T_US,X,Y,THETA)";
 
 
 // Commands with a fixed number of arguments; path is checked on its own.
@@ -34,7 +34,7 @@ constexpr Arity kArity[] = {
     {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
     {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
-    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0},
+    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0}, {"getScan", 0}, {"correctPose", 4},
     // the units' commands (param_commands, test_commands): checked here, for them
     {"params", 0}, {"getParam", 1}, {"setParam", 2}, {"saveParams", 0}, {"resetParams", 0},
     {"paramsInfo", 0}, {"stepTest", 3}, {"selfTest", 0}, {"testResult", 0},
@@ -84,6 +84,7 @@ Robot::Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right, Enco
     reconfigure(cfg);
     left_.stop();
     right_.stop();
+    history_.push(last_step_us_, odom_.raw());
 }
 
 void Robot::reconfigure(const RobotConfig& cfg) {
@@ -120,7 +121,7 @@ Reply Robot::handle(int client, std::string_view line) {
 Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     const std::string_view cmd = w[0];
     if (cmd == "ping") return {"pong"};
-    if (cmd == "help") return {kHelp};
+    if (cmd == "help") return {std::string(kHelp) + (lidar_ ? "" : " (no lidar: getScan answers error no lidar)")};
     if (cmd == "close") return {"ok", true};
     // motor-shaft rad/s in the thesis's order: its "left" motor first, the one on GPIO 22/21,
     // which is the right-hand wheel (firmware/README.md, Wiring); getWheelSpeed: left, right
@@ -132,6 +133,8 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     }
     if (cmd == "getStatus") return {status()};
     if (cmd == "getTelemetry") return {telemetry()};
+    if (cmd == "getScan") return scan_command();
+    if (cmd == "correctPose") return correct_command(w);
     if (cmd == "getBattery") return battery_reply();
     if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
     if (cmd == "getLeds") return {describe(leds(), led_pattern())};
@@ -325,6 +328,42 @@ void Robot::client_disconnected(int client) {
     }
 }
 
+void Robot::set_lidar(ByteSource* port) {
+    if (port) lidar_.emplace(*port);
+    else lidar_.reset();
+}
+
+Reply Robot::scan_command() const {
+    if (!lidar_) return Reply::error("no lidar");
+    const uint64_t now = clock_.now_us();
+    if (std::string_view(lidar_->state(now)) == "stalled")
+        return Reply::error("lidar stalled: no turn for " + std::to_string(lidar_->silent_us(now) / 1000) +
+                            " ms (is its motor turning?)");
+    if (!lidar_->has_scan()) return Reply::error("no scan yet");
+    return {scan_reply(lidar_->scan())};
+}
+
+Reply Robot::correct_command(const std::vector<std::string_view>& w) {
+    double v[4];
+    if (auto err = parse_numbers(w, 1, 4, v)) return *err;
+    if (v[0] < 0 || v[0] > 1.8e19 || v[0] != std::floor(v[0]))
+        return Reply::error("out of range: correctPose takes whole microseconds of robot time");
+    if (std::fabs(v[1]) > 1e5 || std::fabs(v[2]) > 1e5 || std::fabs(v[3]) > 1e3)
+        return Reply::error("out of range: correctPose takes |x|,|y| <= 100000 m and |theta| <= 1000 rad");
+    if (!apply_fix(static_cast<uint64_t>(v[0]), {v[1], v[2], v[3]}, cfg_.correction_gain))
+        return Reply::error("too old: correctPose time is not in the last " +
+                            std::to_string((history_.newest_us() - history_.oldest_us()) / 1000) + " ms");
+    return Reply::ok();
+}
+
+bool Robot::apply_fix(uint64_t t_us, const Pose& measured, double gain) {
+    const auto raw_then = history_.at(t_us);
+    if (!raw_then) return false;
+    odom_.correct(*raw_then, measured, gain);
+    ++corrections_;
+    return true;
+}
+
 Reply Robot::battery_reply() const {
     if (!battery_.known()) return Reply::error("no battery reading");
     return {fmt(battery_.volts()) + " " + fmt(battery_.percent())};
@@ -403,14 +442,12 @@ void Robot::control_step() {
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
     odom_.update(left_.sense(dt), right_.sense(dt));
+    history_.push(now, odom_.raw());
+    if (lidar_) lidar_->poll(now, history_, odom_.raw());
     check_faults(dt);
     double fx, fy, fth;
-    if (fix_ && fix_->take(now, fx, fy, fth)) {  // a share of each fix: its noise averages out
-        const Pose& p = odom_.pose();
-        const double g = cfg_.fix_gain;
-        odom_.set_pose({p.x + g * (fx - p.x), p.y + g * (fy - p.y),
-                        p.theta + g * normalize_angle(fth - p.theta)});
-    }
+    if (fix_ && fix_->take(now, fx, fy, fth))  // a share of each fix: its noise averages out
+        apply_fix(now, {fx, fy, fth}, cfg_.fix_gain);
     if (test_) {
         run_test(dt);
         return;
@@ -458,7 +495,10 @@ std::string Robot::status() const {
                     " collisions=" + std::to_string(collisions_) +
                     " reason=" + reason_ + " late_ms=" + std::to_string(late_ms_) +
                     " set_left=" + fmt(left_.setpoint()) + " set_right=" + fmt(right_.setpoint()) +
-                    " fault=" + (fault_ == WheelFault::None ? std::string("none") : fault_reason_);
+                    " fault=" + (fault_ == WheelFault::None ? std::string("none") : fault_reason_) +
+                    " lidar=" + (lidar_ ? lidar_->state(clock_.now_us()) : "none") +
+                    " scans=" + std::to_string(lidar_ ? lidar_->scans() : 0) +
+                    " corrections=" + std::to_string(corrections_);
     return s;
 }
 

@@ -63,6 +63,7 @@ struct RobotConfig {
     double runaway_margin = 4.0;         // wheel rad/s
     double reverse_speed = 1.0;          // wheel rad/s
     double fix_gain = 0.1;               // share of each pose fix taken into the pose
+    double correction_gain = 0.5;        // share of each correctPose (the laptop's localizer)
     std::uint16_t port = 3333;
     int max_clients = 4;
     std::size_t max_line = 256;          // bytes per request line, newline excluded

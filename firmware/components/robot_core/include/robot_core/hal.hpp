@@ -1,6 +1,7 @@
 // The only ways the core reaches hardware: a motor output, an encoder count and a clock.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 namespace robot {
@@ -34,6 +35,14 @@ class Clock {
 public:
     virtual ~Clock() = default;
     virtual uint64_t now_us() = 0;
+};
+
+// A serial port's receive side (the lidar's UART): what has arrived since the last read.
+class ByteSource {
+public:
+    virtual ~ByteSource() = default;
+    // Up to max bytes into out, without waiting; how many.
+    virtual std::size_t read(uint8_t* out, std::size_t max) = 0;
 };
 
 // An absolute pose source: a camera, beacons or robot-sim's true pose. Optional; without one

@@ -1,4 +1,6 @@
-// Dead reckoning from encoder tick deltas with exact arc integration.
+// Dead reckoning from encoder tick deltas with exact arc integration. The raw pose is the
+// dead reckoning alone, never corrected; the pose is it seen through a map-from-odometry
+// offset that setPose and position fixes move (as ROS's map -> odom transform).
 #pragma once
 
 #include <cstdint>
@@ -26,13 +28,19 @@ public:
     }
 
     void update(int64_t dticks_left, int64_t dticks_right);
-    void set_pose(const Pose& p) { pose_ = p; pose_.theta = normalize_angle(p.theta); }
+    void set_pose(const Pose& p);
+    // The pose was `measured` when the raw pose read `raw_then`: take `gain` (0..1) of the
+    // difference to what was believed then, and keep the motion driven since.
+    void correct(const Pose& raw_then, const Pose& measured, double gain);
     const Pose& pose() const { return pose_; }
+    const Pose& raw() const { return raw_; }
 
 private:
     double rl_, rr_, b_;
     double ticks_;
-    Pose pose_{};
+    Pose raw_{};
+    Pose offset_{};  // map from odometry
+    Pose pose_{};    // offset_ ∘ raw_
 };
 
 }  // namespace robot

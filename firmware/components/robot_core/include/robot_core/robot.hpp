@@ -18,10 +18,12 @@
 #include "robot_core/follower.hpp"
 #include "robot_core/hal.hpp"
 #include "robot_core/kinematics.hpp"
+#include "robot_core/lidar.hpp"
 #include "robot_core/line_framer.hpp"
 #include "robot_core/moves.hpp"
 #include "robot_core/odometry.hpp"
 #include "robot_core/param_commands.hpp"
+#include "robot_core/pose_history.hpp"
 #include "robot_core/protocol.hpp"
 #include "robot_core/status_leds.hpp"
 #include "robot_core/test_commands.hpp"
@@ -64,6 +66,13 @@ public:
     void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
     void set_battery_sensor(BatterySensor* s);  // read now and at every step
     void set_position_fix(PositionFix* f) { fix_ = f; }  // the odometry follows its fixes
+    // The lidar's UART (lidar.hpp): read every control step; getScan serves its turns.
+    void set_lidar(ByteSource* port);
+    const Lidar* lidar() const { return lidar_ ? &*lidar_ : nullptr; }
+    const PoseHistory& history() const { return history_; }
+    // A pose measured at robot time t_us (the laptop's localizer, a fix): applied where the
+    // robot was then, with gain of the difference; false if t_us is not in the history.
+    bool apply_fix(uint64_t t_us, const Pose& measured, double gain);
     void set_network(bool booting, bool wifi) { booting_ = booting, wifi_ = wifi; }  // for the LEDs
     LedPattern led_pattern() const;
     LedFrame leds() const { return render(led_pattern(), clock_.now_us() / 1000); }
@@ -106,6 +115,8 @@ private:
     Reply path_add(const std::vector<std::string_view>& w);
     Reply path_start();
     Reply battery_reply() const;
+    Reply scan_command() const;
+    Reply correct_command(const std::vector<std::string_view>& w);
     void check_battery();
     Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
     Reply queue_leg(const Leg& leg);
@@ -144,6 +155,9 @@ private:
     Battery battery_;
     BatterySensor* battery_sensor_ = nullptr;
     PositionFix* fix_ = nullptr;
+    PoseHistory history_;            // the raw odometry of the last control steps
+    std::optional<Lidar> lidar_;
+    uint32_t corrections_ = 0;
     bool booting_ = false, wifi_ = true;
     Extension extension_;
     PoseHook pose_hook_;
