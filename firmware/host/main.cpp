@@ -212,6 +212,7 @@ int main(int argc, char** argv) {
     // Each control step runs on the io thread, when the simulated clock reaches it.
     uint64_t last_step_us = world.clock.now_us();
     sim::CrossTrack xtrack;
+    robot::PoseHistory true_history;  // simTruePose T_US
     auto control_step = [&] {
         const uint64_t now = world.clock.now_us();
         if (now == last_step_us) return;  // this instant's step already ran
@@ -228,6 +229,7 @@ int main(int argc, char** argv) {
             bot.watchdog_tripped(static_cast<uint32_t>(froze));
         }
         bot.control_step();
+        true_history.push(now, world.true_pose());
         xtrack.step(bot, world.true_pose(), now);
     };
     if (!opt.map.empty()) {
@@ -242,11 +244,16 @@ int main(int argc, char** argv) {
     sim::MapUpload upload;
     bot.set_extension([&](const std::vector<std::string_view>& w, robot::Reply& r) {
         if (w[0] == "simTruePose") {
-            if (w.size() != 1) r = robot::Reply::error("wrong number of arguments: simTruePose takes 0");
-            else {
-                const auto p = world.true_pose();
-                r = {robot::fmt(p.x) + " " + robot::fmt(p.y) + " " + robot::fmt(p.theta)};
+            // now, or at robot time T_US of the last 12.8 s (to measure a scan's estimate)
+            std::optional<robot::Pose> p;
+            if (w.size() == 1) p = world.true_pose();
+            else if (w.size() == 2) {
+                const auto t = robot::parse_number(w[1]);
+                if (t && *t >= 0 && *t <= 1.8e19) p = true_history.at(static_cast<uint64_t>(*t));
             }
+            if (w.size() > 2) r = robot::Reply::error("wrong number of arguments: simTruePose takes [T_US]");
+            else if (!p) r = robot::Reply::error("out of range: simTruePose T_US is not in the last 12.8 s");
+            else r = {robot::fmt(p->x) + " " + robot::fmt(p->y) + " " + robot::fmt(p->theta)};
             return true;
         }
         if (w[0] == "simKidnap") {

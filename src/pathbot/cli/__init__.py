@@ -16,7 +16,7 @@ from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
 from ..planning.result import OBJECTIVES
 from ..render_ascii import render
 from ..session import LogError
-from . import calibrate, generate, plot, replay
+from . import calibrate, generate, localize, plot, replay
 from .record import add_record_option, open_recorder
 
 
@@ -482,7 +482,8 @@ def cmd_send(args: argparse.Namespace) -> int:
     rec = open_recorder(args, "send")
     try:
         code = send_map(args.map, args.robot, wait=args.wait, timeout=args.timeout,
-                        shortcut_on=args.shortcut, key=key, recorder=rec)
+                        shortcut_on=args.shortcut, key=key, recorder=rec,
+                        localize=not args.no_localize)
     finally:
         if rec is not None:
             rec.close()
@@ -631,6 +632,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="seconds for all of it: connecting, upload and --wait (default 120)")
     d.add_argument("--key-file", help=KEY_HELP)
     d.add_argument("--shortcut", action="store_true", help="line-of-sight shortcut waypoints")
+    d.add_argument("--no-localize", action="store_true",
+                   help="with --wait, do not match the lidar's scans to the map (odometry alone)")
     add_record_option(d)
     d.set_defaults(func=cmd_send)
     k = sub.add_parser("keygen", help="write a new random link key (128 bits) to a key file",
@@ -643,6 +646,7 @@ def build_parser() -> argparse.ArgumentParser:
     plot.add_parser(sub)
     generate.add_parsers(sub)
     calibrate.add_parser(sub)
+    localize.add_parser(sub)
     return parser
 
 

@@ -11,6 +11,7 @@ from ..planning import plan_body, plan_waypoints, to_metres
 from ..session.events import map_event, plan_event
 from ..sim.world import walls_of
 from .client import LinkError, RobotClient
+from .localizer import RobotLocalizer, lost_text
 from .protocol import format_address
 from .stops import stop_reason
 from .telemetry import TelemetrySampler
@@ -19,12 +20,15 @@ ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
-             shortcut_on: bool = False, key: bytes | None = None, recorder=None) -> int:
+             shortcut_on: bool = False, key: bytes | None = None, recorder=None,
+             localize: bool = True) -> int:
     """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error.
 
     ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting.
     robot-sim is given the map's walls first; a real robot is not asked. A session
-    ``recorder`` gets the map, the plan, every command and, while waiting, the telemetry."""
+    ``recorder`` gets the map, the plan, every command and, while waiting, the telemetry.
+    While waiting, with ``localize``, the robot's lidar scans are matched to the map (Monte
+    Carlo localization) and the estimates sent back; a robot that is lost is stopped."""
     deadline = time.monotonic() + timeout
     doc = load_any(map_path)
     if doc.start is None or doc.goal is None:
@@ -54,7 +58,12 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
             if not wait:
                 return 0
             sampler = TelemetrySampler(c)
-            _wait_for_end(c, deadline, rec, sampler)
+            loc = None
+            if localize:
+                loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size,
+                                     on_scan=_recording(rec))
+                loc.start_at(c.pose())
+            _wait_for_end(c, deadline, rec, sampler, loc)
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
                 rec.event("telemetry", **sampler.event(status))
@@ -73,16 +82,46 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     return 0 if state == "arrived" and dist <= tol else 1
 
 
-def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler) -> dict[str, str]:
+def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
+                  loc: RobotLocalizer | None = None) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
-    poll is a telemetry sample for the recorder (with robot-sim's true pose)."""
+    status poll is a telemetry sample for the recorder (with robot-sim's true pose). With a
+    localizer, every new scan is matched in between, and a robot lost for 3 scans is stopped."""
+    lost = 0
+    next_status = 0.0
     while True:
-        status = c.status()
-        if rec is not None:
-            rec.event("telemetry", **sample.event(status))
-        if status.get("state", "") in ENDED or time.monotonic() + 0.1 >= deadline:
-            return status
-        time.sleep(0.1)
+        est = loc.poll() if loc is not None and loc.available is not False else None
+        if loc is not None and loc.available is False and loc.problem:
+            print(f"warning: {loc.problem}", file=sys.stderr)
+            loc.problem = ""
+        if est is not None:
+            lost = lost + 1 if est.status == "lost" else 0
+            if lost == 3:
+                c.stop()
+                print(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind",
+                      file=sys.stderr)
+        now = time.monotonic()
+        if now >= next_status or (est is None and loc is None):
+            next_status = now + 0.1
+            status = c.status()
+            if rec is not None:
+                rec.event("telemetry", **sample.event(status))
+            if status.get("state", "") in ENDED or now + 0.1 >= deadline:
+                return status
+        if est is None:
+            time.sleep(0.01 if loc is not None and loc.available else 0.1)
+
+
+def _recording(rec):
+    """The localizer's hook that logs each scan and estimate (docs/SESSION_LOG.md)."""
+    if rec is None:
+        return None
+    from ..session.events import estimate_event, scan_event
+
+    def on_scan(scan, est) -> None:
+        rec.event("scan", **scan_event(scan))
+        rec.event("estimate", **estimate_event(est))
+    return on_scan
 
 
 def _pose_of(status: dict[str, str]) -> tuple[float, float, float] | None:

@@ -72,6 +72,18 @@ def telemetry_event(status: dict[str, str], true: tuple[float, float, float] | N
     return out
 
 
+def scan_event(scan) -> dict[str, Any]:
+    """A lidar turn (localize.Scan): its number, robot time, raw odometry and 360 ranges in mm."""
+    return {"seq": scan.seq, "stamp_us": scan.stamp_us, "raw": list(scan.raw),
+            "ranges_mm": [int(round(r * 1000)) for r in scan.ranges]}
+
+
+def estimate_event(est) -> dict[str, Any]:
+    """The localizer's answer for that scan (localize.Estimate)."""
+    return {"x": est.x, "y": est.y, "theta": est.theta, "sd_xy": est.sd_xy, "sd_theta": est.sd_theta,
+            "fit": est.fit, "particles": est.particles, "status": est.status, "stamp_us": est.stamp_us}
+
+
 class ExploreEvents:
     """The ``explore`` events of one exploration: after each step, where the robot is (metres),
     the walls it learned since the last event, its plan and its counts."""

@@ -65,6 +65,8 @@ class Recorder:
             line = "auth <nonce> <tag>"
             if reply is not None and reply.startswith("ok "):
                 reply = "ok <proof>"
+        if line == "getScan" and reply is not None:  # the turn itself is its own scan event
+            reply = f"<scan {reply.split(' ', 1)[0]}>"
         self.event("command", line=line, reply=reply, error=error, ms=round(seconds * 1000, 3))
 
     def close(self, **summary: Any) -> None:

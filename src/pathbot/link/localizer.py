@@ -1,0 +1,96 @@
+"""The laptop's localizer on a live robot: each new scan through Monte Carlo localization,
+and the estimate sent back (``correctPose``, tagged with the scan's robot time)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+from ..localize import Estimate, LikelihoodField, MclParams, MonteCarlo, Scan, ScanError, parse_scan
+from ..localize.mcl import LOCALIZED
+from .client import RobotError
+
+NO_LIDAR = "the robot has no lidar: driving on odometry alone"
+
+
+@dataclass
+class LocalizerStats:
+    """What a run of the localizer did, for the CLI, the window and the benchmarks."""
+
+    updates: int = 0
+    skipped: int = 0           # scans the robot made that were never read (the laptop was busy)
+    corrections: int = 0
+    refused: int = 0           # corrections the robot refused (too old)
+    update_ms: list[float] = field(default_factory=list)
+
+
+class RobotLocalizer:
+    """Feeds one robot's scans to a ``MonteCarlo`` on the map ``walls`` and corrects the robot.
+
+    ``request`` is a client's request function (one line in, its reply out). Call ``poll``
+    as often as you like: it reads the newest scan only, so it skips scans, never lags."""
+
+    def __init__(self, request: Callable[[str], str], walls: Sequence[Sequence[bool]], cell_size: float,
+                 params: MclParams | None = None, seed: int = 0, correct: bool = True,
+                 on_scan: Callable[[Scan, Estimate], None] | None = None) -> None:
+        self.request = request
+        self.mcl = MonteCarlo(LikelihoodField(walls, cell_size), params, seed)
+        self.correct = correct
+        self.on_scan = on_scan
+        self.stats = LocalizerStats()
+        self.available: bool | None = None  # unknown until the first getScan
+        self.problem = ""                   # why there is no estimate (no lidar, stalled ...)
+        self.last_seq: int | None = None
+        self.scan: Scan | None = None
+
+    @property
+    def estimate(self) -> Estimate | None:
+        return self.mcl.estimate
+
+    def start_at(self, pose: tuple[float, float, float]) -> None:
+        self.mcl.start_at(pose)
+        self.last_seq = None
+
+    def start_global(self) -> None:
+        self.mcl.start_global()
+        self.last_seq = None
+
+    def poll(self) -> Estimate | None:
+        """One getScan; with a new turn, update and (when localized) correct the robot.
+        Returns the new estimate, or None when there was no new scan."""
+        try:
+            scan = parse_scan(self.request("getScan"))
+        except RobotError as e:
+            self.available = e.reason != "no lidar"
+            self.problem = NO_LIDAR if not self.available else f"lidar: {e.reason}"
+            return None
+        except ScanError as e:
+            self.problem = f"lidar: {e}"
+            return None
+        self.available, self.problem = True, ""
+        if scan.seq == self.last_seq:
+            return None
+        if self.last_seq is not None and scan.seq > self.last_seq + 1:
+            self.stats.skipped += scan.seq - self.last_seq - 1
+        self.last_seq = scan.seq
+        t0 = time.perf_counter()
+        est = self.mcl.update(scan)
+        self.stats.update_ms.append((time.perf_counter() - t0) * 1000)
+        self.stats.updates += 1
+        self.scan = scan
+        if self.correct and est.status == LOCALIZED:
+            try:
+                self.request(f"correctPose {est.stamp_us} {est.x:.5f} {est.y:.5f} {est.theta:.5f}")
+                self.stats.corrections += 1
+            except RobotError:
+                self.stats.refused += 1  # the scan is older than the robot's pose history
+        if self.on_scan is not None:
+            self.on_scan(scan, est)
+        return est
+
+
+def lost_text(est: Estimate) -> str:
+    """Why an estimate counts as lost, in words."""
+    return (f"only {est.fit:.0%} of the lidar's returns fit the map around the estimate "
+            f"({est.x:.2f}, {est.y:.2f})")

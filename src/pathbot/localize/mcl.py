@@ -1,0 +1,202 @@
+"""Monte Carlo localization as Nav2's AMCL does it: the odometry motion model, a likelihood
+field, low-variance resampling, KLD-sampling for the particle count, and augmented MCL's
+random particles when the fit drops (recovery from a kidnapping, global localization)."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from .field import LikelihoodField
+from .motion import sample_odometry, wrap
+from .scan import Scan
+
+LOCALIZED, UNCERTAIN, LOST = "localized", "uncertain", "lost"
+
+
+@dataclass
+class MclParams:
+    """The filter's settings; the defaults fit robot-sim's LD06 and uncalibrated wheels."""
+
+    min_particles: int = 200
+    max_particles: int = 3000
+    global_particles: int = 20000    # the first cloud of a global localization
+    beams: int = 60                  # returns used per scan
+    sigma_hit: float = 0.03          # m, the spread of a return around its wall
+    z_hit: float = 0.9
+    z_rand: float = 0.1              # a return that fits nothing (people, glass), over 12 m
+    max_range: float = 12.0
+    alphas: tuple[float, float, float, float] = (0.02, 0.01, 0.01, 0.005)
+    kld_err: float = 0.02            # KLD-sampling: the bound on the error of the sample set ...
+    kld_z: float = 2.33              # ... with this quantile (99 %)
+    bin_xy: float = 0.1              # m, the KLD histogram's cells
+    bin_theta: float = math.radians(10)
+    alpha_slow: float = 0.001        # augmented MCL's long- and short-term fit averages
+    alpha_fast: float = 0.1
+    inlier: float = 0.1              # m: a return this close to a wall fits the map
+    lost_fit: float = 0.5            # below this share of fitting returns the robot is lost
+    localized_xy: float = 0.05       # m and rad: the spread that counts as localized
+    localized_theta: float = math.radians(4)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """The filter's answer after a scan: the pose, its spread, how well the scan fits."""
+
+    x: float
+    y: float
+    theta: float
+    sd_xy: float       # m, the larger axis of the position's spread
+    sd_theta: float    # rad
+    fit: float         # share of the scan's returns within `inlier` of a wall, from the pose
+    particles: int
+    status: str        # localized, uncertain or lost
+    stamp_us: int      # robot time of the scan it comes from
+
+    @property
+    def pose(self) -> tuple[float, float, float]:
+        return self.x, self.y, self.theta
+
+
+class MonteCarlo:
+    """A particle filter on one map; feed it scans in order with ``update``."""
+
+    def __init__(self, field: LikelihoodField, params: MclParams | None = None, seed: int = 0) -> None:
+        self.field = field
+        self.p = params or MclParams()
+        self.rng = np.random.default_rng(seed)
+        self.particles = np.zeros((0, 3))
+        self.weights = np.zeros(0)
+        self.last_raw: tuple[float, float, float] | None = None
+        self.w_slow = self.w_fast = 0.0
+        self.estimate: Estimate | None = None
+
+    # -- starts ---------------------------------------------------------------------------
+    def start_at(self, pose: tuple[float, float, float], sd_xy: float = 0.05,
+                 sd_theta: float = math.radians(5)) -> None:
+        """A cloud around a known start (setPose, RViz's pose estimate)."""
+        n = self.p.max_particles
+        self.particles = np.column_stack([
+            self.rng.normal(pose[0], sd_xy, n), self.rng.normal(pose[1], sd_xy, n),
+            wrap(self.rng.normal(pose[2], sd_theta, n))])
+        self._reset_weights()
+
+    def start_global(self) -> None:
+        """An unknown start: particles everywhere in free space, every heading."""
+        self.particles = self._random(self.p.global_particles)
+        self._reset_weights()
+
+    def _reset_weights(self) -> None:
+        self.weights = np.full(len(self.particles), 1.0 / len(self.particles))
+        self.w_slow = self.w_fast = 0.0
+        self.last_raw = None
+        self.estimate = None
+
+    def _random(self, n: int) -> np.ndarray:
+        cells = self.field.free_cells()
+        pick = cells[self.rng.integers(0, len(cells), n)]
+        s = self.field.cell_size
+        return np.column_stack([(pick[:, 0] + self.rng.random(n)) * s, (pick[:, 1] + self.rng.random(n)) * s,
+                                self.rng.uniform(-math.pi, math.pi, n)])
+
+    # -- the update -----------------------------------------------------------------------
+    def update(self, scan: Scan) -> Estimate:
+        """Move by the odometry since the last scan, weigh by this one, resample."""
+        if len(self.particles) == 0:
+            raise RuntimeError("start the filter first (start_at or start_global)")
+        if self.last_raw is not None:
+            sample_odometry(self.particles, self.last_raw, scan.raw, self.p.alphas, self.rng)
+        self.last_raw = scan.raw
+        angles, ranges = scan.beams(self.p.beams, self.p.max_range)
+        if len(ranges) < 5:  # nothing to weigh by: keep the motion, report what is known
+            self.estimate = self._estimate(scan, angles, ranges, fit=0.0)
+            return self.estimate
+        loglik = self._loglik(self.particles, angles, ranges)
+        per_beam = np.exp(loglik / len(ranges))  # comparable whatever the beam count
+        w_avg = float(np.dot(self.weights, per_beam))
+        w = self.weights * np.exp(loglik - loglik.max())
+        self.weights = w / w.sum()
+        self._track_fit(w_avg)
+        est = self._estimate(scan, angles, ranges, self._fit(self._mean(), angles, ranges))
+        self.estimate = est
+        self._resample()
+        return est
+
+    def _loglik(self, particles: np.ndarray, angles: np.ndarray, ranges: np.ndarray) -> np.ndarray:
+        th = particles[:, 2:3] + angles[None, :]
+        x = particles[:, 0:1] + ranges[None, :] * np.cos(th)
+        y = particles[:, 1:2] + ranges[None, :] * np.sin(th)
+        d = self.field.distance(x, y)
+        p = self.p.z_hit * np.exp(-0.5 * (d / self.p.sigma_hit) ** 2) + self.p.z_rand / self.p.max_range
+        logp = np.log(p).sum(axis=1)
+        return np.where(self.field.blocked(particles[:, 0], particles[:, 1]), logp - 50.0, logp)
+
+    def _track_fit(self, w_avg: float) -> None:
+        if self.w_slow == 0.0:
+            self.w_slow = self.w_fast = w_avg
+        else:
+            self.w_slow += self.p.alpha_slow * (w_avg - self.w_slow)
+            self.w_fast += self.p.alpha_fast * (w_avg - self.w_fast)
+
+    def _resample(self) -> None:
+        """Low-variance resampling to the KLD count, with random particles when the short-term
+        fit falls below the long-term one (augmented MCL)."""
+        n_max = self.p.max_particles
+        step = 1.0 / n_max
+        u = self.rng.random() * step + step * np.arange(n_max)
+        picks = np.minimum(np.searchsorted(np.cumsum(self.weights), u), len(self.weights) - 1)
+        picks = self.rng.permutation(picks)  # so that any prefix is a fair sample
+        candidates = self.particles[picks]
+        n = self._kld_count(candidates)
+        new = candidates[:n].copy()
+        inject = max(0.0, 1.0 - self.w_fast / self.w_slow) if self.w_slow > 0 else 0.0
+        if inject > 0.0:
+            mask = self.rng.random(n) < inject
+            if mask.any():
+                new[mask] = self._random(int(mask.sum()))
+        self.particles = new
+        self.weights = np.full(n, 1.0 / n)
+
+    def _kld_count(self, candidates: np.ndarray) -> int:
+        """The smallest prefix whose size meets the KLD bound for the bins it fills."""
+        keys = np.floor(candidates / [self.p.bin_xy, self.p.bin_xy, self.p.bin_theta]).astype(np.int64)
+        _, first = np.unique(keys, axis=0, return_index=True)
+        occupied = np.zeros(len(candidates), dtype=np.int64)
+        occupied[first] = 1
+        k = np.cumsum(occupied)  # bins filled by the first m + 1 candidates
+        z, eps = self.p.kld_z, self.p.kld_err
+        km1 = np.maximum(k - 1, 1).astype(np.float64)
+        a = 2.0 / (9.0 * km1)
+        need = km1 / (2 * eps) * (1.0 - a + np.sqrt(a) * z) ** 3
+        need = np.clip(need, self.p.min_particles, self.p.max_particles)
+        ok = np.nonzero(np.arange(1, len(candidates) + 1) >= need)[0]
+        return int(ok[0]) + 1 if len(ok) else len(candidates)
+
+    # -- the answer -----------------------------------------------------------------------
+    def _mean(self) -> tuple[float, float, float]:
+        w, pts = self.weights, self.particles
+        th = math.atan2(float(np.dot(w, np.sin(pts[:, 2]))), float(np.dot(w, np.cos(pts[:, 2]))))
+        return float(np.dot(w, pts[:, 0])), float(np.dot(w, pts[:, 1])), th
+
+    def _fit(self, pose: tuple[float, float, float], angles: np.ndarray, ranges: np.ndarray) -> float:
+        x, y, th = pose
+        d = self.field.distance(x + ranges * np.cos(th + angles), y + ranges * np.sin(th + angles))
+        return float(np.mean(d < self.p.inlier)) if len(d) else 0.0
+
+    def _estimate(self, scan: Scan, angles: np.ndarray, ranges: np.ndarray, fit: float) -> Estimate:
+        x, y, th = self._mean()
+        w, pts = self.weights, self.particles
+        dx, dy = pts[:, 0] - x, pts[:, 1] - y
+        cov = np.array([[np.dot(w, dx * dx), np.dot(w, dx * dy)], [np.dot(w, dx * dy), np.dot(w, dy * dy)]])
+        sd_xy = math.sqrt(max(float(np.linalg.eigvalsh(cov)[-1]), 0.0))
+        r = math.hypot(float(np.dot(w, np.cos(pts[:, 2]))), float(np.dot(w, np.sin(pts[:, 2]))))
+        sd_th = math.sqrt(max(-2.0 * math.log(max(r, 1e-12)), 0.0))
+        if fit < self.p.lost_fit and len(ranges) >= 5:
+            status = LOST
+        elif sd_xy <= self.p.localized_xy and sd_th <= self.p.localized_theta:
+            status = LOCALIZED
+        else:
+            status = UNCERTAIN
+        return Estimate(x, y, th, sd_xy, sd_th, fit, len(pts), status, scan.stamp_us)
