@@ -330,14 +330,17 @@ class RobotClient:
             self._ok(line)
         return True
 
-    def send_path(self, points: list[tuple[float, float]], start: bool = True) -> None:
-        """Pose at the first point facing the first segment, upload the rest, auto mode, start."""
+    def send_path(self, points: list[tuple[float, float]], start: bool = True, set_start: bool = True) -> None:
+        """Pose at the first point facing the first segment, upload the rest, auto mode, start.
+        Without ``set_start`` the robot keeps its pose and drives every point from there."""
         if not points:
             raise ValueError("empty path")
         self.set_mode("auto")
-        x0, y0 = points[0]
-        self.set_pose(x0, y0, P.start_heading(points))
-        for line in P.path_commands(points[1:] if len(points) > 1 else points):
+        if set_start:
+            x0, y0 = points[0]
+            self.set_pose(x0, y0, P.start_heading(points))
+        rest = points[1:] if len(points) > 1 and set_start else points
+        for line in P.path_commands(rest):
             self._ok(line)
         if start:
             self.path_start()

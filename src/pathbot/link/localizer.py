@@ -91,6 +91,9 @@ class RobotLocalizer:
 
 
 def lost_text(est: Estimate) -> str:
-    """Why an estimate counts as lost, in words."""
-    return (f"only {est.fit:.0%} of the lidar's returns fit the map around the estimate "
-            f"({est.x:.2f}, {est.y:.2f})")
+    """Why an estimate is not good enough to drive by, in words."""
+    if est.status == "lost":
+        return (f"only {est.fit:.0%} of the lidar's returns fit the map around the estimate "
+                f"({est.x:.2f}, {est.y:.2f})")
+    return (f"the estimate is uncertain: spread {est.sd_xy * 100:.1f} cm, "
+            f"{est.fit:.0%} of the returns fit the map")

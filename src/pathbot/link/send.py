@@ -17,6 +17,7 @@ from .stops import stop_reason
 from .telemetry import TelemetrySampler
 
 ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
+LOST_SCANS = 4  # scans in a row not localized (0.4 s): stop rather than drive blind
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
@@ -63,7 +64,7 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
                 loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size,
                                      on_scan=_recording(rec))
                 loc.start_at(c.pose())
-            _wait_for_end(c, deadline, rec, sampler, loc)
+            _wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
                 rec.event("telemetry", **sampler.event(status))
@@ -82,12 +83,53 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     return 0 if state == "arrived" and dist <= tol else 1
 
 
+def _replan(doc, est, shortcut_on: bool) -> list[tuple[float, float]] | None:
+    """The robot's way on to the goal from where the localizer found it (metres), or None."""
+    cell = (int(est.x / doc.cell_size), int(est.y / doc.cell_size))
+    r = plan_body(doc.grid, cell, doc.goal, doc.options, doc.robot.body(doc.cell_size))
+    if not r.found:
+        return None
+    return to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)[1:] or None
+
+
+def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan,
+             robot_seconds: float = 30.0) -> bool:
+    """The robot stands, lost: localize (globally, once the cloud is nowhere near) until it
+    is found again and its pose agrees, then drive on from there. False if not found in
+    ``robot_seconds`` of the robot's clock."""
+    first = None
+    found = 0
+    while time.monotonic() < deadline:
+        est = loc.poll()
+        if est is None:
+            time.sleep(0.01)
+            continue
+        first = est.stamp_us if first is None else first
+        if (est.stamp_us - first) / 1e6 > robot_seconds:
+            return False
+        found = found + 1 if est.status == "localized" else 0
+        if found >= 10:  # ten corrections in: the robot's own pose has followed
+            x, y, _ = c.pose()
+            if math.hypot(x - est.x, y - est.y) < 0.02:
+                break
+    else:
+        return False
+    points = replan(est)
+    if not points:
+        return False
+    print(f"found again at {est.x:.2f} {est.y:.2f}: driving on to the goal", file=sys.stderr)
+    c.send_path(points, set_start=False)
+    return True
+
+
 def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
-                  loc: RobotLocalizer | None = None) -> dict[str, str]:
+                  loc: RobotLocalizer | None = None, replan=None) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
     status poll is a telemetry sample for the recorder (with robot-sim's true pose). With a
-    localizer, every new scan is matched in between, and a robot lost for 3 scans is stopped."""
+    localizer, every new scan is matched in between; a robot not localized for LOST_SCANS
+    scans is stopped and, once found again (with ``replan``), sent on (three times at most)."""
     lost = 0
+    recoveries = 0
     next_status = 0.0
     while True:
         est = loc.poll() if loc is not None and loc.available is not False else None
@@ -95,11 +137,14 @@ def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler
             print(f"warning: {loc.problem}", file=sys.stderr)
             loc.problem = ""
         if est is not None:
-            lost = lost + 1 if est.status == "lost" else 0
-            if lost == 3:
+            lost = lost + 1 if est.status != "localized" else 0
+            if lost == LOST_SCANS:
                 c.stop()
                 print(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind",
                       file=sys.stderr)
+                if replan is not None and recoveries < 3 and _recover(c, loc, deadline, replan):
+                    recoveries += 1
+                    lost = 0
         now = time.monotonic()
         if now >= next_status or (est is None and loc is None):
             next_status = now + 0.1

@@ -37,6 +37,10 @@ class MclParams:
     alpha_fast: float = 0.1
     inlier: float = 0.1              # m: a return this close to a wall fits the map
     lost_fit: float = 0.5            # below this share of fitting returns the robot is lost
+    good_fit: float = 0.8            # localized needs at least this share, and a tight cloud
+    anneal: float = 30.0             # a global start weighs scans this much softer at first ...
+    anneal_decay: float = 0.85       # ... and sharper by this factor each scan, down to 1
+    lost_scans: int = 3              # lost this many scans in a row: start again globally
     localized_xy: float = 0.05       # m and rad: the spread that counts as localized
     localized_theta: float = math.radians(4)
 
@@ -72,6 +76,9 @@ class MonteCarlo:
         self.last_raw: tuple[float, float, float] | None = None
         self.w_slow = self.w_fast = 0.0
         self.estimate: Estimate | None = None
+        self.temper = 1.0   # the scan's log-likelihood is divided by this (annealing)
+        self.lost = 0       # lost scans in a row
+        self.restarts = 0   # global restarts after being lost
 
     # -- starts ---------------------------------------------------------------------------
     def start_at(self, pose: tuple[float, float, float], sd_xy: float = 0.05,
@@ -84,15 +91,19 @@ class MonteCarlo:
         self._reset_weights()
 
     def start_global(self) -> None:
-        """An unknown start: particles everywhere in free space, every heading."""
+        """An unknown start: particles everywhere in free space, every heading, weighed
+        softly at first so that the hypotheses near the truth survive until they stand out."""
         self.particles = self._random(self.p.global_particles)
         self._reset_weights()
+        self.temper = self.p.anneal
 
     def _reset_weights(self) -> None:
         self.weights = np.full(len(self.particles), 1.0 / len(self.particles))
         self.w_slow = self.w_fast = 0.0
         self.last_raw = None
         self.estimate = None
+        self.temper = 1.0
+        self.lost = 0
 
     def _random(self, n: int) -> np.ndarray:
         cells = self.field.free_cells()
@@ -116,12 +127,20 @@ class MonteCarlo:
         loglik = self._loglik(self.particles, angles, ranges)
         per_beam = np.exp(loglik / len(ranges))  # comparable whatever the beam count
         w_avg = float(np.dot(self.weights, per_beam))
-        w = self.weights * np.exp(loglik - loglik.max())
+        w = self.weights * np.exp((loglik - loglik.max()) / self.temper)
         self.weights = w / w.sum()
         self._track_fit(w_avg)
         est = self._estimate(scan, angles, ranges, self._fit(self._mean(), angles, ranges))
         self.estimate = est
-        self._resample()
+        self.temper = max(1.0, self.temper * self.p.anneal_decay)
+        self.lost = self.lost + 1 if est.status == LOST else 0
+        if self.lost >= self.p.lost_scans:  # the cloud is nowhere near: look everywhere again
+            raw = self.last_raw
+            self.start_global()
+            self.last_raw = raw
+            self.restarts += 1
+        else:
+            self._resample()
         return est
 
     def _loglik(self, particles: np.ndarray, angles: np.ndarray, ranges: np.ndarray) -> np.ndarray:
@@ -195,7 +214,8 @@ class MonteCarlo:
         sd_th = math.sqrt(max(-2.0 * math.log(max(r, 1e-12)), 0.0))
         if fit < self.p.lost_fit and len(ranges) >= 5:
             status = LOST
-        elif sd_xy <= self.p.localized_xy and sd_th <= self.p.localized_theta:
+        elif (sd_xy <= self.p.localized_xy and sd_th <= self.p.localized_theta and self.temper <= 1.0
+              and fit >= self.p.good_fit):
             status = LOCALIZED
         else:
             status = UNCERTAIN
