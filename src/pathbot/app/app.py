@@ -34,6 +34,7 @@ from .history import History
 from .input import InputMixin
 from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
+from .localization import Localization
 from .panel import PANEL_W, TURN_SPEED, Panel
 from .plan_worker import PlanWorker
 from .recording import SessionControls
@@ -118,6 +119,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
                            self.doc.options)
         self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status,  # Tuning, Plots, Faults
                                 resync_world=lambda: setattr(self, "world_sent", None))
+        self.localization = Localization(self.link, self.set_status)  # the lidar and its localizer
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
         self.generated = 0  # Generate's seed: a new map each press
         self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's
@@ -301,6 +303,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         v = self.view
         return (self.status_key, self.status_error, id(self.result), id(self.telemetry),
                 len(self.reported_trail), v.ox, v.oy, v.scale, id(v.image), v.dirty,
+                self.localization.version, self.localization.drag,
                 self.show_legend, self.cursor_text(), self.link_state, self.size)
 
     def frame_stats(self) -> tuple[float, float]:
@@ -324,6 +327,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.update_explore(dt)
         rec = self.session.recording
         for ev in self.link.events():
+            if self.localization.on_link_event(ev):
+                continue
             if ev.kind == "telemetry":
                 rec.on_telemetry(ev.data)
             elif ev.kind == "done" and ev.data["name"] == "send path":
@@ -342,6 +347,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
             self.send_drive(again)
         self.light_drive_buttons()
         self.tools.update()
+        self.localization.update(self.doc, self.telemetry)
 
     def follow_robot(self) -> None:
         """Centre the view on the robot: its reported pose when connected, else the disc."""
@@ -452,6 +458,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
             pygame.draw.circle(self.screen, C.REPORTED, (cx, cy), r, 2)
             pygame.draw.line(self.screen, C.REPORTED, (cx, cy),
                              (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
+        self.localization.draw(self.screen, self.view, self.doc.cell_size,
+                               self.telemetry.get("true") if self.telemetry else None)
         self.draw_contact()
         if self.show_legend:
             draw_legend(self.screen, self.small_font, self.view.area)

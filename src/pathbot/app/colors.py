@@ -39,3 +39,6 @@ EXPLORED_OVER = bytes(i + len(COST_RAMP) if 6 <= i < 6 + len(COST_RAMP) else I_E
 PLOT_AXIS, PLOT_GRID, PLOT_TEXT = (150, 150, 160), (60, 62, 70), (220, 220, 225)
 PLOT_LEFT, PLOT_RIGHT = (90, 170, 250), (250, 150, 70)
 PLOT_OTHER, PLOT_BATTERY = (120, 220, 120), (230, 210, 90)
+PARTICLE = (20, 150, 160)     # the localizer's particles, its estimate and its spread: teal
+SCAN = (230, 50, 120)         # the lidar's returns, drawn from the estimate
+TRUE_POSE = (90, 90, 90)      # robot-sim's true pose: grey, apart from what the robot believes

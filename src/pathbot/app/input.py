@@ -46,6 +46,10 @@ class InputMixin:
             self.on_robot_picked(self.finder.pick(event))
         if consumed:
             return
+        animation_p = event.type == pygame.KEYDOWN and event.key == pygame.K_p and self.animating
+        if not animation_p and not self.typing() and self.localization.handle(
+                event, self.view, self.doc.cell_size):
+            return
         if event.type in (pygame.KEYDOWN, pygame.KEYUP):
             self.on_key(event)
         elif event.type in (pygame.MOUSEBUTTONDOWN, pygame.MOUSEBUTTONUP, pygame.MOUSEMOTION,

@@ -127,6 +127,7 @@ class RobotLinkMixin:
         elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] == "placed":
             self.set_status("robot_placed")
         elif ev.kind == "done" and ev.data["name"] == "send path":
+            self.localization.follow_robot()
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
             self.set_status("path_sent", n=len(ev.data["result"]))
@@ -138,6 +139,7 @@ class RobotLinkMixin:
         speed = self.manual_speed
         if speed is not None:
             self.link.call("speed", lambda c: c.set_wheel_speed(speed))
+        self.localization.start(self.doc)
         where = format_address(data["host"], data["port"])
         self.show_link("connected", where=where)
         self.set_status("connected", where=where)
@@ -145,6 +147,7 @@ class RobotLinkMixin:
     def _on_disconnected(self, data: dict) -> None:
         reason = data.get("reason", "")
         lost = "user" not in reason
+        self.localization.stop()
         self.show_link("lost" if lost else "not connected")
         self.telemetry = {}
         self.held.cmd = None
@@ -167,9 +170,11 @@ class RobotLinkMixin:
         st = data["status"]
         mode, state = st.get("mode", "?"), st.get("state", "?")
         why = self.stop_words(st) if state in ("blocked", "fault", "stopped") else ""
+        where = self.localization.status_words()
         self.panel.link_state.set_text(ui("link.telemetry"), text_kwargs={
             "ms": f"{data['rtt'] * 1000:.1f}", "mode": word("robot_mode", mode),
-            "state": word("robot_state", state) + (f" ({why})" if why else "")})
+            "state": (word("robot_state", state) + (f" ({why})" if why else "")
+                      + (f", {where}" if where else ""))})
         self._robot_news(mode, state, st)
 
     def stop_words(self, status: dict) -> str:

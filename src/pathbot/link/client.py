@@ -330,7 +330,8 @@ class RobotClient:
             self._ok(line)
         return True
 
-    def send_path(self, points: list[tuple[float, float]], start: bool = True, set_start: bool = True) -> None:
+    def send_path(self, points: list[tuple[float, float]], start: bool = True,
+                  set_start: bool = True) -> None:
         """Pose at the first point facing the first segment, upload the rest, auto mode, start.
         Without ``set_start`` the robot keeps its pose and drives every point from there."""
         if not points:

@@ -19,7 +19,7 @@ from .telemetry import TelemetrySampler, parse_telemetry
 @dataclass
 class LinkEvent:
     """What the worker reports: kind is connected, disconnected, telemetry, sample (getTelemetry,
-    while ``fast_interval`` is set), done or error."""
+    while ``fast_interval`` is set), tick (the ``ticker``'s results), done or error."""
 
     kind: str
     data: dict[str, Any] = field(default_factory=dict)
@@ -32,6 +32,9 @@ class LinkWorker:
         self.poll_interval = poll_interval
         # getTelemetry this often (seconds) while a live plot is open; None: not polled
         self.fast_interval: float | None = None
+        # (interval, name, fn): fn(client) this often on the worker thread (the localizer);
+        # a result that is not None is reported as a ``tick`` event with that name
+        self.ticker: tuple[float, str, Callable[[RobotClient], Any]] | None = None
         self.timeout = timeout
         self._sampler: TelemetrySampler | None = None  # asks robot-sim only for its true pose
         self._jobs: queue.Queue = queue.Queue()
@@ -93,10 +96,11 @@ class LinkWorker:
             self._emit("disconnected", reason=reason)
 
     def _run(self) -> None:
-        next_poll = next_fast = time.monotonic()
+        next_poll = next_fast = next_tick = time.monotonic()
         while not self._stop.is_set():
-            fast = self.fast_interval
+            fast, ticker = self.fast_interval, self.ticker
             due = min(next_poll, next_fast) if fast else next_poll
+            due = min(due, next_tick) if ticker else due
             wait = max(0.0, due - time.monotonic()) if self._client else None
             try:
                 job, arg = self._jobs.get(timeout=wait)
@@ -109,6 +113,9 @@ class LinkWorker:
             if self._client is not None and fast and time.monotonic() >= next_fast:
                 self._safely("sample", None)  # the compact telemetry a plot draws
                 next_fast = time.monotonic() + fast
+            if self._client is not None and ticker and time.monotonic() >= next_tick:
+                self._safely("tick", ticker)
+                next_tick = time.monotonic() + ticker[0]
             if self._client is not None and time.monotonic() >= next_poll:
                 self._safely("poll", None)  # telemetry, also between a stream of jobs
                 next_poll = time.monotonic() + self.poll_interval
@@ -150,6 +157,11 @@ class LinkWorker:
             if self._client is None:
                 raise LinkError(f"{name}: not connected")
             self._emit("done", name=name, result=fn(self._client))
+        elif job == "tick" and self._client is not None:
+            _, name, fn = arg
+            result = fn(self._client)
+            if result is not None:
+                self._emit("tick", name=name, result=result)
         elif job == "sample" and self._client is not None:
             try:
                 self._emit("sample", **parse_telemetry(self._client.request("getTelemetry")))

@@ -4,7 +4,7 @@
 model, ``mcl`` the particle filter. No pygame and no sockets: ``link.localizer`` feeds it."""
 
 from .field import LikelihoodField
-from .mcl import Estimate, MonteCarlo, MclParams
+from .mcl import Estimate, MclParams, MonteCarlo
 from .scan import Scan, ScanError, parse_scan
 
 __all__ = ["Estimate", "LikelihoodField", "MclParams", "MonteCarlo", "Scan", "ScanError", "parse_scan"]
