@@ -46,7 +46,7 @@ def drive(exe: str, doc, points, scale: float) -> tuple[float, dict]:
         port = int(p.stdout.readline().split()[1])
         with RobotClient("127.0.0.1", port, timeout=20) as c:
             c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
-            return timed_drive(c, points)
+            return timed_drive(c, points, walls=walls_of(doc.grid), cell_size=doc.cell_size)
     finally:
         p.kill()
         p.wait()

@@ -157,7 +157,7 @@ def test_robot_sim_drives_the_plan_in_the_predicted_time(objective):
     try:
         with RobotClient(sim.host, sim.port, timeout=10) as c:
             assert c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
-            measured, status = timed_drive(c, points)
+            measured, status = timed_drive(c, points, walls=walls_of(doc.grid), cell_size=doc.cell_size)
     finally:
         sim.stop()
     assert status["state"] == "arrived" and status["collisions"] == "0", status

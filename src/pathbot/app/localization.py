@@ -57,7 +57,7 @@ class Localization:
         def begin(c: RobotClient) -> str:
             loc = RobotLocalizer(c.request, walls, size)
             loc.start_at(c.pose())
-            self.loc = loc
+            self.loc, self.not_localized = loc, 0
             self.link.ticker = (TICK_S, "localize", self._tick)
             return "started"
         self.link.call("localize.start", begin)
@@ -91,20 +91,19 @@ class Localization:
             pts = pts[np.linspace(0, len(pts) - 1, SHOWN_PARTICLES).astype(int)]
         return Snapshot(est, pts[:, :2].copy(), loc.scan.points(est.pose))
 
-    def follow_robot(self) -> None:
-        """The robot was placed (Send path's setPose): the cloud starts again where it is."""
-        def place(c: RobotClient) -> str:
-            if self.loc is not None:
-                self.loc.start_at(c.pose())
-            return "placed"
+    def place_at_robot(self, c: RobotClient) -> None:
+        """On the link thread, right after the robot was placed (Send path's setPose): the
+        cloud starts again where the robot now believes it is."""
         if self.loc is not None:
-            self.link.call("localize.pose", place)
+            self.loc.start_at(c.pose())
+            self.not_localized = 0
 
     def set_pose(self, x: float, y: float, theta: float) -> None:
         """A pose estimate from the user (metres, radians): the cloud starts again there."""
         def place(_c: RobotClient) -> str:
             if self.loc is not None:
                 self.loc.start_at((x, y, theta))
+                self.not_localized = 0
             return "placed"
         self.link.call("localize.pose", place)
         self.say("pose_estimate", x=f"{x:.2f}", y=f"{y:.2f}", deg=f"{math.degrees(theta):.0f}")

@@ -78,7 +78,13 @@ class RobotLinkMixin:
             return
         points = self.path_metres()
         self.sync_world()
-        self.robot_call("send path", lambda c: c.send_path(points, start=False) or points)
+        place = self.localization.place_at_robot  # in the same job: no scan is matched between
+
+        def send(c) -> list[tuple[float, float]]:
+            c.send_path(points, start=False)
+            place(c)
+            return points
+        self.robot_call("send path", send)
 
     def sync_world(self) -> None:
         """robot-sim drives in the map the window shows: after an edit, New or Open, and on
@@ -127,7 +133,6 @@ class RobotLinkMixin:
         elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] == "placed":
             self.set_status("robot_placed")
         elif ev.kind == "done" and ev.data["name"] == "send path":
-            self.localization.follow_robot()
             self.sent_path = list(self.waypoints)
             self.reported_trail = []
             self.set_status("path_sent", n=len(ev.data["result"]))

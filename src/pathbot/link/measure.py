@@ -6,6 +6,7 @@ from __future__ import annotations
 import re
 
 from .client import LinkError, RobotClient
+from .localizer import RobotLocalizer
 from .send import ENDED
 
 
@@ -17,15 +18,23 @@ def sim_seconds(c: RobotClient) -> float:
     return float(m.group(1))
 
 
-def timed_drive(c: RobotClient, points: list[tuple[float, float]],
-                max_sim_s: float = 600.0) -> tuple[float, dict[str, str]]:
+def timed_drive(c: RobotClient, points: list[tuple[float, float]], max_sim_s: float = 600.0,
+                walls: list[list[bool]] | None = None,
+                cell_size: float = 0.1) -> tuple[float, dict[str, str]]:
     """Send ``points`` (metres) and wait until the run ends: (simulated seconds from the
-    start command to the end, the final status). Polls as fast as the link answers."""
+    start command to the end, the final status). Polls as fast as the link answers; with
+    the map's ``walls`` the robot is localized on them meanwhile, as ``send --wait`` does."""
     c.stop()
     c.send_path(points, start=False)
+    loc = None
+    if walls is not None:
+        loc = RobotLocalizer(c.request, walls, cell_size)
+        loc.start_at(c.pose())
     t0 = sim_seconds(c)
     c.path_start()
     while True:
+        if loc is not None:
+            loc.poll()
         status = c.status()
         now = sim_seconds(c)
         if status.get("state") in ENDED and status.get("state") != "idle":
