@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """Plan, send, arrive: random queries on the bundled maps (and MovingAI maps from ../shared),
 each planned with default options for the robot's body, driven to the end by robot-sim with
-the map's walls.
+the map's walls and its honest defaults (a lidar, uncalibrated wheels, no oracle), the
+laptop localizing the robot as ``pathbot send --wait`` does.
 
 Per map and in total it prints: arrived (the robot says so and its true pose is within the
 map's goal tolerance), collisions, the largest cross-track distance of the true pose from
 the sent polyline (robot-sim's xtrack_max_m), the largest distance of the true pose from the
 goal, and the drive time (simulated) against the path length at the follower's cruise speed. The last line is
-``arrived A/N, collisions C``. Target: every query arrives, no collision, also with
-``--busy K`` busy-loop processes beside it.
+``arrived A/N, collisions C``. Target: every query arrives (in truth within 3 cm of the
+goal and the map's tolerance), no collision, also with ``--busy K`` busy-loop processes.
 """
 
 from __future__ import annotations
@@ -26,7 +27,10 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
 from pathbot.link import RobotClient  # noqa: E402
+from pathbot.link.localizer import RobotLocalizer  # noqa: E402
 from pathbot.link.protocol import parse_status  # noqa: E402
+from pathbot.link.send import wait_for_end  # noqa: E402
+from pathbot.link.telemetry import TelemetrySampler  # noqa: E402
 from pathbot.maps.loader import load_any  # noqa: E402
 from pathbot.maps.mapfile import RobotParams  # noqa: E402
 from pathbot.planning import inflate, plan_body, plan_waypoints, to_metres  # noqa: E402
@@ -35,7 +39,6 @@ from pathbot.sim.world import walls_of  # noqa: E402
 BUNDLED = ["maps/m02.json", "maps/warehouse.json", "maps/campus256.json"]
 MOVINGAI = ["arena.map", "den312d.map", "64room_005.map", "Boston_0_256.map"]
 CRUISE = 0.25  # m/s, the firmware's follower speed (RobotConfig::follower_speed)
-ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
 
 
 def busy_loop() -> None:
@@ -43,8 +46,11 @@ def busy_loop() -> None:
         pass
 
 
-def start_sim(exe: str, time_scale: float, fix: bool = True) -> tuple[subprocess.Popen, int]:
-    extra = [] if fix else ["--fix-interval", "0"]
+MISS = 0.03  # m: the true pose this close to the goal at the end
+
+
+def start_sim(exe: str, time_scale: float, oracle: bool = False) -> tuple[subprocess.Popen, int]:
+    extra = ["--fix-interval", "0.2"] if oracle else []
     p = subprocess.Popen([exe, "--port", "0", "--quiet", "--time-scale", str(time_scale), *extra],
                          stdout=subprocess.PIPE, text=True)
     word, port = p.stdout.readline().split()
@@ -93,39 +99,38 @@ def queries(doc, radius: float, n: int, rng: random.Random, max_len: float) -> l
     return out
 
 
-def drive(c: RobotClient, r, doc, wall_clock_limit: float) -> dict:
+def drive(c: RobotClient, r, doc, wall_clock_limit: float, localize: bool = True) -> dict:
     points = to_metres(plan_waypoints(r), doc.cell_size)
     c.request("simStats reset")
     c.send_path(points)
-    deadline = time.monotonic() + wall_clock_limit
-    while True:
-        st = c.status()
-        if st["state"] in ENDED or time.monotonic() > deadline:
-            break
-        time.sleep(0.02)
+    loc = None
+    if localize:
+        loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size)
+        loc.start_at(c.pose())
+    st = wait_for_end(c, time.monotonic() + wall_clock_limit, None, TelemetrySampler(c), loc)
     s = stats(c)
     tx, ty, _ = c.true_pose()
     gx, gy = points[-1]
     miss = ((tx - gx) ** 2 + (ty - gy) ** 2) ** 0.5
     return {"state": st["state"], "reason": st.get("reason", ""), "collisions": int(st["collisions"]),
             "xtrack": s["xtrack_max_m"], "drive_s": s["run_s"], "length": r.cost * doc.cell_size,
-            "miss": miss, "tolerance": doc.robot.tolerance * doc.cell_size}
+            "miss": miss, "tolerance": min(MISS, doc.robot.tolerance * doc.cell_size)}
 
 
 def run_map(exe: str, path: str, n: int, seed: int, time_scale: float, max_len: float,
-            fix: bool = True) -> list[dict]:
+            oracle: bool = False, localize: bool = True) -> list[dict]:
     doc = load_any(path)
     if doc.source == "movingai":  # no robot section: the thesis robot on 0.1 m cells
         doc.cell_size, doc.robot = 0.1, RobotParams(radius=0.07, tolerance=0.3)
     radius = doc.robot.body(doc.cell_size)
     rng = random.Random(seed)
-    sim, port = start_sim(exe, time_scale, fix)
+    sim, port = start_sim(exe, time_scale, oracle)
     runs = []
     try:
         with RobotClient("127.0.0.1", port, timeout=30.0) as c:
             c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
             for r in queries(doc, radius, n, rng, max_len):
-                runs.append(drive(c, r, doc, wall_clock_limit=600.0))
+                runs.append(drive(c, r, doc, wall_clock_limit=600.0, localize=localize))
     finally:
         sim.terminate()
         sim.wait(5)
@@ -148,12 +153,14 @@ def main() -> int:
     ap.add_argument("--robot-sim", default=str(ROOT / "build/host/robot-sim"))
     ap.add_argument("--queries", type=int, default=30, help="queries a map (default 30)")
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--time-scale", type=float, default=200.0,
-                    help="robot-sim's time scale (default 200; simulated time, so it changes no result)")
+    ap.add_argument("--time-scale", type=float, default=8.0,
+                    help="robot-sim's time scale (default 8: the laptop localizes in real time and "
+                         "skips scans it cannot keep up with)")
     ap.add_argument("--max-length", type=float, default=60.0, help="longest path driven, m (default 60)")
     ap.add_argument("--busy", type=int, default=0, help="busy-loop processes to run beside it")
-    ap.add_argument("--no-fix", action="store_true",
-                    help="robot-sim without its position fixes: odometry alone (--fix-interval 0)")
+    ap.add_argument("--oracle", action="store_true",
+                    help="robot-sim feeds its true pose as fixes (--fix-interval 0.2): for comparison")
+    ap.add_argument("--no-localize", action="store_true", help="no localizer: odometry alone")
     ap.add_argument("--maps", nargs="*", help="maps to use (default: bundled + MovingAI from ../shared)")
     args = ap.parse_args()
     maps = args.maps or [str(ROOT / m) for m in BUNDLED] + [
@@ -164,10 +171,11 @@ def main() -> int:
     total: list[dict] = []
     try:
         print(f"{args.queries} queries a map, time scale {args.time_scale:g}, {args.busy} busy processes, "
-              f"position fixes {'off' if args.no_fix else 'on'}")
+              f"oracle fixes {'on' if args.oracle else 'off'}, "
+              f"localizer {'off' if args.no_localize else 'on'}")
         for m in maps:
             runs = run_map(args.robot_sim, m, args.queries, args.seed, args.time_scale, args.max_length,
-                           not args.no_fix)
+                           args.oracle, not args.no_localize)
             total += runs
             print(summary(Path(m).name, runs), flush=True)
             for i, r in enumerate(runs):
@@ -180,7 +188,8 @@ def main() -> int:
     arrived = sum(1 for r in total if r["state"] == "arrived" and r["miss"] <= r["tolerance"])
     coll = sum(r["collisions"] for r in total)
     met = arrived == len(total) and coll == 0
-    print(f"target {'met' if met else 'MISSED'}: every query arrives with no collision")
+    print(f"target {'met' if met else 'MISSED'}: every query arrives (true pose within 3 cm), "
+          "no collision")
     print(f"arrived {arrived}/{len(total)}, collisions {coll}")
     return 0 if met else 1
 

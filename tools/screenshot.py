@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
-"""Make the README screenshot: robot-sim driving the sent path beside the simulated disc.
+"""Make the README screenshots: robot-sim driving the sent path beside the simulated disc,
+and (--localization) the localizer's particle cloud, scan and estimate, zoomed in.
 
-Usage: tools/screenshot.py [OUT.png] [--lang en|pl] (default docs/screenshot.png, English);
-needs build/host/robot-sim.
+Usage: tools/screenshot.py [OUT.png] [--lang en|pl] [--localization] (default
+docs/screenshot.png, English; docs/localization.png with --localization); needs
+build/host/robot-sim.
 """
 
 from __future__ import annotations
@@ -23,8 +25,12 @@ def main() -> int:
     ap.add_argument("out", nargs="?", default=str(ROOT / "docs" / "screenshot.png"))
     from pathbot.app.lang import LANGUAGES
     ap.add_argument("--lang", choices=tuple(LANGUAGES), default="en")
+    ap.add_argument("--localization", action="store_true",
+                    help="the particle cloud a moment after a pose estimate, zoomed in")
     args = ap.parse_args()
     out = args.out
+    if args.localization and args.out == ap.get_default("out"):
+        out = str(ROOT / "docs" / "localization.png")
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     from pathbot.app.app import App
     sim = subprocess.Popen([str(ROOT / "build" / "host" / "robot-sim"), "--port", "0", "--quiet",
@@ -43,9 +49,12 @@ def main() -> int:
         while not app.sent_path and time.monotonic() < until:
             app.frame()
         app.link.call("path start", lambda c: c.path_start())
-        app.start_simulation()
-        for _ in range(60 * 6):
-            app.frame()
+        if args.localization:
+            localization_view(app)
+        else:
+            app.start_simulation()
+            for _ in range(60 * 6):
+                app.frame()
         app.screenshot(out)
         print(f"wrote {out}")
     finally:
@@ -53,6 +62,19 @@ def main() -> int:
         sim.terminate()
         sim.wait(5)
     return 0
+
+
+def localization_view(app) -> None:
+    """Drive 4 s, then G (a global localization) and shoot at its first scan: the clouds on
+    the places where the scan fits, the scan drawn from the strongest."""
+    until = time.monotonic() + 4
+    while time.monotonic() < until:
+        app.frame()
+    app.localization.start_global()
+    seen = app.localization.version
+    while app.localization.version < seen + 1:
+        app.frame()
+    app.frame()
 
 
 if __name__ == "__main__":

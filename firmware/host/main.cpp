@@ -46,6 +46,7 @@ struct Options {
     bool two_channel = false;
     bool lidar = true;
     bool ideal_wheels = false;
+    bool gyro = false;
 };
 
 [[noreturn]] void usage(int code) {
@@ -54,7 +55,7 @@ struct Options {
                  "                 [--max-clients N] [--idle-evict-ms MS] [--auth-timeout-ms MS]\n"
                  "                 [--key-file PATH]\n"
                  "                 [--seed-framing] [--map FILE [--cell-size M] [--radius M]]\n"
-                 "                 [--lidar ld06|none] [--ideal-wheels] [--fix-interval S]\n"
+                 "                 [--lidar ld06|none] [--gyro] [--ideal-wheels] [--fix-interval S]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
@@ -71,6 +72,8 @@ struct Options {
                  "  --cell-size M   metres per map cell (default 0.1)\n"
                  "  --radius M      the robot disc's radius (default 0.07)\n"
                  "  --lidar ld06|none  an LD06 lidar on the robot's UART (default ld06)\n"
+                 "  --gyro          an MPU-6050 rate gyro on I2C (1.1 deg/s of bias, noise): the\n"
+                 "                  heading follows it (default: none, as the thesis robot)\n"
                  "  --ideal-wheels  the true wheels are exactly as configured (default: the\n"
                  "                  radii 0.5 %% apart and the track 1.5 %% wider, uncalibrated)\n"
                  "  --fix-interval S  an oracle for tests: a pose fix (the true pose plus\n"
@@ -110,6 +113,7 @@ Options parse(int argc, char** argv) {
             else if (a == "--fix-interval") o.fix_interval = std::stod(value());
             else if (a == "--fix-sigma") o.fix_sigma = std::stod(value());
             else if (a == "--ideal-wheels") o.ideal_wheels = true;
+            else if (a == "--gyro") o.gyro = true;
             else if (a == "--lidar") {
                 const std::string l = value();
                 if (l != "ld06" && l != "none") usage(2);
@@ -208,6 +212,7 @@ int main(int argc, char** argv) {
     sim::SimPositionFix fix(world, opt.fix_interval, opt.fix_sigma, opt.seed + 1);
     bot.set_position_fix(&fix);
     if (opt.lidar) bot.set_lidar(&world.lidar);
+    if (opt.gyro) bot.set_gyro(&world.gyro);
     sim::LockStep* clock_ptr = nullptr;  // set once the clock runs, before io.run()
     // Each control step runs on the io thread, when the simulated clock reaches it.
     uint64_t last_step_us = world.clock.now_us();

@@ -98,12 +98,17 @@ void SimWorld::advance(uint64_t dt_us) {
             const double track = cfg_.track_width_m * errors.track * faults.track.load();
             const robot::Pose next = robot::integrate_arc(pose_, dl, dr, track);
             // standing still neither touches anything new nor ends a contact
+            double turned = 0.0;
             if (dl != 0.0 || dr != 0.0) {
                 const bool hits = world_ != nullptr && world_->disc_hits(next.x, next.y, radius_);
                 if (hits && !touching_) ++collisions_;
                 touching_ = hits;
-                if (!hits) pose_ = next;  // against a wall the wheels slip; the body stays
+                if (!hits) {  // against a wall the wheels slip; the body stays
+                    turned = robot::normalize_angle(next.theta - pose_.theta);
+                    pose_ = next;
+                }
             }
+            gyro.turn(turned, dt);
         }
         clock.advance_us(step);
         {
@@ -133,6 +138,21 @@ void SimFaults::clear() {
     slip = 0.0;
     lidar_stopped = false;
     lidar_noise = false;
+}
+
+void SimGyro::turn(double dtheta, double dt) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    turned_ += dtheta;
+    elapsed_ += dt;
+}
+
+bool SimGyro::rate(double& rad_s) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (elapsed_ <= 0.0) return false;
+    std::normal_distribution<double> n(0.0, noise_);
+    rad_s = turned_ / elapsed_ + bias_ + n(rng_);
+    turned_ = elapsed_ = 0.0;
+    return true;
 }
 
 bool SimPositionFix::take(uint64_t now_us, double& x, double& y, double& theta) {

@@ -141,6 +141,21 @@ struct WheelErrors {
     static WheelErrors none() { return {{1.0, 1.0}, 1.0}; }
 };
 
+// An MPU-6050's z axis on the robot: the true yaw rate averaged since the last read, plus a
+// zero-rate bias and white noise, as the I2C read at each control step would give it.
+class SimGyro : public robot::RateGyro {
+public:
+    SimGyro(double bias_rad_s, double noise_rad_s, uint32_t seed) : bias_(bias_rad_s), noise_(noise_rad_s), rng_(seed) {}
+    void turn(double dtheta, double dt);  // physics thread
+    bool rate(double& rad_s) override;    // the core's thread
+
+private:
+    double bias_, noise_;
+    std::mt19937 rng_;
+    std::mutex mutex_;
+    double turned_ = 0.0, elapsed_ = 0.0;
+};
+
 class SimClock : public robot::Clock {
 public:
     uint64_t now_us() override { return now_us_.load(); }
@@ -185,6 +200,7 @@ public:
     SimClock clock;
     SimFaults faults;
     SimLidar lidar;
+    SimGyro gyro{0.02, 0.003, 11};  // 1.1 °/s of bias: an uncalibrated MEMS gyro
     const WheelErrors errors;
 
 private:

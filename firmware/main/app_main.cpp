@@ -21,6 +21,7 @@
 #include "robot_hal_esp/battery_adc.hpp"
 #include "robot_hal_esp/mdns_advertise.hpp"
 #include "robot_hal_esp/nvs_params.hpp"
+#include "robot_hal_esp/sensors.hpp"
 #include "robot_hal_esp/status_strip.hpp"
 #include "robot_hal_esp/hal_esp.hpp"
 #include "robot_net/server.hpp"
@@ -127,6 +128,14 @@ extern "C" void app_main() {
     static robot_esp::StatusStrip leds(CONFIG_ROBOT_LED_GPIO);
     static robot_esp::BatteryAdc battery(CONFIG_ROBOT_BATT_GPIO, CONFIG_ROBOT_BATT_DIVIDER_MILLI / 1000.0);
     bot.set_battery_sensor(&battery);
+#ifdef CONFIG_ROBOT_LIDAR
+    static robot_esp::UartLidar lidar(static_cast<uart_port_t>(CONFIG_ROBOT_LIDAR_UART), CONFIG_ROBOT_LIDAR_RX_GPIO);
+    bot.set_lidar(&lidar);
+#endif
+#ifdef CONFIG_ROBOT_GYRO
+    static robot_esp::Mpu6050Gyro gyro(CONFIG_ROBOT_GYRO_SDA, CONFIG_ROBOT_GYRO_SCL, CONFIG_ROBOT_GYRO_ADDRESS);
+    if (gyro.ok()) bot.set_gyro(&gyro);
+#endif
     bot.set_network(true, false);  // booting until the first Wi-Fi result
     leds.show(bot.leds());
     static robot::MotorWatchdog watchdog(static_cast<uint64_t>(cfg.watchdog_periods) * cfg.period_ms * 1000);

@@ -201,6 +201,12 @@ TEST(Lidar, TurnsBecomeScansStampedWithTheOdometry) {
     EXPECT_EQ(reply.rfind(std::to_string(s.seq) + " " + std::to_string(s.stamp_us) + " ", 0), 0u) << reply;
     EXPECT_EQ(reply.size() - reply.rfind(' ') - 1, 960u);  // 720 bytes of base64
     EXPECT_NE(r.cmd("getStatus").find(" lidar=ok scans="), std::string::npos);
+    // asked with the turn it has, the robot answers just that number: cheap polling
+    EXPECT_EQ(r.cmd("getScan " + std::to_string(s.seq)), std::to_string(s.seq));
+    EXPECT_EQ(r.cmd("getScan " + std::to_string(s.seq - 1)), reply);
+    EXPECT_EQ(r.cmd("getScan 1.5").rfind("error out of range", 0), 0u);
+    EXPECT_EQ(r.cmd("getScan nan"), "error bad number: nan");
+    EXPECT_EQ(r.cmd("getScan 1 2").rfind("error wrong number of arguments", 0), 0u);
 }
 
 TEST(Lidar, ScansTakenWhileTurningAreDeskewed) {
@@ -265,4 +271,53 @@ TEST(Correction, AppliedWhereTheRobotWasThen) {
     EXPECT_EQ(r.cmd("correctPose 100 0 inf 0"), "error bad number: inf");
     EXPECT_EQ(r.cmd("correctPose 1.5 0 0 0").rfind("error out of range", 0), 0u);
     EXPECT_NE(r.cmd("getStatus").find(" corrections=1"), std::string::npos);
+}
+
+namespace {
+// The thesis robot with robot-sim's uncalibrated wheels (the track 1.5 % wider than it thinks).
+struct WideTrackRobot {
+    robot::RobotConfig cfg;
+    sim::SimWorld world{cfg, sim::MotorParams{}, 5, sim::WheelErrors{{1.0, 1.0}, 1.015}};
+    robot::Robot bot{cfg, world.left_motor, world.right_motor, world.left_encoder,
+                     world.right_encoder, world.clock};
+    WideTrackRobot() { bot.set_pose_hook([this](const robot::Pose& p) { world.set_true_pose(p); }); }
+    void run_ms(int ms) {
+        for (int t = 0; t < ms; t += static_cast<int>(cfg.period_ms)) {
+            world.advance(cfg.period_ms * 1000ull);
+            bot.control_step();
+        }
+    }
+    // Turn on the spot for ms; the heading's error against the truth afterwards, radians.
+    double spin_error(int ms) {
+        bot.handle(1, "setDeadman 0");
+        bot.handle(1, "setPose 1 1 0");
+        run_ms(3000);  // standing: the gyro learns its bias
+        bot.handle(1, "setSpeed 6 -6");
+        run_ms(ms);
+        bot.handle(1, "setSpeed 0 0");
+        run_ms(500);
+        return robot::normalize_angle(bot.pose().theta - world.true_pose().theta);
+    }
+};
+}  // namespace
+
+TEST(Gyro, TheHeadingFollowsTheGyroNotTheWheels) {
+    WideTrackRobot wheels, gyro;
+    gyro.bot.set_gyro(&gyro.world.gyro);
+    const double without = std::fabs(wheels.spin_error(6000));
+    const double with = std::fabs(gyro.spin_error(6000));
+    EXPECT_GT(without, 0.08);  // about 1.5 % of some 12 rad turned
+    EXPECT_LT(with, 0.02);     // the gyro's noise and what is left of its 1.1 °/s bias
+    EXPECT_NE(gyro.bot.status().find(" gyro=ok"), std::string::npos);
+    EXPECT_NE(wheels.bot.status().find(" gyro=none"), std::string::npos);
+}
+
+TEST(Gyro, ItsBiasIsLearnedStandingAndStandingStillStaysStill) {
+    WideTrackRobot r;
+    r.bot.set_gyro(&r.world.gyro);
+    r.bot.handle(1, "setPose 1 1 0.5");
+    EXPECT_NE(r.bot.status().find(" gyro=settling"), std::string::npos);
+    r.run_ms(60000);  // a minute standing: a 1.1 °/s bias would have turned it 66°
+    EXPECT_NEAR(r.bot.pose().theta, 0.5, 1e-9);
+    EXPECT_NEAR(r.bot.gyro()->bias(), 0.02, 0.003);
 }

@@ -1,7 +1,8 @@
 """The window's localizer: on Connect, when the robot has a lidar, its scans are matched to
 the map on the link's thread (link.localizer) and the estimates sent back; the window draws
 the particles, the scan, the estimate with its spread, and robot-sim's true pose apart from
-what the robot believes. P then a drag on the map sets a pose estimate (as RViz's tool).
+what the robot believes. P then a drag on the map sets a pose estimate (as RViz's tool);
+G starts a global localization (the robot's place unknown).
 A robot that is not localized for a few scans while it drives is stopped, saying why.
 The App creates one and calls handle, on_link_event, update and draw."""
 
@@ -98,6 +99,16 @@ class Localization:
             self.loc.start_at(c.pose())
             self.not_localized = 0
 
+    def start_global(self) -> None:
+        """G: the robot's place is unknown: look for it everywhere on the map."""
+        def search(_c: RobotClient) -> str:
+            if self.loc is not None:
+                self.loc.start_global()
+                self.not_localized = 0
+            return "global"
+        self.link.call("localize.global", search)
+        self.say("global_localization")
+
     def set_pose(self, x: float, y: float, theta: float) -> None:
         """A pose estimate from the user (metres, radians): the cloud starts again there."""
         def place(_c: RobotClient) -> str:
@@ -148,6 +159,9 @@ class Localization:
             self.arming = True
             self.say("pose_estimate_armed")
             return True
+        if event.type == pygame.KEYDOWN and event.key == pygame.K_g and self.loc is not None:
+            self.start_global()
+            return True
         if not self.arming:
             return False
         if event.type == pygame.MOUSEBUTTONDOWN and event.button == 1 and view.area.collidepoint(event.pos):
@@ -180,9 +194,9 @@ class Localization:
         at = lambda x, y: (view.ox + x * s, view.oy + y * s)  # noqa: E731
         if self.shot is not None:
             for x, y in self.shot.particles:
-                surface.fill(C.PARTICLE, (*at(x, y), 2, 2))
+                surface.fill(C.PARTICLE, (*at(x, y), 3, 3))
             for x, y in self.shot.points:
-                pygame.draw.circle(surface, C.SCAN, at(x, y), max(1.5, 0.012 * s))
+                pygame.draw.circle(surface, C.SCAN, at(x, y), 2)
             e = self.shot.estimate
             cx, cy = at(e.x, e.y)
             pygame.draw.circle(surface, C.PARTICLE, (cx, cy), max(3.0, 2 * e.sd_xy * s), 1)

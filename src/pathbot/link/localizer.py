@@ -22,7 +22,9 @@ class LocalizerStats:
     skipped: int = 0           # scans the robot made that were never read (the laptop was busy)
     corrections: int = 0
     refused: int = 0           # corrections the robot refused (too old)
-    update_ms: list[float] = field(default_factory=list)
+    scan_bytes: int = 0        # the getScan replies read, bytes (the scan stream's cost)
+    update_ms: list[float] = field(default_factory=list)  # tracking: at most max_particles
+    global_ms: list[float] = field(default_factory=list)  # the larger clouds of a global start
 
 
 class RobotLocalizer:
@@ -42,6 +44,9 @@ class RobotLocalizer:
         self.available: bool | None = None  # unknown until the first getScan
         self.problem = ""                   # why there is no estimate (no lidar, stalled ...)
         self.last_seq: int | None = None
+        # after a (re)start, the first turn the robot serves may predate it (a setPose that
+        # placed the robot), and so may the one it was making: matched from the one after
+        self.fresh_from: int | None = None
         self.scan: Scan | None = None
 
     @property
@@ -50,17 +55,21 @@ class RobotLocalizer:
 
     def start_at(self, pose: tuple[float, float, float]) -> None:
         self.mcl.start_at(pose)
-        self.last_seq = None
+        self.last_seq, self.fresh_from = None, None
 
     def start_global(self) -> None:
         self.mcl.start_global()
-        self.last_seq = None
+        self.last_seq, self.fresh_from = None, None
 
     def poll(self) -> Estimate | None:
         """One getScan; with a new turn, update and (when localized) correct the robot.
         Returns the new estimate, or None when there was no new scan."""
         try:
-            scan = parse_scan(self.request("getScan"))
+            reply = self.request("getScan" if self.last_seq is None else f"getScan {self.last_seq}")
+            self.stats.scan_bytes += len(reply) + 1
+            if " " not in reply:  # the turn already matched: nothing newer yet
+                return None
+            scan = parse_scan(reply)
         except RobotError as e:
             self.available = e.reason != "no lidar"
             self.problem = NO_LIDAR if not self.available else f"lidar: {e.reason}"
@@ -69,14 +78,17 @@ class RobotLocalizer:
             self.problem = f"lidar: {e}"
             return None
         self.available, self.problem = True, ""
-        if scan.seq == self.last_seq:
+        if self.fresh_from is None:
+            self.fresh_from = scan.seq + 2
+        if scan.seq == self.last_seq or scan.seq < self.fresh_from:
             return None
         if self.last_seq is not None and scan.seq > self.last_seq + 1:
             self.stats.skipped += scan.seq - self.last_seq - 1
         self.last_seq = scan.seq
         t0 = time.perf_counter()
+        tracking = len(self.mcl.particles) <= self.mcl.p.max_particles
         est = self.mcl.update(scan)
-        self.stats.update_ms.append((time.perf_counter() - t0) * 1000)
+        (self.stats.update_ms if tracking else self.stats.global_ms).append((time.perf_counter() - t0) * 1000)
         self.stats.updates += 1
         self.scan = scan
         if self.correct and est.status == LOCALIZED:

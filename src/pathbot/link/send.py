@@ -64,7 +64,7 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
                 loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size,
                                      on_scan=_recording(rec))
                 loc.start_at(c.pose())
-            _wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
+            wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
                 rec.event("telemetry", **sampler.event(status))
@@ -122,7 +122,7 @@ def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan,
     return True
 
 
-def _wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
+def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
                   loc: RobotLocalizer | None = None, replan=None) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
     status poll is a telemetry sample for the recorder (with robot-sim's true pose). With a

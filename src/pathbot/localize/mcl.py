@@ -22,7 +22,12 @@ class MclParams:
 
     min_particles: int = 200
     max_particles: int = 3000
-    global_particles: int = 20000    # the first cloud of a global localization
+    global_particles: int = 10000    # the first cloud of a global localization
+    search_spacing: float = 0.25     # m: a global start scores poses this far apart ...
+    search_headings: int = 72        # ... in this many headings ...
+    search_poses: int = 600_000      # ... at most this many (a larger map: fewer places) ...
+    search_refine: int = 2000        # ... refines the best this many at a quarter of the spacing ...
+    search_keep: int = 300           # ... and seeds the cloud around the best ones
     beams: int = 60                  # returns used per scan
     sigma_hit: float = 0.03          # m, the spread of a return around its wall
     z_hit: float = 0.9
@@ -38,7 +43,7 @@ class MclParams:
     inlier: float = 0.1              # m: a return this close to a wall fits the map
     lost_fit: float = 0.5            # below this share of fitting returns the robot is lost
     good_fit: float = 0.8            # localized needs at least this share, and a tight cloud
-    anneal: float = 30.0             # a global start weighs scans this much softer at first ...
+    anneal: float = 8.0              # a global start weighs scans this much softer at first ...
     anneal_decay: float = 0.85       # ... and sharper by this factor each scan, down to 1
     lost_scans: int = 3              # lost this many scans in a row: start again globally
     localized_xy: float = 0.05       # m and rad: the spread that counts as localized
@@ -77,6 +82,7 @@ class MonteCarlo:
         self.w_slow = self.w_fast = 0.0
         self.estimate: Estimate | None = None
         self.temper = 1.0   # the scan's log-likelihood is divided by this (annealing)
+        self.searching = False  # a global start's first scan is searched for over the map
         self.lost = 0       # lost scans in a row
         self.restarts = 0   # global restarts after being lost
 
@@ -91,11 +97,13 @@ class MonteCarlo:
         self._reset_weights()
 
     def start_global(self) -> None:
-        """An unknown start: particles everywhere in free space, every heading, weighed
-        softly at first so that the hypotheses near the truth survive until they stand out."""
+        """An unknown start: the first scan is scored at poses all over the free space
+        (``_search``), the cloud seeded around the best, weighed softly at first so that the
+        hypotheses near the truth survive until they stand out."""
         self.particles = self._random(self.p.global_particles)
         self._reset_weights()
         self.temper = self.p.anneal
+        self.searching = True
 
     def _reset_weights(self) -> None:
         self.weights = np.full(len(self.particles), 1.0 / len(self.particles))
@@ -121,6 +129,8 @@ class MonteCarlo:
             sample_odometry(self.particles, self.last_raw, scan.raw, self.p.alphas, self.rng)
         self.last_raw = scan.raw
         angles, ranges = scan.beams(self.p.beams, self.p.max_range)
+        if self.searching and len(ranges) >= 5:
+            self._search(angles, ranges)
         if len(ranges) < 5:  # nothing to weigh by: keep the motion, report what is known
             self.estimate = self._estimate(scan, angles, ranges, fit=0.0)
             return self.estimate
@@ -133,7 +143,8 @@ class MonteCarlo:
         est = self._estimate(scan, angles, ranges, self._fit(self._mean(), angles, ranges))
         self.estimate = est
         self.temper = max(1.0, self.temper * self.p.anneal_decay)
-        self.lost = self.lost + 1 if est.status == LOST else 0
+        # a global start's cloud is let converge before its fit counts (it is spread then)
+        self.lost = self.lost + 1 if est.status == LOST and self.temper <= 1.0 else 0
         if self.lost >= self.p.lost_scans:  # the cloud is nowhere near: look everywhere again
             raw = self.last_raw
             self.start_global()
@@ -142,6 +153,48 @@ class MonteCarlo:
         else:
             self._resample()
         return est
+
+    def _search(self, angles: np.ndarray, ranges: np.ndarray) -> None:
+        """Score the scan at poses on a grid over the free space (a correlative search with a
+        blurred sensor model), refine the best on a finer grid with a sharper model, and put
+        the cloud around the best ``search_keep`` of those."""
+        self.searching = False
+        p, s = self.p, self.field.cell_size
+        cells = self.field.free_cells().astype(np.float64)
+        sub = max(1, round(s / p.search_spacing))  # places a cell side
+        offs = (np.arange(sub) + 0.5) / sub
+        places = (cells[:, None, None, :] + np.stack(np.meshgrid(offs, offs), -1)[None]).reshape(-1, 2) * s
+        n_head = p.search_headings
+        if len(places) * n_head > p.search_poses:  # a huge map: every place, fewer headings
+            n_head = max(24, p.search_poses // len(places))
+        spacing, step = s / sub, 2 * math.pi / n_head
+        heads = np.linspace(-math.pi, math.pi, n_head, endpoint=False)
+        pick = np.linspace(0, len(ranges) - 1, min(36, len(ranges))).round().astype(int)
+        a, r = angles[pick], ranges[pick]
+        grid = np.column_stack([np.repeat(places, n_head, axis=0), np.tile(heads, len(places))])
+        coarse = self._best(grid, a, r, max(0.1, spacing / 2), p.search_refine)
+        k = np.array([-1.5, -0.5, 0.5, 1.5])
+        dx, dy, dth = (g.ravel() for g in np.meshgrid(k * spacing / 4, k * spacing / 4, k * step / 4))
+        fine = (coarse[:, None, :] + np.stack([dx, dy, dth], 1)[None]).reshape(-1, 3)
+        top = self._best(fine, a, r, max(0.04, spacing / 8), p.search_keep)
+        each = max(1, p.global_particles // len(top))
+        n = each * len(top)
+        self.particles = np.column_stack([
+            np.repeat(top[:, 0], each) + self.rng.normal(0, spacing / 8, n),
+            np.repeat(top[:, 1], each) + self.rng.normal(0, spacing / 8, n),
+            wrap(np.repeat(top[:, 2], each) + self.rng.normal(0, step / 8, n))])
+        self.weights = np.full(n, 1.0 / n)
+
+    def _best(self, poses: np.ndarray, a: np.ndarray, r: np.ndarray, sigma: float, keep: int) -> np.ndarray:
+        """The ``keep`` poses (N x 3) where the beams (angles a, ranges r) fit the map best."""
+        scores = np.empty(len(poses))
+        for i in range(0, len(poses), 20_000):
+            q = poses[i:i + 20_000]
+            th = q[:, 2:3] + a[None, :]
+            d = self.field.distance(q[:, 0:1] + r * np.cos(th), q[:, 1:2] + r * np.sin(th))
+            scores[i:i + len(q)] = np.exp(-0.5 * (d / sigma) ** 2).sum(axis=1)
+        keep = min(keep, len(poses))
+        return poses[np.argpartition(scores, -keep)[-keep:]]
 
     def _loglik(self, particles: np.ndarray, angles: np.ndarray, ranges: np.ndarray) -> np.ndarray:
         th = particles[:, 2:3] + angles[None, :]
@@ -195,9 +248,15 @@ class MonteCarlo:
 
     # -- the answer -----------------------------------------------------------------------
     def _mean(self) -> tuple[float, float, float]:
+        """The weighted mean of the strongest hypothesis: the particles within 0.5 m and 30°
+        of the heaviest one (the mean of a cloud with two modes lies in neither)."""
         w, pts = self.weights, self.particles
+        top = pts[int(np.argmax(w))]
+        near = ((np.hypot(pts[:, 0] - top[0], pts[:, 1] - top[1]) < 0.5)
+                & (np.abs(wrap(pts[:, 2] - top[2])) < 0.5))
+        w, pts = w[near], pts[near]
         th = math.atan2(float(np.dot(w, np.sin(pts[:, 2]))), float(np.dot(w, np.cos(pts[:, 2]))))
-        return float(np.dot(w, pts[:, 0])), float(np.dot(w, pts[:, 1])), th
+        return float(np.dot(w, pts[:, 0]) / w.sum()), float(np.dot(w, pts[:, 1]) / w.sum()), th
 
     def _fit(self, pose: tuple[float, float, float], angles: np.ndarray, ranges: np.ndarray) -> float:
         x, y, th = pose
@@ -205,6 +264,7 @@ class MonteCarlo:
         return float(np.mean(d < self.p.inlier)) if len(d) else 0.0
 
     def _estimate(self, scan: Scan, angles: np.ndarray, ranges: np.ndarray, fit: float) -> Estimate:
+        """The strongest hypothesis, with the spread of the whole cloud around it."""
         x, y, th = self._mean()
         w, pts = self.weights, self.particles
         dx, dy = pts[:, 0] - x, pts[:, 1] - y

@@ -29,6 +29,15 @@ void Odometry::update(int64_t dticks_left, int64_t dticks_right) {
     pose_ = compose(offset_, raw_);
 }
 
+void Odometry::update(int64_t dticks_left, int64_t dticks_right, double dtheta) {
+    const double per_rev = 2.0 * kPi / static_cast<double>(ticks_);
+    const double ds = (static_cast<double>(dticks_left) * rl_ + static_cast<double>(dticks_right) * rr_) *
+                      per_rev / 2.0;
+    const double mid = raw_.theta + dtheta / 2.0;
+    raw_ = {raw_.x + ds * std::cos(mid), raw_.y + ds * std::sin(mid), normalize_angle(raw_.theta + dtheta)};
+    pose_ = compose(offset_, raw_);
+}
+
 namespace {
 // The offset that shows `raw` as `p`: offset ∘ raw = p.
 Pose offset_for(const Pose& p, const Pose& raw) {

@@ -23,7 +23,7 @@ constexpr const char* kHelp =
     "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
     "getBattery getLeds getVersion hello auth(CNONCE TAG) help close params getParam(NAME) "
     "setParam(NAME,VALUE) saveParams resetParams paramsInfo stepTest(L|R,SPEED,MS) selfTest testResult "
-    "clearFault getTelemetry getScan correctPose(T_US,X,Y,THETA)";
+    "clearFault getTelemetry getScan([SEQ]) correctPose(T_US,X,Y,THETA)";
 
 
 // Commands with a fixed number of arguments; path is checked on its own.
@@ -34,7 +34,7 @@ constexpr Arity kArity[] = {
     {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
     {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
     {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
-    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0}, {"getScan", 0}, {"correctPose", 4},
+    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0}, {"correctPose", 4},
     // the units' commands (param_commands, test_commands): checked here, for them
     {"params", 0}, {"getParam", 1}, {"setParam", 2}, {"saveParams", 0}, {"resetParams", 0},
     {"paramsInfo", 0}, {"stepTest", 3}, {"selfTest", 0}, {"testResult", 0},
@@ -133,7 +133,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
     }
     if (cmd == "getStatus") return {status()};
     if (cmd == "getTelemetry") return {telemetry()};
-    if (cmd == "getScan") return scan_command();
+    if (cmd == "getScan") return scan_command(w);
     if (cmd == "correctPose") return correct_command(w);
     if (cmd == "getBattery") return battery_reply();
     if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
@@ -328,18 +328,33 @@ void Robot::client_disconnected(int client) {
     }
 }
 
+void Robot::set_gyro(RateGyro* gyro) {
+    if (gyro) gyro_.emplace(*gyro);
+    else gyro_.reset();
+}
+
 void Robot::set_lidar(ByteSource* port) {
     if (port) lidar_.emplace(*port);
     else lidar_.reset();
 }
 
-Reply Robot::scan_command() const {
+Reply Robot::scan_command(const std::vector<std::string_view>& w) const {
+    if (w.size() > 2) return Reply::error("wrong number of arguments: getScan takes [SEQ]");
+    double seen = -1;
+    if (w.size() == 2) {
+        const auto v = parse_number(w[1]);
+        if (!v) return Reply::error("bad number: " + std::string(w[1].substr(0, 32)));
+        if (*v < 0 || *v > 4294967295.0 || *v != std::floor(*v))
+            return Reply::error("out of range: getScan takes a whole turn number");
+        seen = *v;
+    }
     if (!lidar_) return Reply::error("no lidar");
     const uint64_t now = clock_.now_us();
     if (std::string_view(lidar_->state(now)) == "stalled")
         return Reply::error("lidar stalled: no turn for " + std::to_string(lidar_->silent_us(now) / 1000) +
                             " ms (is its motor turning?)");
     if (!lidar_->has_scan()) return Reply::error("no scan yet");
+    if (seen >= lidar_->scan().seq) return {std::to_string(lidar_->scan().seq)};  // nothing newer
     return {scan_reply(lidar_->scan())};
 }
 
@@ -441,7 +456,10 @@ void Robot::control_step() {
     double dt = static_cast<double>(now - last_step_us_) * 1e-6;
     last_step_us_ = now;
     if (dt <= 0) dt = cfg_.period_ms * 1e-3;
-    odom_.update(left_.sense(dt), right_.sense(dt));
+    const int64_t dl = left_.sense(dt), dr = right_.sense(dt);
+    double dth;
+    if (gyro_ && gyro_->dtheta(dt, dl == 0 && dr == 0, dth)) odom_.update(dl, dr, dth);
+    else odom_.update(dl, dr);
     history_.push(now, odom_.raw());
     if (lidar_) lidar_->poll(now, history_, odom_.raw());
     check_faults(dt);
@@ -498,7 +516,8 @@ std::string Robot::status() const {
                     " fault=" + (fault_ == WheelFault::None ? std::string("none") : fault_reason_) +
                     " lidar=" + (lidar_ ? lidar_->state(clock_.now_us()) : "none") +
                     " scans=" + std::to_string(lidar_ ? lidar_->scans() : 0) +
-                    " corrections=" + std::to_string(corrections_);
+                    " corrections=" + std::to_string(corrections_) +
+                    " gyro=" + (gyro_ ? (gyro_->settled() ? "ok" : "settling") : "none");
     return s;
 }
 

@@ -45,6 +45,15 @@ public:
     virtual std::size_t read(uint8_t* out, std::size_t max) = 0;
 };
 
+// A rate gyro's z axis (an I2C IMU such as the MPU-6050): the yaw rate since the last read,
+// rad/s towards +theta (clockwise seen from above: a chip face up reads the negative of its
+// z). False when there is no new reading.
+class RateGyro {
+public:
+    virtual ~RateGyro() = default;
+    virtual bool rate(double& rad_s) = 0;
+};
+
 // An absolute pose source: a camera, beacons or robot-sim's true pose. Optional; without one
 // the pose is odometry alone and drifts with the distance driven.
 class PositionFix {

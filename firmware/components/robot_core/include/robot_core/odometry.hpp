@@ -28,6 +28,9 @@ public:
     }
 
     void update(int64_t dticks_left, int64_t dticks_right);
+    // The same with the heading's change measured by a gyro instead of the wheels' difference
+    // (which a track-width error or a slipping wheel distorts); the distance stays the wheels'.
+    void update(int64_t dticks_left, int64_t dticks_right, double dtheta);
     void set_pose(const Pose& p);
     // The pose was `measured` when the raw pose read `raw_then`: take `gain` (0..1) of the
     // difference to what was believed then, and keep the motion driven since.

@@ -16,6 +16,7 @@
 #include "robot_core/config.hpp"
 #include "robot_core/fault_detector.hpp"
 #include "robot_core/follower.hpp"
+#include "robot_core/gyro.hpp"
 #include "robot_core/hal.hpp"
 #include "robot_core/kinematics.hpp"
 #include "robot_core/lidar.hpp"
@@ -69,6 +70,9 @@ public:
     // The lidar's UART (lidar.hpp): read every control step; getScan serves its turns.
     void set_lidar(ByteSource* port);
     const Lidar* lidar() const { return lidar_ ? &*lidar_ : nullptr; }
+    // A rate gyro (gyro.hpp): the heading follows it between scans instead of the wheels.
+    void set_gyro(RateGyro* gyro);
+    const GyroHeading* gyro() const { return gyro_ ? &*gyro_ : nullptr; }
     const PoseHistory& history() const { return history_; }
     // A pose measured at robot time t_us (the laptop's localizer, a fix): applied where the
     // robot was then, with gain of the difference; false if t_us is not in the history.
@@ -115,7 +119,7 @@ private:
     Reply path_add(const std::vector<std::string_view>& w);
     Reply path_start();
     Reply battery_reply() const;
-    Reply scan_command() const;
+    Reply scan_command(const std::vector<std::string_view>& w) const;
     Reply correct_command(const std::vector<std::string_view>& w);
     void check_battery();
     Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
@@ -157,6 +161,7 @@ private:
     PositionFix* fix_ = nullptr;
     PoseHistory history_;            // the raw odometry of the last control steps
     std::optional<Lidar> lidar_;
+    std::optional<GyroHeading> gyro_;
     uint32_t corrections_ = 0;
     bool booting_ = false, wifi_ = true;
     Extension extension_;
