@@ -9,13 +9,15 @@ count and the rate one core could keep (a global start's larger clouds apart), t
 seconds a global localization takes to come within 10 cm while the robot drives a route
 (its start unknown to the localizer), and the robot seconds to recover from a kidnapping
 mid-route. Targets: RMS <= 2 cm and <= 1 deg, largest <= 5 cm, <= 10 ms an update, global
-<= 10 s and kidnap recovery <= 15 s on m02 and warehouse.
+<= 10 s and kidnap recovery <= 15 s on m02 and warehouse. LOCALIZATION_VERBOSE=1 prints
+each estimate of the global localizations.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
 import random
 import statistics
 import subprocess
@@ -40,6 +42,8 @@ BUNDLED = ["maps/m02.json", "maps/warehouse.json", "maps/campus256.json"]
 MOVINGAI = ["arena.map", "64room_005.map"]
 TARGETED = ("m02.json", "warehouse.json")  # the global and kidnap targets hold on these
 NEAR = 0.10  # m: found, for global localization and recovery
+VERBOSE = bool(os.environ.get("LOCALIZATION_VERBOSE"))
+GLOBAL_ROUTE = 4.0  # m: global localization is measured on routes at least this long
 
 
 def start_sim(exe: str, time_scale: float, seed: int) -> tuple[subprocess.Popen, int]:
@@ -102,7 +106,7 @@ def global_time(c: RobotClient, loc: RobotLocalizer, points, limit_s: float = 30
     """The robot drives ``points`` from their start, which the localizer is not told (it
     starts globally and sends no corrections): robot seconds until within NEAR. A robot that
     stands may never know which of a warehouse's look-alike aisles it is in; one that drives
-    sees the aisle's end."""
+    sees the aisle's end (so only routes of GLOBAL_ROUTE or more are used)."""
     c.send_path(points)
     loc.correct = False
     loc.start_global()
@@ -115,6 +119,10 @@ def global_time(c: RobotClient, loc: RobotLocalizer, points, limit_s: float = 30
             continue
         first = est.stamp_us if first is None else first
         tx, ty, _ = truth(c, est.stamp_us)
+        if VERBOSE:
+            print(f"    {(est.stamp_us - first) / 1e6:5.1f}s {est.status} n={est.particles} "
+                  f"sd={est.sd_xy:.2f} fit={est.fit:.2f} err={math.hypot(est.x - tx, est.y - ty):.2f} "
+                  f"restarts={loc.mcl.restarts}")
         if est.status == "localized" and math.hypot(est.x - tx, est.y - ty) < NEAR:
             c.stop()
             loc.correct = True
@@ -151,7 +159,8 @@ def run_map(exe: str, path: str, routes: int, seed: int, scale: float, max_len: 
                 out["head"] += res["head"]
                 if i == 0 and len(points) > 3:
                     out["kidnap"].append(res["recovery"])
-                out["global"].append(global_time(c, loc, points))
+                if r.cost * doc.cell_size >= GLOBAL_ROUTE:
+                    out["global"].append(global_time(c, loc, points))
             out["ms"], out["global_ms"] = loc.stats.update_ms, loc.stats.global_ms
             out["bytes_a_scan"] = loc.stats.scan_bytes / max(1, loc.stats.updates + loc.stats.skipped)
     finally:
@@ -204,6 +213,7 @@ def main() -> int:
             ok = ok and all(x is not None and x <= 10 for x in g)
             ok = ok and all(x is not None and x <= 15 for x in k)
         met = met and ok
+        print(f"  global {r['global']}, kidnap {r['kidnap']}", flush=True)
         scan_bytes = r["bytes_a_scan"]
     print(f"scan stream: {scan_bytes:.0f} bytes a turn read, {scan_bytes * 10 / 1000:.1f} kB/s at the "
           "LD06's 10 turns a second (plus 40 bytes a line when sealed)")

@@ -56,6 +56,18 @@ class LikelihoodField:
         bottom = d[r + 1, c] * (1 - fu) + d[r + 1, c + 1] * fu
         return np.where(inside, top * (1 - fv) + bottom * fv, np.float32(self.max_dist))
 
+    def kernel(self, sigma: float) -> np.ndarray:
+        """exp(-d² / 2σ²) on the raster: a blurred map that scores a point with one read."""
+        return np.exp(-0.5 * (self.dist / np.float32(sigma)) ** 2).astype(np.float32)
+
+    def nearest(self, raster: np.ndarray, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """``raster`` (the field or a kernel of it) read at the nearest pixel; 0 off it."""
+        h, w = raster.shape
+        c = ((x - self.origin) / self.res).astype(np.int64)
+        r = ((y - self.origin) / self.res).astype(np.int64)
+        inside = (c >= 0) & (c < w) & (r >= 0) & (r < h)
+        return np.where(inside, raster[np.where(inside, r, 0), np.where(inside, c, 0)], np.float32(0))
+
     def free_cells(self) -> np.ndarray:
         """The (col, row) of every free map cell."""
         rows, cols = np.nonzero(~self.occupied[1:-1, 1:-1])

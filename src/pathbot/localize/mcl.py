@@ -45,7 +45,8 @@ class MclParams:
     good_fit: float = 0.8            # localized needs at least this share, and a tight cloud
     anneal: float = 8.0              # a global start weighs scans this much softer at first ...
     anneal_decay: float = 0.85       # ... and sharper by this factor each scan, down to 1
-    lost_scans: int = 3              # lost this many scans in a row: start again globally
+    lost_scans: int = 3              # lost this many scans in a row: start again globally ...
+    unsure_scans: int = 30           # ... and not localized this many (a look-alike place)
     localized_xy: float = 0.05       # m and rad: the spread that counts as localized
     localized_theta: float = math.radians(4)
 
@@ -84,6 +85,7 @@ class MonteCarlo:
         self.temper = 1.0   # the scan's log-likelihood is divided by this (annealing)
         self.searching = False  # a global start's first scan is searched for over the map
         self.lost = 0       # lost scans in a row
+        self.unsure = 0     # scans in a row not localized, once annealed
         self.restarts = 0   # global restarts after being lost
 
     # -- starts ---------------------------------------------------------------------------
@@ -111,7 +113,7 @@ class MonteCarlo:
         self.last_raw = None
         self.estimate = None
         self.temper = 1.0
-        self.lost = 0
+        self.lost = self.unsure = 0
 
     def _random(self, n: int) -> np.ndarray:
         cells = self.field.free_cells()
@@ -145,7 +147,9 @@ class MonteCarlo:
         self.temper = max(1.0, self.temper * self.p.anneal_decay)
         # a global start's cloud is let converge before its fit counts (it is spread then)
         self.lost = self.lost + 1 if est.status == LOST and self.temper <= 1.0 else 0
-        if self.lost >= self.p.lost_scans:  # the cloud is nowhere near: look everywhere again
+        self.unsure = self.unsure + 1 if est.status != LOCALIZED and self.temper <= 1.0 else 0
+        if self.lost >= self.p.lost_scans or self.unsure >= self.p.unsure_scans:
+            # the cloud is nowhere near, or stuck on a look-alike place: look everywhere again
             raw = self.last_raw
             self.start_global()
             self.last_raw = raw
@@ -169,14 +173,25 @@ class MonteCarlo:
             n_head = max(24, p.search_poses // len(places))
         spacing, step = s / sub, 2 * math.pi / n_head
         heads = np.linspace(-math.pi, math.pi, n_head, endpoint=False)
-        pick = np.linspace(0, len(ranges) - 1, min(36, len(ranges))).round().astype(int)
+        pick = np.linspace(0, len(ranges) - 1, min(24, len(ranges))).round().astype(int)
         a, r = angles[pick], ranges[pick]
-        grid = np.column_stack([np.repeat(places, n_head, axis=0), np.tile(heads, len(places))])
-        coarse = self._best(grid, a, r, max(0.1, spacing / 2), p.search_refine)
+        blur = self.field.kernel(max(0.1, spacing / 2))
+        ex = r[None, :] * np.cos(heads[:, None] + a[None, :])  # (headings, beams), shifted to each place
+        ey = r[None, :] * np.sin(heads[:, None] + a[None, :])
+        chunk = max(1, 400_000 // (n_head * len(r)))
+        scores = np.concatenate([
+            self.field.nearest(blur, pl[:, 0, None, None] + ex[None],
+                               pl[:, 1, None, None] + ey[None]).sum(axis=2)
+            for pl in (places[i:i + chunk] for i in range(0, len(places), chunk))]).ravel()
+        keep = min(p.search_refine, len(scores))
+        best = np.argpartition(scores, -keep)[-keep:]
+        coarse = np.column_stack([places[best // n_head], heads[best % n_head]])
         k = np.array([-1.5, -0.5, 0.5, 1.5])
         dx, dy, dth = (g.ravel() for g in np.meshgrid(k * spacing / 4, k * spacing / 4, k * step / 4))
         fine = (coarse[:, None, :] + np.stack([dx, dy, dth], 1)[None]).reshape(-1, 3)
-        top = self._best(fine, a, r, max(0.04, spacing / 8), p.search_keep)
+        pick = np.linspace(0, len(ranges) - 1, min(36, len(ranges))).round().astype(int)
+        top = self._best(fine, angles[pick], ranges[pick], self.field.kernel(max(0.04, spacing / 8)),
+                         p.search_keep)
         each = max(1, p.global_particles // len(top))
         n = each * len(top)
         self.particles = np.column_stack([
@@ -185,14 +200,16 @@ class MonteCarlo:
             wrap(np.repeat(top[:, 2], each) + self.rng.normal(0, step / 8, n))])
         self.weights = np.full(n, 1.0 / n)
 
-    def _best(self, poses: np.ndarray, a: np.ndarray, r: np.ndarray, sigma: float, keep: int) -> np.ndarray:
-        """The ``keep`` poses (N x 3) where the beams (angles a, ranges r) fit the map best."""
+    def _best(self, poses: np.ndarray, a: np.ndarray, r: np.ndarray, kernel: np.ndarray,
+              keep: int) -> np.ndarray:
+        """The ``keep`` poses (N x 3) where the beams (angles a, ranges r) score best on
+        ``kernel`` (LikelihoodField.kernel)."""
         scores = np.empty(len(poses))
         for i in range(0, len(poses), 20_000):
             q = poses[i:i + 20_000]
             th = q[:, 2:3] + a[None, :]
-            d = self.field.distance(q[:, 0:1] + r * np.cos(th), q[:, 1:2] + r * np.sin(th))
-            scores[i:i + len(q)] = np.exp(-0.5 * (d / sigma) ** 2).sum(axis=1)
+            scores[i:i + len(q)] = self.field.nearest(kernel, q[:, 0:1] + r * np.cos(th),
+                                                      q[:, 1:2] + r * np.sin(th)).sum(axis=1)
         keep = min(keep, len(poses))
         return poses[np.argpartition(scores, -keep)[-keep:]]
 
