@@ -210,3 +210,30 @@ def test_the_plots_trail_panel_shades_costlier_cells_greyer():
     assert a == g == 0.0 and wall == 1.0
     assert 0 < b < d < e == f == c < wall
     assert _shades({"rows": [".#"]}) == [[0.0, 1.0]]
+
+
+def test_a_recorded_send_keeps_its_scans_and_estimates_and_replay_draws_them(sent_log):
+    """send --wait localizes: each turn and its estimate are in the log; the replay draws
+    the estimate (teal) and the turn's returns (magenta) from it, and says its status."""
+    from pathbot.app import colors as C
+    from pathbot.app.replay import Replay
+    log, _ = sent_log
+    session = read_log(log)
+    scans = [e for e in session.events if e["kind"] == "scan"]
+    estimates = [e for e in session.events if e["kind"] == "estimate"]
+    assert len(scans) > 10 and len(estimates) == len(scans)
+    assert len(scans[-1]["ranges_mm"]) == 360 and estimates[-1]["status"] == "localized"
+    tl = Timeline(session)
+    m = tl.at(tl.duration)
+    assert m.estimate is not None and m.scan is not None
+    r = Replay(tl, speed=1.0)
+    try:
+        r.seek(tl.duration)
+        r.draw()
+        area = r.view.area
+        colours = {r.screen.get_at((x, y))[:3] for x in range(area.left, area.right, 2)
+                   for y in range(area.top, area.bottom, 2)}
+        assert C.SCAN in colours and C.PARTICLE in colours
+        assert any(label.text.startswith("estimate localized") for label in r.info)
+    finally:
+        r._quit()

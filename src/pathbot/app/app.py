@@ -119,7 +119,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
                            self.doc.options)
         self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status,  # Tuning, Plots, Faults
                                 resync_world=lambda: setattr(self, "world_sent", None))
-        self.localization = Localization(self.link, self.set_status)  # the lidar and its localizer
+        self.localization = Localization(  # the lidar and its localizer
+            self.link, self.set_status, lambda scan, est: self.session.recording.on_localized(scan, est))
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
         self.generated = 0  # Generate's seed: a new map each press
         self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's

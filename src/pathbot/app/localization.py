@@ -17,7 +17,7 @@ import pygame
 
 from ..link import LinkWorker, RobotClient
 from ..link.localizer import NO_LIDAR, RobotLocalizer, lost_text
-from ..localize import Estimate
+from ..localize import Estimate, Scan
 from ..sim.world import walls_of
 from . import colors as C
 
@@ -33,11 +33,13 @@ class Snapshot:
     estimate: Estimate
     particles: np.ndarray  # (n, 2) metres
     points: np.ndarray     # (m, 2) metres: the scan's returns seen from the estimate
+    scan: Scan             # the turn itself (a session log keeps it)
 
 
 class Localization:
-    def __init__(self, link: LinkWorker, say: Callable[..., None]) -> None:
-        self.link, self.say = link, say
+    def __init__(self, link: LinkWorker, say: Callable[..., None],
+                 on_shot: Callable[[Scan, Estimate], None] = lambda scan, est: None) -> None:
+        self.link, self.say, self.on_shot = link, say, on_shot
         self.loc: RobotLocalizer | None = None  # lives on the link thread once started
         self.shot: Snapshot | None = None
         self.available: bool | None = None
@@ -90,7 +92,7 @@ class Localization:
         pts = loc.mcl.particles
         if len(pts) > SHOWN_PARTICLES:
             pts = pts[np.linspace(0, len(pts) - 1, SHOWN_PARTICLES).astype(int)]
-        return Snapshot(est, pts[:, :2].copy(), loc.scan.points(est.pose))
+        return Snapshot(est, pts[:, :2].copy(), loc.scan.points(est.pose), loc.scan)
 
     def place_at_robot(self, c: RobotClient) -> None:
         """On the link thread, right after the robot was placed (Send path's setPose): the
@@ -142,6 +144,7 @@ class Localization:
         else:
             self.available, self.problem, self.shot = True, "", result
             self.version += 1
+            self.on_shot(result.scan, result.estimate)
             est = result.estimate
             self.not_localized = 0 if est.status == "localized" else self.not_localized + 1
             if self.not_localized == LOST_SCANS and self.driving:

@@ -71,6 +71,13 @@ class Recording:
         if self.rec is not None:
             self.rec.event("sent", metres=[list(p) for p in points])
 
+    def on_localized(self, scan, estimate) -> None:
+        """A lidar turn and the localizer's estimate from it."""
+        if self.rec is not None:
+            from ..session.events import estimate_event, scan_event
+            self.rec.event("scan", **scan_event(scan))
+            self.rec.event("estimate", **estimate_event(estimate))
+
     def on_telemetry(self, data: dict) -> None:
         if self.rec is not None:
             self.rec.event("telemetry", **telemetry_event(

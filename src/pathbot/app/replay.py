@@ -207,7 +207,26 @@ class Replay:
             self._disc(m, x, y, th, C.ROBOT)
         if tele and tele.get("x") is not None:
             self._disc(m, tele["x"], tele["y"], tele.get("theta"), C.REPORTED, ring=True)
+        self._draw_estimate(m)
         self.screen.set_clip(clip)
+
+    def _draw_estimate(self, m: Moment) -> None:
+        """The localizer's estimate (teal ring, its spread) and the last turn's returns from it."""
+        e = m.estimate
+        if e is None:
+            return
+        size = m.map["cell_size"]
+        x, y, th = e["x"], e["y"], e["theta"]
+        ranges = (m.scan or {}).get("ranges_mm") or []
+        for i, mm in enumerate(ranges[:360]):
+            if isinstance(mm, (int, float)) and 0 < mm < 20000:
+                r, a = mm / 1000.0, th + math.radians(i)
+                pygame.draw.circle(self.screen, C.SCAN, self.view.to_screen(
+                    (x + r * math.cos(a)) / size, (y + r * math.sin(a)) / size), 2)
+        c = self.view.to_screen(x / size, y / size)
+        spread = float(e.get("sd_xy") or 0.0) * 2 / size * self.view.scale
+        pygame.draw.circle(self.screen, C.PARTICLE, c, max(4.0, spread), 1)
+        self._disc(m, x, y, th, C.PARTICLE, ring=True)
 
     def _draw_info(self, m: Moment) -> None:
         lines = [f"{self.tl.session.path.name}", f"tool {self.tl.session.header.get('tool', '?')}"]
@@ -227,6 +246,10 @@ class Replay:
                 lines.append("true pose " + " ".join(_f(v) for v in t["true"][:3]))
             if t.get("reason") not in (None, "none"):
                 lines.append(f"reason {t.get('reason')}")
+        if m.estimate:
+            e = m.estimate
+            lines.append(f"estimate {e.get('status')} ±{100 * float(e.get('sd_xy') or 0):.1f} cm, "
+                         f"fit {100 * float(e.get('fit') or 0):.0f} %")
         if m.explore:
             e = m.explore
             lines.append(f"explore replans {e.get('replans')} collisions {e.get('collisions')}")

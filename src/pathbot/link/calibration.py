@@ -74,15 +74,17 @@ def set_geometry(client: RobotClient, g: Geometry) -> None:
 
 @contextmanager
 def odometry_alone(client: RobotClient):
-    """Any pose fix switched off meanwhile (``fix_gain`` 0), and back on after."""
-    fix = param_values(client).get("fix_gain")
-    if fix:
-        set_param(client, "fix_gain", 0.0)
+    """Any pose fix and the localizer's corrections switched off meanwhile (``fix_gain`` and
+    ``correction_gain`` 0: UMBmark measures the odometry itself), and back on after."""
+    values = param_values(client)
+    gains = {name: values[name] for name in ("fix_gain", "correction_gain") if values.get(name)}
+    for name in gains:
+        set_param(client, name, 0.0)
     try:
         yield
     finally:
-        if fix:
-            set_param(client, "fix_gain", fix)
+        for name, value in gains.items():
+            set_param(client, name, value)
 
 
 def wait_arrived(client: RobotClient, timeout: float = 600.0) -> None:

@@ -26,6 +26,8 @@ REQUIRED: dict[str, dict[str, tuple[type, ...]]] = {
     "telemetry": {},
     "disc": {"x": (int, float), "y": (int, float)},
     "explore": {"x": (int, float), "y": (int, float)},
+    "scan": {"stamp_us": (int,), "ranges_mm": (list,)},
+    "estimate": {"x": (int, float), "y": (int, float), "theta": (int, float), "status": (str,)},
 }
 
 

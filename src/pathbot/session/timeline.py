@@ -25,6 +25,8 @@ class Moment:
     true: list[Point] = field(default_factory=list)
     disc: list[Point] = field(default_factory=list)
     explore: dict[str, Any] | None = None
+    scan: dict[str, Any] | None = None      # the lidar's last turn and ...
+    estimate: dict[str, Any] | None = None  # ... the localizer's estimate from it
     commands: list[dict[str, Any]] = field(default_factory=list)
     status: str = ""
 
@@ -68,6 +70,7 @@ class Timeline:
             reported=self._reported[:bisect.bisect_right(self._reported_t, t)],
             true=self._true[:bisect.bisect_right(self._true_t, t)],
             disc=self._disc[:self._count("disc", t)], explore=self.last("explore", t),
+            scan=self.last("scan", t), estimate=self.last("estimate", t),
             commands=self.kind("command")[max(0, self._count("command", t) - 6):
                                           self._count("command", t)],
             status=status.get("text", "") if status else "")
