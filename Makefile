@@ -71,8 +71,10 @@ fuzz: sysdeps
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)
 	mkdir -p build/fuzz/corpus
 	cmake -S firmware/host -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DROBOT_FUZZ=ON >/dev/null
-	cmake --build build/fuzz --target fuzz_protocol -j2
+	cmake --build build/fuzz --target fuzz_protocol fuzz_lidar -j2
 	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus firmware/test/fuzz/seeds
+	mkdir -p build/fuzz/corpus_lidar
+	build/fuzz/fuzz_lidar -max_total_time=$(FUZZ_SECONDS) -max_len=8192 build/fuzz/corpus_lidar firmware/test/fuzz/seeds_lidar
 
 clean:
 	rm -rf build $(VENV) .pytest_cache .hypothesis

@@ -31,7 +31,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 from arrival import component, queries  # noqa: E402
 
-from pathbot.link import RobotClient  # noqa: E402
+from pathbot.link import RobotClient, RobotError  # noqa: E402
 from pathbot.link.localizer import RobotLocalizer  # noqa: E402
 from pathbot.maps.loader import load_any  # noqa: E402
 from pathbot.maps.mapfile import RobotParams  # noqa: E402
@@ -54,8 +54,12 @@ def start_sim(exe: str, time_scale: float, seed: int) -> tuple[subprocess.Popen,
     return p, int(port)
 
 
-def truth(c: RobotClient, stamp_us: int) -> tuple[float, float, float]:
-    x, y, th = (float(v) for v in c.request(f"simTruePose {stamp_us}").split())
+def truth(c: RobotClient, stamp_us: int) -> tuple[float, float, float] | None:
+    """robot-sim's true pose at robot time stamp_us (None if older than its 12.8 s)."""
+    try:
+        x, y, th = (float(v) for v in c.request(f"simTruePose {stamp_us}").split())
+    except RobotError:
+        return None
     return x, y, th
 
 
@@ -85,7 +89,10 @@ def track(c: RobotClient, loc: RobotLocalizer, points, limit_s: float, kidnap=No
                 kidnapped_at = int(c.request("getTelemetry").split()[0]) * 1000
             time.sleep(0.005)
             continue
-        tx, ty, tth = truth(c, est.stamp_us)
+        true = truth(c, est.stamp_us)
+        if true is None:  # a turn matched more than 12.8 s late (a long global search)
+            continue
+        tx, ty, tth = true
         err = math.hypot(est.x - tx, est.y - ty)
         not_localized = 0 if est.status == "localized" else not_localized + 1
         if not_localized == 4:
@@ -93,6 +100,8 @@ def track(c: RobotClient, loc: RobotLocalizer, points, limit_s: float, kidnap=No
         if kidnapped_at is None:
             pos.append(err)
             head.append(abs(angle(est.theta - tth)))
+            if VERBOSE and err > 0.05:
+                print(f"    tracking: {err:.2f} m off, {est.status}, fit {est.fit:.2f}, n={est.particles}")
         elif est.stamp_us > kidnapped_at and est.status == "localized" and err < NEAR:
             recovery = (est.stamp_us - kidnapped_at) / 1e6
             c.stop()
@@ -118,7 +127,10 @@ def global_time(c: RobotClient, loc: RobotLocalizer, points, limit_s: float = 30
             time.sleep(0.005)
             continue
         first = est.stamp_us if first is None else first
-        tx, ty, _ = truth(c, est.stamp_us)
+        true = truth(c, est.stamp_us)
+        if true is None:
+            continue
+        tx, ty, _ = true
         if VERBOSE:
             print(f"    {(est.stamp_us - first) / 1e6:5.1f}s {est.status} n={est.particles} "
                   f"sd={est.sd_xy:.2f} fit={est.fit:.2f} err={math.hypot(est.x - tx, est.y - ty):.2f} "

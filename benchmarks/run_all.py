@@ -24,6 +24,7 @@ def benchmarks(build: Path) -> list[tuple[str, list[str]]]:
         ("gui_frames", []),
         ("replanning", []),
         ("arrival", ["--robot-sim", sim]),
+        ("localization", ["--robot-sim", sim]),
         ("travel_time", ["--robot-sim", sim]),
         ("arrival", ["--robot-sim", sim, "--busy", "2", "--queries", "10"]),
     ]

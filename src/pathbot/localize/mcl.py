@@ -166,11 +166,11 @@ class MonteCarlo:
         p, s = self.p, self.field.cell_size
         cells = self.field.free_cells().astype(np.float64)
         sub = max(1, round(s / p.search_spacing))  # places a cell side
+        while sub > 1 and len(cells) * sub * sub * 24 > p.search_poses:
+            sub -= 1  # a large map: places further apart (campus256: its 0.5 m cells)
         offs = (np.arange(sub) + 0.5) / sub
         places = (cells[:, None, None, :] + np.stack(np.meshgrid(offs, offs), -1)[None]).reshape(-1, 2) * s
-        n_head = p.search_headings
-        if len(places) * n_head > p.search_poses:  # a huge map: every place, fewer headings
-            n_head = max(24, p.search_poses // len(places))
+        n_head = int(np.clip(p.search_poses // len(places), 24, p.search_headings))
         spacing, step = s / sub, 2 * math.pi / n_head
         heads = np.linspace(-math.pi, math.pi, n_head, endpoint=False)
         pick = np.linspace(0, len(ranges) - 1, min(24, len(ranges))).round().astype(int)
