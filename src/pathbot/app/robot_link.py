@@ -96,6 +96,7 @@ class RobotLinkMixin:
         self.world_sent = world
         walls, size, radius = walls_of(d.grid), d.cell_size, d.robot.radius
         grid, start = d.grid.copy(), d.start
+        place = self.localization.place_at_robot
 
         def load(c) -> bool | str:
             """The walls; a robot that stands inside one of them goes to the map's start."""
@@ -105,6 +106,7 @@ class RobotLinkMixin:
             wx, wy = nearest_wall_point(grid, x / size, y / size)
             if start is not None and math.hypot(wx * size - x, wy * size - y) < radius:
                 c.set_pose((start[0] + 0.5) * size, (start[1] + 0.5) * size, 0.0)
+                place(c)  # the localizer starts where the robot was put
                 return "placed"
             return True
         self.link.call("world", load)
