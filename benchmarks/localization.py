@@ -10,7 +10,7 @@ seconds a global localization takes to come within 10 cm while the robot drives 
 (its start unknown to the localizer), and the robot seconds to recover from a kidnapping
 mid-route. Targets: RMS <= 2 cm and <= 1 deg, largest <= 5 cm, <= 10 ms an update, global
 <= 10 s and kidnap recovery <= 15 s on m02 and warehouse. LOCALIZATION_VERBOSE=1 prints
-each estimate of the global localizations.
+the estimates more than 5 cm off while tracking, 2 also each of the global localizations.
 """
 
 from __future__ import annotations
@@ -42,7 +42,7 @@ BUNDLED = ["maps/m02.json", "maps/warehouse.json", "maps/campus256.json"]
 MOVINGAI = ["arena.map", "64room_005.map"]
 TARGETED = ("m02.json", "warehouse.json")  # the global and kidnap targets hold on these
 NEAR = 0.10  # m: found, for global localization and recovery
-VERBOSE = bool(os.environ.get("LOCALIZATION_VERBOSE"))
+VERBOSE = int(os.environ.get("LOCALIZATION_VERBOSE") or 0)
 GLOBAL_ROUTE = 4.0  # m: global localization is measured on routes at least this long
 
 
@@ -101,7 +101,8 @@ def track(c: RobotClient, loc: RobotLocalizer, points, limit_s: float, kidnap=No
             pos.append(err)
             head.append(abs(angle(est.theta - tth)))
             if VERBOSE and err > 0.05:
-                print(f"    tracking: {err:.2f} m off, {est.status}, fit {est.fit:.2f}, n={est.particles}")
+                print(f"    tracking: {err:.2f} m off, {est.status}, fit {est.fit:.2f}, n={est.particles}, "
+                      f"restarts {loc.mcl.restarts}")
         elif est.stamp_us > kidnapped_at and est.status == "localized" and err < NEAR:
             recovery = (est.stamp_us - kidnapped_at) / 1e6
             c.stop()
@@ -131,7 +132,7 @@ def global_time(c: RobotClient, loc: RobotLocalizer, points, limit_s: float = 30
         if true is None:
             continue
         tx, ty, _ = true
-        if VERBOSE:
+        if VERBOSE > 1:
             print(f"    {(est.stamp_us - first) / 1e6:5.1f}s {est.status} n={est.particles} "
                   f"sd={est.sd_xy:.2f} fit={est.fit:.2f} err={math.hypot(est.x - tx, est.y - ty):.2f} "
                   f"restarts={loc.mcl.restarts}")

@@ -34,26 +34,32 @@ def localized(app) -> bool:
     return shot is not None and shot.estimate.status == "localized"
 
 
-@pytest.mark.timeout(600)
-def test_connect_localizes_and_the_robot_arrives_in_truth(window_sim):
-    app, d, sim = window_sim
+def state(app) -> str | None:
+    return app.telemetry.get("status", {}).get("state")
+
+
+def drive_localized(d: Driver, app, sim) -> None:
+    """Connect, Send path, Start by real clicks; back once it drives, localized."""
     connect(d, app, sim)
     d.click(app.panel.send_path)
     assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
     d.click(app.panel.robot_start)
-    state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
-    assert wait_frames(d, lambda: localized(app) and state() == "driving", 60), app.status
+    assert wait_frames(d, lambda: localized(app) and state(app) == "driving", 60), app.status
+
+
+@pytest.mark.timeout(600)
+def test_connect_localizes_and_the_robot_arrives_in_truth(window_sim):
+    app, d, sim = window_sim
+    drive_localized(d, app, sim)
     shot = app.localization.shot
     assert len(shot.particles) > 50 and len(shot.points) > 100
     assert wait_frames(d, lambda: "localized ±" in shown(app.panel.link_state), 10)
-    before = app.screen.copy()
     app.draw()
     teal = sum(1 for x in range(0, app.view.area.width, 2) for y in range(0, app.view.area.height, 2)
                if app.screen.get_at((x, y))[:3] == (20, 150, 160))
     assert teal > 20, teal  # the particles and the estimate are on screen
-    del before
-    assert wait_frames(d, lambda: state() in ("arrived", "blocked", "fault", "stopped"), 400), app.status
-    assert state() == "arrived", app.status
+    assert wait_frames(d, lambda: state(app) in ("arrived", "blocked", "fault", "stopped"), 400), app.status
+    assert state(app) == "arrived", app.status
     with RobotClient(sim.host, sim.port) as c:
         x, y, _ = c.true_pose()
         st = c.status()
@@ -83,17 +89,12 @@ def test_p_and_a_drag_set_the_pose_estimate(window_sim):
 @pytest.mark.timeout(300)
 def test_a_robot_carried_away_is_stopped_and_the_window_says_why(window_sim):
     app, d, sim = window_sim
-    connect(d, app, sim)
-    d.click(app.panel.send_path)
-    assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
-    d.click(app.panel.robot_start)
-    state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
-    assert wait_frames(d, lambda: state() == "driving" and localized(app), 60), app.status
+    drive_localized(d, app, sim)
     with RobotClient(sim.host, sim.port) as c:
         c.request("simKidnap 1.7 1.75 1.0")
     assert wait_frames(d, lambda: app.status.startswith("robot lost"), 60), app.status
     assert app.status_error and "rather than drive blind" in app.status
-    assert wait_frames(d, lambda: state() == "stopped", 30), app.telemetry
+    assert wait_frames(d, lambda: state(app) == "stopped", 30), app.telemetry
     with RobotClient(sim.host, sim.port) as c:
         assert c.status()["collisions"] == "0"
 

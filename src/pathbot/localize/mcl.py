@@ -45,8 +45,7 @@ class MclParams:
     good_fit: float = 0.8            # localized needs at least this share, and a tight cloud
     anneal: float = 8.0              # a global start weighs scans this much softer at first ...
     anneal_decay: float = 0.85       # ... and sharper by this factor each scan, down to 1
-    lost_scans: int = 3              # lost this many scans in a row: start again globally ...
-    unsure_scans: int = 30           # ... and not localized this many (a look-alike place)
+    lost_scans: int = 3              # lost this many scans in a row: start again globally
     localized_xy: float = 0.05       # m and rad: the spread that counts as localized
     localized_theta: float = math.radians(4)
 
@@ -85,7 +84,6 @@ class MonteCarlo:
         self.temper = 1.0   # the scan's log-likelihood is divided by this (annealing)
         self.searching = False  # a global start's first scan is searched for over the map
         self.lost = 0       # lost scans in a row
-        self.unsure = 0     # scans in a row not localized, once annealed
         self.restarts = 0   # global restarts after being lost
 
     # -- starts ---------------------------------------------------------------------------
@@ -113,7 +111,7 @@ class MonteCarlo:
         self.last_raw = None
         self.estimate = None
         self.temper = 1.0
-        self.lost = self.unsure = 0
+        self.lost = 0
 
     def _random(self, n: int) -> np.ndarray:
         cells = self.field.free_cells()
@@ -147,9 +145,7 @@ class MonteCarlo:
         self.temper = max(1.0, self.temper * self.p.anneal_decay)
         # a global start's cloud is let converge before its fit counts (it is spread then)
         self.lost = self.lost + 1 if est.status == LOST and self.temper <= 1.0 else 0
-        self.unsure = self.unsure + 1 if est.status != LOCALIZED and self.temper <= 1.0 else 0
-        if self.lost >= self.p.lost_scans or self.unsure >= self.p.unsure_scans:
-            # the cloud is nowhere near, or stuck on a look-alike place: look everywhere again
+        if self.lost >= self.p.lost_scans:  # the cloud is nowhere near: look everywhere again
             raw = self.last_raw
             self.start_global()
             self.last_raw = raw
