@@ -117,3 +117,21 @@ def test_pathbot_localize_finds_the_robot_from_nowhere():
         assert err < 10, p.stdout
     finally:
         sim.stop()
+
+
+@pytest.mark.timeout(300)
+def test_the_scan_stream_is_sealed_like_every_line(tmp_path, capsys):
+    """With a link key the turns and the corrections travel sealed, and send --wait still
+    localizes the robot to its goal."""
+    key = tmp_path / "robot.key"
+    key.write_text("correct horse battery\n")
+    sim = RobotSim(time_scale=8.0, extra=("--key-file", str(key)))
+    try:
+        assert send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200,
+                        key=b"correct horse battery") == 0, capsys.readouterr()
+        with RobotClient(sim.host, sim.port, key=b"correct horse battery") as c:
+            assert c.channel is not None  # sealed
+            assert len(c.request("getScan").split()) == 6
+            assert int(c.status()["corrections"]) > 10
+    finally:
+        sim.stop()
