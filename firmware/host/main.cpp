@@ -207,7 +207,15 @@ int main(int argc, char** argv) {
     watchdog.feed(world.clock.now_us());
     PeriodStats stats;
     uint64_t watchdog_trips = 0;
-    bot.set_pose_hook([&](const robot::Pose& p) { world.set_true_pose(p); });
+    // simTruePose T_US; a jump of the true robot (setPose, simKidnap) starts it again, so
+    // that no pose is interpolated across the jump
+    robot::PoseHistory true_history;
+    auto place_true = [&](const robot::Pose& p) {
+        world.set_true_pose(p);
+        true_history = robot::PoseHistory{};
+        true_history.push(world.clock.now_us(), world.true_pose());
+    };
+    bot.set_pose_hook(place_true);
     bot.set_battery_sensor(&world.battery);
     sim::SimPositionFix fix(world, opt.fix_interval, opt.fix_sigma, opt.seed + 1);
     bot.set_position_fix(&fix);
@@ -217,7 +225,6 @@ int main(int argc, char** argv) {
     // Each control step runs on the io thread, when the simulated clock reaches it.
     uint64_t last_step_us = world.clock.now_us();
     sim::CrossTrack xtrack;
-    robot::PoseHistory true_history;  // simTruePose T_US
     auto control_step = [&] {
         const uint64_t now = world.clock.now_us();
         if (now == last_step_us) return;  // this instant's step already ran
@@ -257,7 +264,9 @@ int main(int argc, char** argv) {
                 if (t && *t >= 0 && *t <= 1.8e19) p = true_history.at(static_cast<uint64_t>(*t));
             }
             if (w.size() > 2) r = robot::Reply::error("wrong number of arguments: simTruePose takes [T_US]");
-            else if (!p) r = robot::Reply::error("out of range: simTruePose T_US is not in the last 12.8 s");
+            else if (!p)
+                r = robot::Reply::error("out of range: simTruePose T_US is not in the last 12.8 s "
+                                        "(nor before the robot was last placed)");
             else r = {robot::fmt(p->x) + " " + robot::fmt(p->y) + " " + robot::fmt(p->theta)};
             return true;
         }
@@ -275,7 +284,7 @@ int main(int argc, char** argv) {
             else if (map && map->disc_hits(v[0], v[1], world.radius()))
                 r = robot::Reply::error("out of range: simKidnap would put the robot in a wall");
             else {
-                world.set_true_pose({v[0], v[1], robot::normalize_angle(v[2])});
+                place_true({v[0], v[1], robot::normalize_angle(v[2])});
                 r = robot::Reply::ok();
             }
             return true;
