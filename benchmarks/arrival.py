@@ -102,11 +102,12 @@ def queries(doc, radius: float, n: int, rng: random.Random, max_len: float) -> l
 def drive(c: RobotClient, r, doc, wall_clock_limit: float, localize: bool = True) -> dict:
     points = to_metres(plan_waypoints(r), doc.cell_size)
     c.request("simStats reset")
-    c.send_path(points)
+    c.send_path(points, start=not localize)
     loc = None
     if localize:
         loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size)
         loc.start_at(c.pose())
+        c.path_start()
     st = wait_for_end(c, time.monotonic() + wall_clock_limit, None, TelemetrySampler(c), loc)
     s = stats(c)
     tx, ty, _ = c.true_pose()

@@ -71,8 +71,9 @@ def track(c: RobotClient, loc: RobotLocalizer, points, limit_s: float, kidnap=No
     """Drive ``points`` localizing; errors of every estimate. With ``kidnap`` (x, y, theta),
     the robot is carried there after its second waypoint, stopped once the localizer loses it,
     and the robot seconds until the estimate is within NEAR of the truth are measured."""
-    c.send_path(points)
+    c.send_path(points, start=False)
     loc.start_at(c.pose())
+    c.path_start()
     pos, head, recovery = [], [], None
     kidnapped_at = None
     not_localized = 0

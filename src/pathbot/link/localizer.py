@@ -54,8 +54,19 @@ class RobotLocalizer:
         return self.mcl.estimate
 
     def start_at(self, pose: tuple[float, float, float]) -> None:
+        """A cloud at ``pose``, where the robot is now. The newest turn's raw odometry anchors
+        it, so the motion until the first turn matched is applied however late that is (a
+        placement moves only the robot's offset, never its raw odometry)."""
         self.mcl.start_at(pose)
         self.last_seq, self.fresh_from = None, None
+        try:
+            reply = self.request("getScan")
+            anchor = parse_scan(reply) if " " in reply else None
+        except (RobotError, ScanError):
+            return
+        if anchor is not None:
+            self.mcl.last_raw = anchor.raw
+            self.fresh_from = anchor.seq + 2  # the turn after it may straddle the placement
 
     def start_global(self) -> None:
         self.mcl.start_global()

@@ -52,7 +52,8 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     try:
         with c:
             c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
-            c.send_path(points)
+            localizing = wait and localize
+            c.send_path(points, start=not localizing)  # the localizer starts before the robot
             if rec is not None:
                 rec.event("sent", metres=[list(p) for p in points])
             print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
@@ -60,10 +61,11 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
                 return 0
             sampler = TelemetrySampler(c)
             loc = None
-            if localize:
+            if localizing:
                 loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size,
                                      on_scan=_recording(rec))
                 loc.start_at(c.pose())
+                c.path_start()
             wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
@@ -93,7 +95,7 @@ def _replan(doc, est, shortcut_on: bool) -> list[tuple[float, float]] | None:
 
 
 def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan,
-             robot_seconds: float = 30.0) -> bool:
+             robot_seconds: float = 60.0) -> bool:
     """The robot stands, lost: localize (globally, once the cloud is nowhere near) until it
     is found again and its pose agrees, then drive on from there. False if not found in
     ``robot_seconds`` of the robot's clock."""
