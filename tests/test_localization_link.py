@@ -135,3 +135,16 @@ def test_the_scan_stream_is_sealed_like_every_line(tmp_path, capsys):
             assert int(c.status()["corrections"]) > 10
     finally:
         sim.stop()
+
+
+@pytest.mark.timeout(300)
+def test_a_lidar_that_stops_turning_is_said_once_and_the_robot_drives_on(capsys):
+    sim = RobotSim(time_scale=8.0, extra=("--ideal-wheels",))
+    try:
+        with RobotClient(sim.host, sim.port) as c:
+            c.request("simFault lidar-stopped")
+        assert send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200) == 0
+        err = capsys.readouterr().err
+        assert err.count("warning: lidar: lidar stalled") == 1, err
+    finally:
+        sim.stop()

@@ -83,7 +83,9 @@ class RobotLocalizer:
             scan = parse_scan(reply)
         except RobotError as e:
             self.available = e.reason != "no lidar"
-            self.problem = NO_LIDAR if not self.available else f"lidar: {e.reason}"
+            # a stable text (the stalled time is left out): it is said once, not every poll
+            self.problem = (NO_LIDAR if not self.available else "" if e.reason == "no scan yet"
+                            else f"lidar: {e.reason.split(':')[0]}")
             return None
         except ScanError as e:
             self.problem = f"lidar: {e}"

@@ -133,11 +133,13 @@ def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
     lost = 0
     recoveries = 0
     next_status = 0.0
+    said = ""
     while True:
         est = loc.poll() if loc is not None and loc.available is not False else None
-        if loc is not None and loc.available is False and loc.problem:
-            print(f"warning: {loc.problem}", file=sys.stderr)
-            loc.problem = ""
+        if loc is not None and loc.problem != said:  # no lidar, or a lidar that stalled: once
+            said = loc.problem
+            if said:
+                print(f"warning: {said}", file=sys.stderr)
         if est is not None:
             lost = lost + 1 if est.status != "localized" else 0
             if lost == LOST_SCANS:
