@@ -55,9 +55,11 @@ def test_connect_localizes_and_the_robot_arrives_in_truth(window_sim):
     assert len(shot.particles) > 50 and len(shot.points) > 100
     assert wait_frames(d, lambda: "localized ±" in shown(app.panel.link_state), 10)
     app.draw()
-    teal = sum(1 for x in range(0, app.view.area.width, 2) for y in range(0, app.view.area.height, 2)
+    e, v, size = shot.estimate, app.view, app.doc.cell_size
+    cx, cy = (int(c) for c in v.to_screen(e.x / size, e.y / size))
+    teal = sum(1 for x in range(cx - 30, cx + 30) for y in range(cy - 30, cy + 30)
                if app.screen.get_at((x, y))[:3] == (20, 150, 160))
-    assert teal > 20, teal  # the particles and the estimate are on screen
+    assert teal > 10, teal  # the particles, the estimate and its spread are drawn where it is
     assert wait_frames(d, lambda: state(app) in ("arrived", "blocked", "fault", "stopped"), 400), app.status
     assert state(app) == "arrived", app.status
     with RobotClient(sim.host, sim.port) as c:

@@ -54,18 +54,18 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
             c.load_world(walls_of(doc.grid), doc.cell_size, doc.robot.radius)
             localizing = wait and localize
             c.send_path(points, start=not localizing)  # the localizer starts before the robot
-            if rec is not None:
-                rec.event("sent", metres=[list(p) for p in points])
-            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
-            if not wait:
-                return 0
-            sampler = TelemetrySampler(c)
             loc = None
             if localizing:
                 loc = RobotLocalizer(c.request, walls_of(doc.grid), doc.cell_size,
                                      on_scan=_recording(rec))
                 loc.start_at(c.pose())
                 c.path_start()
+            if rec is not None:
+                rec.event("sent", metres=[list(p) for p in points])
+            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
+            if not wait:
+                return 0
+            sampler = TelemetrySampler(c)
             wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
