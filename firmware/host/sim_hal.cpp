@@ -113,7 +113,8 @@ void SimWorld::advance(uint64_t dt_us) {
         clock.advance_us(step);
         {
             std::lock_guard<std::mutex> lock(pose_mutex_);
-            lidar.advance(clock.now_us(), pose_, world_.get(), faults.lidar_stopped.load(), faults.lidar_noise.load());
+            lidar.advance(clock.now_us(), pose_, world_.get(), faults.lidar_stopped.load(),
+                          faults.lidar_noise.load());
         }
         dt_us -= step;
     }

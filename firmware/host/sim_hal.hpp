@@ -145,7 +145,8 @@ struct WheelErrors {
 // zero-rate bias and white noise, as the I2C read at each control step would give it.
 class SimGyro : public robot::RateGyro {
 public:
-    SimGyro(double bias_rad_s, double noise_rad_s, uint32_t seed) : bias_(bias_rad_s), noise_(noise_rad_s), rng_(seed) {}
+    SimGyro(double bias_rad_s, double noise_rad_s, uint32_t seed)
+        : bias_(bias_rad_s), noise_(noise_rad_s), rng_(seed) {}
     void turn(double dtheta, double dt);  // physics thread
     bool rate(double& rad_s) override;    // the core's thread
 

@@ -32,8 +32,8 @@ void SimLidar::advance(uint64_t now_us, const robot::Pose& pose, const WorldMap*
             q.angle_deg = deg;
             double incidence = 1.0;
             const double max = robot::kLd06MaxRangeMm * 1e-3;
-            const double r = world ? world->cast(pose.x, pose.y, pose.theta + deg * kDeg, max + 1.0, incidence)
-                                   : max + 1.0;
+            const double a = pose.theta + deg * kDeg;
+            const double r = world ? world->cast(pose.x, pose.y, a, max + 1.0, incidence) : max + 1.0;
             const bool lost = r > max || r < 0.02 || u(rng_) < p_.dropout ||
                               (incidence < p_.grazing_cos && u(rng_) > incidence / p_.grazing_cos);
             const double measured = std::clamp(r + noise(rng_), 0.02, max);
