@@ -172,6 +172,8 @@ def test_few_returns_keep_the_motion_and_report_it():
     mcl.start_at((0.5, 0.5, 0.0))
     est = mcl.update(Scan(1, 100, (0.0, 0.0, 0.0), np.zeros(360)))
     assert est.fit == 0.0 and est.status != "lost"  # nothing seen is not a contradiction
+    assert not est.informed  # and send --wait and the window do not stop the robot for it
+    assert mcl.update(World().scan((0.5, 0.5, 0.0), (0.0, 0.0, 0.0))).informed
 
 
 def _reply(words: list[str]) -> str:

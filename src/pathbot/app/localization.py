@@ -146,7 +146,8 @@ class Localization:
             self.version += 1
             self.on_shot(result.scan, result.estimate)
             est = result.estimate
-            self.not_localized = 0 if est.status == "localized" else self.not_localized + 1
+            if est.informed:  # a turn that saw nothing (open floor, no walls) says nothing
+                self.not_localized = 0 if est.status == "localized" else self.not_localized + 1
             if self.not_localized == LOST_SCANS and self.driving:
                 self.link.call("stop", lambda c: c.stop())
                 self.say("robot_lost", error=True, why=lost_text(est))

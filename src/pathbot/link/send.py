@@ -140,7 +140,7 @@ def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
             said = loc.problem
             if said:
                 print(f"warning: {said}", file=sys.stderr)
-        if est is not None:
+        if est is not None and est.informed:  # a turn that saw nothing says nothing
             lost = lost + 1 if est.status != "localized" else 0
             if lost == LOST_SCANS:
                 c.stop()

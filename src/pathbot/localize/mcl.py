@@ -14,6 +14,7 @@ from .motion import sample_odometry, wrap
 from .scan import Scan
 
 LOCALIZED, UNCERTAIN, LOST = "localized", "uncertain", "lost"
+MIN_RETURNS = 5  # fewer returns in a turn say nothing: the motion alone is kept
 
 
 @dataclass
@@ -63,6 +64,13 @@ class Estimate:
     particles: int
     status: str        # localized, uncertain or lost
     stamp_us: int      # robot time of the scan it comes from
+    returns: int = 0   # the turn's returns it was weighed by (few: nothing to say either way)
+
+    @property
+    def informed(self) -> bool:
+        """Whether the turn had returns enough to judge by (a robot in the open, or in a world
+        without walls, is neither localized nor lost: it drives on its odometry)."""
+        return self.returns >= MIN_RETURNS
 
     @property
     def pose(self) -> tuple[float, float, float]:
@@ -129,9 +137,9 @@ class MonteCarlo:
             sample_odometry(self.particles, self.last_raw, scan.raw, self.p.alphas, self.rng)
         self.last_raw = scan.raw
         angles, ranges = scan.beams(self.p.beams, self.p.max_range)
-        if self.searching and len(ranges) >= 5:
+        if self.searching and len(ranges) >= MIN_RETURNS:
             self._search(angles, ranges)
-        if len(ranges) < 5:  # nothing to weigh by: keep the motion, report what is known
+        if len(ranges) < MIN_RETURNS:  # nothing to weigh by: keep the motion, report what is known
             self.estimate = self._estimate(scan, angles, ranges, fit=0.0)
             return self.estimate
         loglik = self._loglik(self.particles, angles, ranges)
@@ -285,11 +293,11 @@ class MonteCarlo:
         sd_xy = math.sqrt(max(float(np.linalg.eigvalsh(cov)[-1]), 0.0))
         r = math.hypot(float(np.dot(w, np.cos(pts[:, 2]))), float(np.dot(w, np.sin(pts[:, 2]))))
         sd_th = math.sqrt(max(-2.0 * math.log(max(r, 1e-12)), 0.0))
-        if fit < self.p.lost_fit and len(ranges) >= 5:
+        if fit < self.p.lost_fit and len(ranges) >= MIN_RETURNS:
             status = LOST
         elif (sd_xy <= self.p.localized_xy and sd_th <= self.p.localized_theta and self.temper <= 1.0
               and fit >= self.p.good_fit):
             status = LOCALIZED
         else:
             status = UNCERTAIN
-        return Estimate(x, y, th, sd_xy, sd_th, fit, len(pts), status, scan.stamp_us)
+        return Estimate(x, y, th, sd_xy, sd_th, fit, len(pts), status, scan.stamp_us, len(ranges))

@@ -81,7 +81,8 @@ def scan_event(scan) -> dict[str, Any]:
 def estimate_event(est) -> dict[str, Any]:
     """The localizer's answer for that scan (localize.Estimate)."""
     return {"x": est.x, "y": est.y, "theta": est.theta, "sd_xy": est.sd_xy, "sd_theta": est.sd_theta,
-            "fit": est.fit, "particles": est.particles, "status": est.status, "stamp_us": est.stamp_us}
+            "fit": est.fit, "particles": est.particles, "status": est.status, "stamp_us": est.stamp_us,
+            "returns": est.returns}
 
 
 class ExploreEvents:
