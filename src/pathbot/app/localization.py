@@ -23,7 +23,7 @@ from . import colors as C
 
 TICK_S = 0.02        # the worker asks for a new scan this often
 SHOWN_PARTICLES = 400
-LOST_SCANS = 4       # not localized this many scans in a row while driving: stop
+LOST_SCANS = 6       # not localized this many scans in a row while driving: stop
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,7 @@ from .stops import stop_reason
 from .telemetry import TelemetrySampler
 
 ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
-LOST_SCANS = 4  # scans in a row not localized (0.4 s): stop rather than drive blind
+LOST_SCANS = 6  # scans in a row not localized (0.6 s): stop rather than drive blind
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,

@@ -21,7 +21,7 @@ MIN_RETURNS = 5  # fewer returns in a turn say nothing: the motion alone is kept
 class MclParams:
     """The filter's settings; the defaults fit robot-sim's LD06 and uncalibrated wheels."""
 
-    min_particles: int = 200
+    min_particles: int = 500         # AMCL's default: enough to follow a turn matched late
     max_particles: int = 3000
     global_particles: int = 10000    # the first cloud of a global localization
     search_spacing: float = 0.25     # m: a global start scores poses this far apart ...
