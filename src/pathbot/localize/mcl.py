@@ -140,7 +140,7 @@ class MonteCarlo:
         if self.searching and len(ranges) >= MIN_RETURNS:
             self._search(angles, ranges)
         if len(ranges) < MIN_RETURNS:  # nothing to weigh by: keep the motion, report what is known
-            self.estimate = self._estimate(scan, angles, ranges, fit=0.0)
+            self.estimate = self._estimate(scan, angles, ranges)
             return self.estimate
         loglik = self._loglik(self.particles, angles, ranges)
         per_beam = np.exp(loglik / len(ranges))  # comparable whatever the beam count
@@ -148,7 +148,7 @@ class MonteCarlo:
         w = self.weights * np.exp((loglik - loglik.max()) / self.temper)
         self.weights = w / w.sum()
         self._track_fit(w_avg)
-        est = self._estimate(scan, angles, ranges, self._fit(self._mean(), angles, ranges))
+        est = self._estimate(scan, angles, ranges)
         self.estimate = est
         self.temper = max(1.0, self.temper * self.p.anneal_decay)
         # a global start's cloud is let converge before its fit counts (it is spread then)
@@ -284,9 +284,11 @@ class MonteCarlo:
         d = self.field.distance(x + ranges * np.cos(th + angles), y + ranges * np.sin(th + angles))
         return float(np.mean(d < self.p.inlier)) if len(d) else 0.0
 
-    def _estimate(self, scan: Scan, angles: np.ndarray, ranges: np.ndarray, fit: float) -> Estimate:
-        """The strongest hypothesis, with the spread of the whole cloud around it."""
+    def _estimate(self, scan: Scan, angles: np.ndarray, ranges: np.ndarray) -> Estimate:
+        """The strongest hypothesis, with the spread of the whole cloud around it and the
+        share of the turn's returns that fit there (0 for a turn too thin to judge by)."""
         x, y, th = self._mean()
+        fit = self._fit((x, y, th), angles, ranges) if len(ranges) >= MIN_RETURNS else 0.0
         w, pts = self.weights, self.particles
         dx, dy = pts[:, 0] - x, pts[:, 1] - y
         cov = np.array([[np.dot(w, dx * dx), np.dot(w, dx * dy)], [np.dot(w, dx * dy), np.dot(w, dy * dy)]])
