@@ -140,11 +140,14 @@ def test_global_localization_finds_a_robot_standing_still():
     mcl = MonteCarlo(LikelihoodField(world.walls, world.s), seed=2)
     mcl.start_global()
     true = (2.05, 0.45, 1.2)
+    settling = []
     for _ in range(40):
         est = mcl.update(world.scan(true, (0.0, 0.0, 0.0)))
+        settling.append(est.settling)
         if est.status == "localized":
             break
-    assert est.status == "localized"
+    assert est.status == "localized" and not est.settling
+    assert settling[0]  # the first turns of a global start are not to be driven by
     assert math.hypot(est.x - true[0], est.y - true[1]) < 0.05
     assert abs(math.remainder(est.theta - true[2], math.tau)) < math.radians(3)
 
@@ -189,3 +192,34 @@ def test_scan_replies_that_are_not_scans_are_refused():
                 f"-1 123 0 0 0 {good}", f"7 x 0 0 0 {good}"):
         with pytest.raises(ScanError):
             parse_scan(bad)
+
+
+def _est(status: str, sd_xy: float = 0.005, sd_deg: float = 1.0, returns: int = 300,
+         settling: bool = False):
+    from pathbot.localize import Estimate
+    return Estimate(1.0, 1.0, 0.0, sd_xy, math.radians(sd_deg), 0.77, 500, status, 0, returns,
+                    settling)
+
+
+def test_the_lost_watch_stops_a_robot_adrift_not_one_that_fits_only_partly():
+    from pathbot.link.localizer import LOST_SCANS, LostWatch
+    w = LostWatch()
+    # a tight cloud where 77 % of the returns fit (a person in the way): driven by, uncorrected
+    assert not any(w.turn(_est("uncertain")) for _ in range(3 * LOST_SCANS))
+    lost = [w.turn(_est("lost")) for _ in range(2 * LOST_SCANS)]
+    assert lost.index(True) == LOST_SCANS - 1 and lost.count(True) == 1  # said once, on time
+    w.reset()
+    wide = [w.turn(_est("uncertain", sd_xy=0.4)) for _ in range(LOST_SCANS)]
+    assert wide[-1] and not any(wide[:-1])
+    w.reset()
+    turned = [w.turn(_est("uncertain", sd_deg=30)) for _ in range(LOST_SCANS)]
+    assert turned[-1]
+    w.reset()
+    # found again by a global search (a kidnapping): tight and fitting, but not yet settled
+    assert [w.turn(_est("uncertain", settling=True)) for _ in range(LOST_SCANS)][-1]
+    w.reset()
+    seq = [_est("lost")] * (LOST_SCANS - 1) + [_est("lost", returns=2)] * 10 + [_est("lost")]
+    assert [w.turn(e) for e in seq][-1]  # turns that saw nothing neither count nor reset
+    w.reset()
+    seq = [_est("lost")] * (LOST_SCANS - 1) + [_est("localized")] + [_est("lost")]
+    assert not any(w.turn(e) for e in seq)  # one good turn starts the count again

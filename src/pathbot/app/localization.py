@@ -16,14 +16,13 @@ import numpy as np
 import pygame
 
 from ..link import LinkWorker, RobotClient
-from ..link.localizer import NO_LIDAR, RobotLocalizer, lost_text
+from ..link.localizer import NO_LIDAR, LostWatch, RobotLocalizer, lost_text
 from ..localize import Estimate, Scan
 from ..sim.world import walls_of
 from . import colors as C
 
 TICK_S = 0.02        # the worker asks for a new scan this often
 SHOWN_PARTICLES = 400
-LOST_SCANS = 6       # not localized this many scans in a row while driving: stop
 
 
 @dataclass(frozen=True)
@@ -44,7 +43,7 @@ class Localization:
         self.shot: Snapshot | None = None
         self.available: bool | None = None
         self.problem = ""
-        self.not_localized = 0
+        self.watch = LostWatch()                 # a driving robot adrift is stopped
         self.driving = False
         self.arming = False                      # P pressed: the next drag sets the pose
         self.drag: tuple[tuple[int, int], tuple[int, int]] | None = None
@@ -60,14 +59,16 @@ class Localization:
         def begin(c: RobotClient) -> str:
             loc = RobotLocalizer(c.request, walls, size)
             loc.start_at(c.pose())
-            self.loc, self.not_localized = loc, 0
+            self.loc = loc
+            self.watch.reset()
             self.link.ticker = (TICK_S, "localize", self._tick)
             return "started"
         self.link.call("localize.start", begin)
 
     def stop(self) -> None:
         self.link.ticker = None
-        self.loc, self.shot, self.available, self.not_localized = None, None, None, 0
+        self.loc, self.shot, self.available = None, None, None
+        self.watch.reset()
         self.version += 1
 
     def refresh(self, doc) -> None:
@@ -99,14 +100,14 @@ class Localization:
         cloud starts again where the robot now believes it is."""
         if self.loc is not None:
             self.loc.start_at(c.pose())
-            self.not_localized = 0
+            self.watch.reset()
 
     def start_global(self) -> None:
         """G: the robot's place is unknown: look for it everywhere on the map."""
         def search(_c: RobotClient) -> str:
             if self.loc is not None:
                 self.loc.start_global()
-                self.not_localized = 0
+                self.watch.reset()
             return "global"
         self.link.call("localize.global", search)
         self.say("global_localization")
@@ -116,7 +117,7 @@ class Localization:
         def place(_c: RobotClient) -> str:
             if self.loc is not None:
                 self.loc.start_at((x, y, theta))
-                self.not_localized = 0
+                self.watch.reset()
             return "placed"
         self.link.call("localize.pose", place)
         self.say("pose_estimate", x=f"{x:.2f}", y=f"{y:.2f}", deg=f"{math.degrees(theta):.0f}")
@@ -146,9 +147,9 @@ class Localization:
             self.version += 1
             self.on_shot(result.scan, result.estimate)
             est = result.estimate
-            if est.informed:  # a turn that saw nothing (open floor, no walls) says nothing
-                self.not_localized = 0 if est.status == "localized" else self.not_localized + 1
-            if self.not_localized == LOST_SCANS and self.driving:
+            if not self.driving:  # only a robot that drives is stopped
+                self.watch.reset()
+            elif self.watch.turn(est):
                 self.link.call("stop", lambda c: c.stop())
                 self.say("robot_lost", error=True, why=lost_text(est))
 

@@ -3,12 +3,13 @@ and the estimate sent back (``correctPose``, tagged with the scan's robot time).
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 
 from ..localize import Estimate, LikelihoodField, MclParams, MonteCarlo, Scan, ScanError, parse_scan
-from ..localize.mcl import LOCALIZED
+from ..localize.mcl import LOCALIZED, LOST
 from .client import RobotError
 
 NO_LIDAR = "the robot has no lidar: driving on odometry alone"
@@ -115,10 +116,42 @@ class RobotLocalizer:
         return est
 
 
+LOST_SCANS = 6      # turns in a row adrift (0.6 s of the robot's time): stop it
+ADRIFT_XY = 0.15    # m: a cloud wider than this has lost track, whatever the fit ...
+ADRIFT_THETA = math.radians(12)  # ... and so has one whose headings disagree this much
+
+
+def adrift(est: Estimate) -> bool:
+    """Whether a robot should not drive by ``est``: the scan does not fit the map there
+    (lost), the filter is looking for it all over again (settling), or the cloud is spread
+    too wide to say where it is. A tight cloud that fits only partly (people, a moved box)
+    is driven by, uncorrected, until it fits again."""
+    if est.status == LOST or est.settling:
+        return True
+    return est.status != LOCALIZED and (est.sd_xy > ADRIFT_XY or est.sd_theta > ADRIFT_THETA)
+
+
+class LostWatch:
+    """Counts the turns a driving robot is adrift; says when to stop it. A turn that saw
+    nothing (open floor, a world without walls) says nothing either way."""
+
+    def __init__(self, turns: int = LOST_SCANS) -> None:
+        self.turns, self.count = turns, 0
+
+    def reset(self) -> None:
+        self.count = 0
+
+    def turn(self, est: Estimate) -> bool:
+        """Count ``est``; True exactly once, on the turn the robot has been adrift too long."""
+        if est.informed:
+            self.count = self.count + 1 if adrift(est) else 0
+        return self.count == self.turns
+
+
 def lost_text(est: Estimate) -> str:
     """Why an estimate is not good enough to drive by, in words."""
-    if est.status == "lost":
+    if est.status == LOST:
         return (f"only {est.fit:.0%} of the lidar's returns fit the map around the estimate "
                 f"({est.x:.2f}, {est.y:.2f})")
-    return (f"the estimate is uncertain: spread {est.sd_xy * 100:.1f} cm, "
-            f"{est.fit:.0%} of the returns fit the map")
+    return (f"the estimate is uncertain: spread {est.sd_xy * 100:.1f} cm and "
+            f"{math.degrees(est.sd_theta):.0f}°, {est.fit:.0%} of the returns fit the map")

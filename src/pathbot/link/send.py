@@ -11,13 +11,12 @@ from ..planning import plan_body, plan_waypoints, to_metres
 from ..session.events import map_event, plan_event
 from ..sim.world import walls_of
 from .client import LinkError, RobotClient
-from .localizer import RobotLocalizer, lost_text
+from .localizer import LostWatch, RobotLocalizer, lost_text
 from .protocol import format_address
 from .stops import stop_reason
 from .telemetry import TelemetrySampler
 
 ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
-LOST_SCANS = 6  # scans in a row not localized (0.6 s): stop rather than drive blind
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
@@ -128,9 +127,9 @@ def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
                   loc: RobotLocalizer | None = None, replan=None) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
     status poll is a telemetry sample for the recorder (with robot-sim's true pose). With a
-    localizer, every new scan is matched in between; a robot not localized for LOST_SCANS
-    scans is stopped and, once found again (with ``replan``), sent on (three times at most)."""
-    lost = 0
+    localizer, every new scan is matched in between; a robot adrift for LOST_SCANS turns
+    (``LostWatch``) is stopped and, once found again (with ``replan``), sent on (three times at most)."""
+    watch = LostWatch()
     recoveries = 0
     next_status = 0.0
     said = ""
@@ -140,15 +139,13 @@ def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
             said = loc.problem
             if said:
                 print(f"warning: {said}", file=sys.stderr)
-        if est is not None and est.informed:  # a turn that saw nothing says nothing
-            lost = lost + 1 if est.status != "localized" else 0
-            if lost == LOST_SCANS:
-                c.stop()
-                print(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind",
-                      file=sys.stderr)
-                if replan is not None and recoveries < 3 and _recover(c, loc, deadline, replan):
-                    recoveries += 1
-                    lost = 0
+        if est is not None and watch.turn(est):
+            c.stop()
+            print(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind",
+                  file=sys.stderr)
+            if replan is not None and recoveries < 3 and _recover(c, loc, deadline, replan):
+                recoveries += 1
+                watch.reset()
         now = time.monotonic()
         if now >= next_status or (est is None and loc is None):
             next_status = now + 0.1

@@ -65,6 +65,7 @@ class Estimate:
     status: str        # localized, uncertain or lost
     stamp_us: int      # robot time of the scan it comes from
     returns: int = 0   # the turn's returns it was weighed by (few: nothing to say either way)
+    settling: bool = False  # a global start's cloud, still annealed: not to be driven by
 
     @property
     def informed(self) -> bool:
@@ -302,4 +303,5 @@ class MonteCarlo:
             status = LOCALIZED
         else:
             status = UNCERTAIN
-        return Estimate(x, y, th, sd_xy, sd_th, fit, len(pts), status, scan.stamp_us, len(ranges))
+        return Estimate(x, y, th, sd_xy, sd_th, fit, len(pts), status, scan.stamp_us, len(ranges),
+                        self.temper > 1.0)
