@@ -24,7 +24,7 @@ target_include_directories(sim_hal PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sim_hal PUBLIC robot_core)
 target_compile_options(sim_hal PRIVATE ${WARNINGS})
 
-add_executable(robot-sim main.cpp key_file.cpp lockstep.cpp param_file.cpp sim_faults.cpp)
+add_executable(robot-sim main.cpp key_file.cpp lockstep.cpp param_file.cpp sim_faults.cpp sim_commands.cpp)
 target_link_libraries(robot-sim PRIVATE robot_net robot_crypto sim_hal)
 target_compile_options(robot-sim PRIVATE ${WARNINGS})
 

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <optional>
+#include <set>
 
 #include <string>
 
@@ -154,4 +157,34 @@ TEST(Commands, StatusReportsSetpoints) {
     EXPECT_GT(field("set_left"), early);
     EXPECT_NEAR(field("set_left"), 4.0, 1e-6);
     EXPECT_NEAR(field("set_right"), -4.0, 1e-6);
+}
+
+// The table is the command set: every row is in help, its argument count is enforced, and it
+// is served (a new command is one row in command_table.cpp, and this test covers it).
+TEST(Commands, EveryRowOfTheTableIsHelpedCheckedAndServed) {
+    SimRobot r;
+    const std::string help = r.cmd("help");
+    std::set<std::string_view> names;
+    for (const robot::Command& c : robot::command_table()) {
+        EXPECT_TRUE(names.insert(c.name).second) << "twice: " << c.name;
+        EXPECT_NE(help.find(" " + std::string(c.usage)), std::string::npos) << c.usage << " in " << help;
+        EXPECT_EQ(robot::find_command(c.name), &c);
+        if (c.run == nullptr) {  // hello and auth: the server's gate answers them
+            EXPECT_EQ(r.cmd(std::string(c.name)).rfind("error unknown command", 0), 0u) << c.name;
+            continue;
+        }
+        if (c.args != robot::kAnyArgs) {
+            std::string line(c.name);
+            for (int i = 0; i <= c.args; ++i) line += " 1";
+            EXPECT_EQ(r.cmd(line), "error wrong number of arguments: " + std::string(c.name) + " takes " +
+                                       std::to_string(c.args)) << line;
+        }
+        if (c.name == "close" || c.name == "selfTest") continue;  // these act: checked elsewhere
+        std::string line(c.name);
+        for (int i = 0; i < std::max(c.args, 0); ++i) line += " 1";
+        EXPECT_EQ(r.cmd(line).rfind("error unknown command", 0), std::string::npos) << line;
+    }
+    EXPECT_EQ(robot::fixed_arity("setPose"), std::optional<std::size_t>(3));
+    EXPECT_FALSE(robot::fixed_arity("path"));  // counted by its handler
+    EXPECT_FALSE(robot::fixed_arity("fly"));
 }

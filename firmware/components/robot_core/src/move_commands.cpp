@@ -7,21 +7,17 @@
 
 namespace robot {
 
-Reply Robot::relative_move(const std::vector<std::string_view>& w) {
-    const std::string_view cmd = w[0];
-    const bool fwd = cmd == "addForwardPath", back = cmd == "addBackwardPath";
-    const bool left = cmd == "addTurnLeftPath", right = cmd == "addTurnRightPath";
-    if (!fwd && !back && !left && !right)
-        return Reply::error("unknown command: " + std::string(cmd.substr(0, 40)));
-    if (mode_ != Mode::Auto) return Reply::error("wrong mode: " + std::string(cmd) + " needs setMode auto");
+Reply Robot::relative_move(const std::vector<std::string_view>& w, LegKind kind, double sign) {
+    const std::string cmd(w[0]);
+    if (mode_ != Mode::Auto) return Reply::error("wrong mode: " + cmd + " needs setMode auto");
     const auto v = parse_number(w[1]);
     if (!v) return Reply::error("bad number: " + std::string(w[1].substr(0, 32)));
-    if (fwd || back) {
-        if (*v < 0 || *v > 10000) return Reply::error("out of range: " + std::string(cmd) + " takes 0..10000 cm");
-        return queue_leg({LegKind::Straight, {}, (fwd ? 1.0 : -1.0) * *v / 100.0});
+    if (kind == LegKind::Straight) {
+        if (*v < 0 || *v > 10000) return Reply::error("out of range: " + cmd + " takes 0..10000 cm");
+        return queue_leg({LegKind::Straight, {}, sign * *v / 100.0});
     }
-    if (*v < 0 || *v > 3600) return Reply::error("out of range: " + std::string(cmd) + " takes 0..3600 degrees");
-    return queue_leg({LegKind::Turn, {}, (left ? 1.0 : -1.0) * *v * kPi / 180.0});
+    if (*v < 0 || *v > 3600) return Reply::error("out of range: " + cmd + " takes 0..3600 degrees");
+    return queue_leg({LegKind::Turn, {}, sign * *v * kPi / 180.0});
 }
 
 }  // namespace robot

@@ -18,19 +18,6 @@ void ParamCommands::attach(ParamStorage* storage) {
     robot_.reconfigure(cfg);
 }
 
-// The number of arguments is checked before (robot.cpp's table of fixed arities).
-bool ParamCommands::handle(const std::vector<std::string_view>& w, Reply& reply) {
-    const std::string_view cmd = w[0];
-    if (cmd == "params") reply = list();
-    else if (cmd == "getParam") reply = get(w[1]);
-    else if (cmd == "setParam") reply = set(w[1], w[2]);
-    else if (cmd == "saveParams") reply = save();
-    else if (cmd == "resetParams") reply = reset();
-    else if (cmd == "paramsInfo") reply = info();
-    else return false;
-    return true;
-}
-
 Reply ParamCommands::list() const {
     std::string out;
     for (const auto& p : param_table()) out += (out.empty() ? "" : " ") + describe(p, robot_.config());

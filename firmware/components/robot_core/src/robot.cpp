@@ -1,6 +1,6 @@
 #include "robot_core/robot.hpp"
 
-#include "robot_core/version.hpp"
+#include "robot_core/commands.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,35 +10,6 @@
 namespace robot {
 
 namespace {
-
-struct Arity {
-    std::string_view name;
-    std::size_t args;
-};
-
-constexpr const char* kHelp =
-    "commands: ping getRadialEngineSpeed getWheelSpeed setMode(manual|auto) "
-    "setWheelRadialSpeed(F) forward backwards turnLeft turnRight noMovment stop setSpeed(L,R) "
-    "setPose(X,Y,THETA) getPose path(clear|add X Y|start) start addForwardPath(CM) "
-    "addBackwardPath(CM) addTurnLeftPath(DEG) addTurnRightPath(DEG) getStatus setDeadman(MS) "
-    "getBattery getLeds getVersion hello auth(CNONCE TAG) help close params getParam(NAME) "
-    "setParam(NAME,VALUE) saveParams resetParams paramsInfo stepTest(L|R,SPEED,MS) selfTest testResult "
-    "clearFault getTelemetry getScan([SEQ]) correctPose(T_US,X,Y,THETA)";
-
-
-// Commands with a fixed number of arguments; path is checked on its own.
-constexpr Arity kArity[] = {
-    {"ping", 0}, {"getRadialEngineSpeed", 0}, {"getWheelSpeed", 0}, {"setMode", 1},
-    {"setWheelRadialSpeed", 1}, {"start", 0}, {"addForwardPath", 1}, {"addBackwardPath", 1},
-    {"addTurnLeftPath", 1}, {"addTurnRightPath", 1},
-    {"forward", 0}, {"backwards", 0}, {"turnLeft", 0}, {"turnRight", 0}, {"noMovment", 0},
-    {"stop", 0}, {"setSpeed", 2}, {"setPose", 3}, {"getPose", 0}, {"getStatus", 0},
-    {"setDeadman", 1}, {"help", 0}, {"close", 0}, {"getBattery", 0}, {"getLeds", 0},
-    {"getVersion", 0}, {"clearFault", 0}, {"getTelemetry", 0}, {"correctPose", 4},
-    // the units' commands (param_commands, test_commands): checked here, for them
-    {"params", 0}, {"getParam", 1}, {"setParam", 2}, {"saveParams", 0}, {"resetParams", 0},
-    {"paramsInfo", 0}, {"stepTest", 3}, {"selfTest", 0}, {"testResult", 0},
-};
 
 // Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
 std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::size_t first,
@@ -52,12 +23,6 @@ std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::
 }
 
 }  // namespace
-
-std::optional<std::size_t> fixed_arity(std::string_view command) {
-    for (const auto& a : kArity)
-        if (a.name == command) return a.args;
-    return std::nullopt;
-}
 
 const char* to_string(Mode m) { return m == Mode::Manual ? "manual" : "auto"; }
 
@@ -113,106 +78,42 @@ Reply Robot::handle(int client, std::string_view line) {
     const auto words = split_words(line);
     if (words.empty()) return Reply::error("empty line");
     if (seed_clients_.count(client)) return seed_handle(client, words);
-    if (const auto n = fixed_arity(words[0]); n && words.size() - 1 != *n)
+    if (const auto n = fixed_arity(words[0]); n && words.size() - 1 != *n && find_command(words[0])->run)
         return Reply::error("wrong number of arguments: " + std::string(words[0]) + " takes " + std::to_string(*n));
     return dispatch(client, words);
 }
 
 Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
-    const std::string_view cmd = w[0];
-    if (cmd == "ping") return {"pong"};
-    if (cmd == "help") return {std::string(kHelp) + (lidar_ ? "" : " (no lidar: getScan answers error no lidar)")};
-    if (cmd == "close") return {"ok", true};
-    // motor-shaft rad/s in the thesis's order: its "left" motor first, the one on GPIO 22/21,
-    // which is the right-hand wheel (firmware/README.md, Wiring); getWheelSpeed: left, right
-    if (cmd == "getRadialEngineSpeed") return {fmt(right_.motor_speed()) + " " + fmt(left_.motor_speed())};
-    if (cmd == "getWheelSpeed") return {fmt(left_.speed()) + " " + fmt(right_.speed())};
-    if (cmd == "getPose") {
-        const Pose& p = odom_.pose();
-        return {fmt(p.x) + " " + fmt(p.y) + " " + fmt(p.theta)};
-    }
-    if (cmd == "getStatus") return {status()};
-    if (cmd == "getTelemetry") return {telemetry()};
-    if (cmd == "getScan") return scan_command(w);
-    if (cmd == "correctPose") return correct_command(w);
-    if (cmd == "getBattery") return battery_reply();
-    if (cmd == "getVersion") return {std::string("pathbot ") + kFirmwareVersion + " " + kProtocolVersion};
-    if (cmd == "getLeds") return {describe(leds(), led_pattern())};
-    if (cmd == "clearFault") {
-        if (fault_ == WheelFault::None) return Reply::error("no fault");
-        fault_ = WheelFault::None;
-        left_faults_.reset();
-        right_faults_.reset();
-        if (state_ == State::Fault) state_ = State::Idle;
-        return Reply::ok();
-    }
-    if (cmd == "stop") {
-        if (state_ == State::Driving || state_ == State::Testing) reason_ = "stop";
-        stop_all();
-        return Reply::ok();
-    }
-    if (cmd == "setMode") {
-        if (w[1] == "manual") set_mode(Mode::Manual);
-        else if (w[1] == "auto") set_mode(Mode::Auto);
-        else return Reply::error("out of range: setMode takes manual or auto");
-        return Reply::ok();
-    }
-    double v[3];
-    if (cmd == "setDeadman") {
-        if (auto err = parse_numbers(w, 1, 1, v)) return *err;
-        if (v[0] < 0 || v[0] > 60000 || v[0] != std::floor(v[0]))
-            return Reply::error("out of range: setDeadman takes whole milliseconds 0..60000");
-        cfg_.deadman_ms = static_cast<uint32_t>(v[0]);
-        return Reply::ok();
-    }
-    if (cmd == "setPose") {
-        if (auto err = parse_numbers(w, 1, 3, v)) return *err;
-        if (std::fabs(v[0]) > 1e5 || std::fabs(v[1]) > 1e5 || std::fabs(v[2]) > 1e3)
-            return Reply::error("out of range: setPose takes |x|,|y| <= 100000 m and |theta| <= 1000 rad");
-        odom_.set_pose({v[0], v[1], v[2]});
-        if (pose_hook_) pose_hook_(odom_.pose());
-        return Reply::ok();
-    }
-    if (cmd == "setWheelRadialSpeed") {
-        if (auto err = parse_numbers(w, 1, 1, v)) return *err;
-        if (v[0] < 0) return Reply::error("out of range: setWheelRadialSpeed takes a speed >= 0");
-        manual_speed_ = std::min(v[0], cfg_.max_wheel_speed);
-        return Reply::ok();
-    }
-    if (cmd == "path") return path_command(w);
-    if (cmd == "start") return path_start();
-    if (cmd.substr(0, 3) == "add" && w.size() == 2) return relative_move(w);
-    // the thesis drove manual commands at 0.8 of its wheel speed setting
-    const double m = manual_speed_ * cfg_.manual_share;
-    if (cmd == "forward") return manual_drive(client, m, m);
-    if (cmd == "backwards") return manual_drive(client, -m, -m);
-    // turnLeft: right wheel forward, left back (heading turns towards -y)
-    if (cmd == "turnLeft") return manual_drive(client, -m, m);
-    if (cmd == "turnRight") return manual_drive(client, m, -m);
-    if (cmd == "noMovment") return manual_drive(client, 0.0, 0.0);
-    if (cmd == "setSpeed") {
-        if (auto err = parse_numbers(w, 1, 2, v)) return *err;
-        return manual_drive(client, v[0], v[1]);
-    }
-    if (Reply r; params_.handle(w, r) || tests_.handle(w, r)) return r;
+    if (const Command* c = find_command(w[0]); c != nullptr && c->run != nullptr)
+        return c->run(*this, client, w);
     if (extension_) {
         Reply r;
         if (extension_(w, r)) return r;
     }
-    return Reply::error("unknown command: " + std::string(cmd.substr(0, 40)));
+    return Reply::error("unknown command: " + std::string(w[0].substr(0, 40)));
 }
 
-std::optional<std::string> Robot::motion_refused() const {
-    if (fault_ == WheelFault::None) return std::nullopt;
-    return "fault: " + fault_reason_ + " (check the wheel, then clearFault)";
+std::optional<std::string> Robot::motion_refused(Motion kind) const {
+    if (fault_ != WheelFault::None) return "fault: " + fault_reason_ + " (check the wheel, then clearFault)";
+    const BatteryLevel b = battery_.level();
+    if (kind == Motion::Path && (b == BatteryLevel::Low || b == BatteryLevel::Cutoff)) return "low battery";
+    if (b == BatteryLevel::Cutoff) return std::string("battery cutoff: charge the pack");
+    return std::nullopt;
+}
+
+void Robot::halt(State s, const char* why) {
+    left_.stop();
+    right_.stop();
+    motion_owner_ = -1;
+    state_ = s;
+    if (why != nullptr) reason_ = why;
 }
 
 Reply Robot::manual_drive(int client, double left, double right) {
     if (mode_ != Mode::Manual) return Reply::error("wrong mode: manual drive needs setMode manual");
     if (state_ == State::Testing) return Reply::error("busy: a wheel test is running (stop ends it)");
-    if (auto no = motion_refused(); no && (left != 0.0 || right != 0.0)) return Reply::error(*no);
-    if (battery_.level() == BatteryLevel::Cutoff && (left != 0.0 || right != 0.0))
-        return Reply::error("battery cutoff: charge the pack");
+    if (left != 0.0 || right != 0.0)
+        if (auto no = motion_refused(Motion::Manual)) return Reply::error(*no);
     left_.set_target(left);
     right_.set_target(right);
     const bool moving = left_.target() != 0.0 || right_.target() != 0.0;
@@ -228,11 +129,7 @@ Reply Robot::path_command(const std::vector<std::string_view>& w) {
     const std::string_view sub = w[1];
     if (sub == "clear") {
         if (w.size() != 2) return Reply::error("wrong number of arguments: path clear takes 0");
-        if (mode_ == Mode::Auto) {
-            left_.stop();
-            right_.stop();
-            state_ = State::Idle;
-        }
+        if (mode_ == Mode::Auto) halt(State::Idle, nullptr);
         moves_.clear();
         follower_.clear();
         return Reply::ok();
@@ -268,9 +165,7 @@ Reply Robot::queue_leg(const Leg& leg) {
 Reply Robot::path_start() {
     if (mode_ != Mode::Auto) return Reply::error("wrong mode: path start needs setMode auto");
     if (moves_.size() == 0) return Reply::error("empty path: add waypoints first");
-    if (auto no = motion_refused()) return Reply::error(*no);
-    if (battery_.level() == BatteryLevel::Low || battery_.level() == BatteryLevel::Cutoff)
-        return Reply::error("low battery");
+    if (auto no = motion_refused(Motion::Path)) return Reply::error(*no);
     moves_.start(follower_);
     state_ = State::Driving;
     reason_ = "none";
@@ -279,53 +174,38 @@ Reply Robot::path_start() {
 
 void Robot::set_mode(Mode m) {
     if (m == mode_) return;
-    left_.stop();
-    right_.stop();
-    if (state_ == State::Driving) reason_ = "mode";
+    halt(State::Idle, state_ == State::Driving ? "mode" : nullptr);
     mode_ = m;
-    motion_owner_ = -1;
-    state_ = State::Idle;
 }
 
-void Robot::stop_all() {
+void Robot::stop_all(const char* why) {
+    const bool moving = state_ == State::Driving || state_ == State::Testing;
     if (test_) {
         test_.reset();
         test_result_ = "aborted";
-        if (state_ == State::Testing) state_ = State::Stopped;
     }
-    left_.stop();
-    right_.stop();
     follower_.clear();
     moves_.clear();
-    motion_owner_ = -1;
-    if (state_ == State::Driving) state_ = State::Stopped;
+    halt(moving ? State::Stopped : state_, moving ? why : nullptr);
 }
 
 void Robot::watchdog_tripped(uint32_t gap_ms) {
     const bool was_moving = state_ == State::Driving;
     stop_all();
     if (!was_moving) return;
-    state_ = State::Fault;
-    reason_ = "watchdog";
+    halt(State::Fault, "watchdog");
     late_ms_ = gap_ms > cfg_.period_ms ? gap_ms - cfg_.period_ms : 0;
 }
 
 void Robot::collided() {
     ++collisions_;
     stop_all();
-    state_ = State::Blocked;
-    reason_ = "collision";
+    halt(State::Blocked, "collision");
 }
 
 void Robot::client_disconnected(int client) {
     seed_clients_.erase(client);
-    if (mode_ == Mode::Manual && motion_owner_ == client) {
-        left_.stop();
-        right_.stop();
-        motion_owner_ = -1;
-        state_ = State::Stopped;
-        reason_ = "disconnect";
-    }
+    if (mode_ == Mode::Manual && motion_owner_ == client) halt(State::Stopped, "disconnect");
 }
 
 void Robot::set_gyro(RateGyro* gyro) {
@@ -404,24 +284,17 @@ void Robot::set_battery_sensor(BatterySensor* s) {
 void Robot::check_battery() {
     if (battery_sensor_ == nullptr) return;
     battery_.sample(battery_sensor_->volts());
-    if (battery_.level() == BatteryLevel::Cutoff && state_ == State::Driving) {
-        stop_all();
-        reason_ = "battery_cutoff";
-    }
+    if (battery_.level() == BatteryLevel::Cutoff && state_ == State::Driving) stop_all("battery_cutoff");
 }
 
 std::optional<std::string> Robot::start_test(std::unique_ptr<WheelTest> test) {
     if (mode_ != Mode::Manual) return std::string("wrong mode: wheel tests need setMode manual");
     if (state_ == State::Driving || state_ == State::Testing)
         return std::string("busy: stop the robot first");
-    if (auto no = motion_refused()) return no;
-    if (battery_.level() == BatteryLevel::Cutoff) return std::string("battery cutoff: charge the pack");
-    left_.stop();
-    right_.stop();
+    if (auto no = motion_refused(Motion::Manual)) return no;
+    halt(State::Testing, "none");
     test_ = std::move(test);
     test_result_ = "running";
-    state_ = State::Testing;
-    reason_ = "none";
     return std::nullopt;
 }
 
@@ -429,10 +302,7 @@ void Robot::run_test(double dt) {
     if (test_->step(left_, right_, dt)) return;
     test_result_ = test_->result();
     test_.reset();
-    left_.stop();
-    right_.stop();
-    state_ = State::Idle;
-    reason_ = "test_done";
+    halt(State::Idle, "test_done");
 }
 
 // Each wheel over the period just measured; a fault stops everything and latches.
@@ -446,8 +316,7 @@ void Robot::check_faults(double dt) {
     const bool testing = test_ != nullptr;
     stop_all();
     if (testing) test_result_ = "aborted: " + fault_reason_;
-    state_ = State::Fault;
-    reason_ = fault_reason_.c_str();
+    halt(State::Fault, fault_reason_.c_str());
 }
 
 void Robot::control_step() {
@@ -472,21 +341,13 @@ void Robot::control_step() {
     }
     if (mode_ == Mode::Manual && state_ == State::Driving && cfg_.deadman_ms > 0 &&
         seed_clients_.count(motion_owner_) == 0 &&
-        now - last_manual_us_ > static_cast<uint64_t>(cfg_.deadman_ms) * 1000) {
-        left_.stop();
-        right_.stop();
-        motion_owner_ = -1;
-        state_ = State::Stopped;
-        reason_ = "deadman";
-    }
+        now - last_manual_us_ > static_cast<uint64_t>(cfg_.deadman_ms) * 1000)
+        halt(State::Stopped, "deadman");
     if (mode_ == Mode::Auto && state_ == State::Driving) {
         follower_.set_still(left_.still() && right_.still());
         const Twist t = moves_.step(odom_.pose(), follower_, cfg_.follower_speed, cfg_.follower_turn_rate);
         if (moves_.finished()) {
-            left_.stop();
-            right_.stop();
-            state_ = State::Arrived;
-            reason_ = "arrived";
+            halt(State::Arrived, "arrived");
         } else {
             const WheelSpeeds s = limit(drive_.to_wheels(t), cfg_.max_wheel_speed);
             left_.set_target(s.left);

@@ -17,14 +17,8 @@ Reply started(const std::optional<std::string>& refused) {
 
 }  // namespace
 
-// The number of arguments is checked before (robot.cpp's table of fixed arities).
-bool TestCommands::handle(const std::vector<std::string_view>& w, Reply& reply) {
-    const std::string_view cmd = w[0];
-    if (cmd == "stepTest") reply = step_test(w);
-    else if (cmd == "selfTest") reply = started(robot_.start_test(std::make_unique<SelfTest>(robot_.config())));
-    else if (cmd == "testResult") reply = Reply{robot_.test_result()};
-    else return false;
-    return true;
+Reply TestCommands::self_test() {
+    return started(robot_.start_test(std::make_unique<SelfTest>(robot_.config())));
 }
 
 Reply TestCommands::step_test(const std::vector<std::string_view>& w) {

@@ -19,10 +19,7 @@ public:
     // Reads what storage holds into the robot (at boot); the report stays for paramsInfo.
     void attach(ParamStorage* storage);
     const ParamLoad& load() const { return load_; }
-    // True if w is a parameter command (its arguments counted already); reply is its answer.
-    bool handle(const std::vector<std::string_view>& w, Reply& reply);
-
-private:
+    // The commands' answers (the robot's command table counted their arguments).
     Reply list() const;
     Reply get(std::string_view name) const;
     Reply set(std::string_view name, std::string_view value);
@@ -30,6 +27,7 @@ private:
     Reply reset();
     Reply info() const;
 
+private:
     Robot& robot_;
     ParamStorage* storage_ = nullptr;
     ParamLoad load_;

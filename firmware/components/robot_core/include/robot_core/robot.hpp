@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "robot_core/battery.hpp"
+#include "robot_core/commands.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/fault_detector.hpp"
 #include "robot_core/follower.hpp"
@@ -37,8 +38,6 @@ enum class Mode { Manual, Auto };
 enum class State { Idle, Driving, Arrived, Stopped, Fault, Blocked, Testing };
 
 const char* to_string(Mode m);
-// How many arguments a command of fixed arity takes (nothing for the others: path, the units').
-std::optional<std::size_t> fixed_arity(std::string_view command);
 const char* to_string(State s);
 
 class Robot {
@@ -57,7 +56,10 @@ public:
     // A connection served in the thesis's seed framing: its manual commands drive until
     // noMovment or stop, as the thesis firmware did (no deadman; a disconnect still stops).
     void set_seed_client(int client) { seed_clients_.insert(client); }
-    void stop_all();                 // every motion stops, the path is dropped
+    // Every motion stops, the path is dropped; a robot that was moving is stopped, because why.
+    void stop_all(const char* why = nullptr);
+    // The command table (command_table.cpp; commands.hpp reads it).
+    static const std::vector<Command>& commands();
     // The motors were stopped behind the core's back; gap_ms: the time since the step before.
     void watchdog_tripped(uint32_t gap_ms = 0);
     void collided();                 // robot-sim: the disc touched a wall; motion stops
@@ -122,10 +124,16 @@ private:
     Reply scan_command(const std::vector<std::string_view>& w) const;
     Reply correct_command(const std::vector<std::string_view>& w);
     void check_battery();
-    Reply relative_move(const std::vector<std::string_view>& w);  // move_commands.cpp
+    // addForwardPath and the like (move_commands.cpp): a straight leg or a turn, sign +1 or -1
+    Reply relative_move(const std::vector<std::string_view>& w, LegKind kind, double sign);
     Reply queue_leg(const Leg& leg);
     void set_mode(Mode m);
-    std::optional<std::string> motion_refused() const;  // a latched fault
+    enum class Motion { Manual, Path };
+    // Why a motion may not start now: a latched fault, the battery (a path needs more charge).
+    std::optional<std::string> motion_refused(Motion kind) const;
+    // The one way motion ends: wheels stopped, nobody owns them, state s because why
+    // (nullptr keeps the reason).
+    void halt(State s, const char* why);
     void check_faults(double dt);
     void run_test(double dt);
 

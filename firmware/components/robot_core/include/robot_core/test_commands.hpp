@@ -13,10 +13,11 @@ class Robot;
 class TestCommands {
 public:
     explicit TestCommands(Robot& robot) : robot_(robot) {}
-    bool handle(const std::vector<std::string_view>& w, Reply& reply);
+    // The commands' answers (the robot's command table counted their arguments).
+    Reply step_test(const std::vector<std::string_view>& w);
+    Reply self_test();
 
 private:
-    Reply step_test(const std::vector<std::string_view>& w);
     Robot& robot_;
 };
 
