@@ -185,15 +185,9 @@ int main(int argc, char** argv) {
         last_step_us = now;
         // one collision per contact: touches while already stopped against the wall are chatter
         if (world.take_collisions() > 0 && bot.state() != robot::State::Blocked) bot.collided();
-        if (watchdog.step_ran(now)) {
-            ++sim.watchdog_trips;
-            bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));  // the gap, in ms
-        }
-        if (const uint64_t froze = sim.clock ? sim.clock->take_freeze() : 0) {
-            ++sim.watchdog_trips;  // the task watchdog's reset, modelled: motors already stopped
-            bot.watchdog_tripped(static_cast<uint32_t>(froze));
-        }
-        bot.control_step();
+        const uint64_t froze = sim.clock ? sim.clock->take_freeze() : 0;  // the task watchdog's reset
+        sim.watchdog_trips += (robot::run_period(bot, watchdog, now, static_cast<uint32_t>(froze)) ? 1 : 0) +
+                              (froze > 0 ? 1 : 0);
         sim.true_history.push(now, world.true_pose());
         sim.xtrack.step(bot, world.true_pose(), now);
     };

@@ -173,8 +173,7 @@ extern "C" void app_main() {
     watchdog.feed(clock.now_us());
     start_periodic("control", [](void*) {
         asio::post(io, [] {
-            if (watchdog.step_ran(clock.now_us())) bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));
-            bot.control_step();
+            robot::run_period(bot, watchdog, clock.now_us());
             leds.show(bot.leds());
             esp_task_wdt_reset();  // on the io task: the control loop is alive
         });

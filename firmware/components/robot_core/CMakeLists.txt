@@ -5,7 +5,7 @@ set(ROBOT_CORE_SRCS
     src/follower.cpp src/moves.cpp src/move_commands.cpp src/wheel.cpp src/robot.cpp src/commands.cpp src/command_table.cpp
     src/params.cpp src/param_store.cpp src/param_commands.cpp
     src/fault_detector.cpp src/wheel_test.cpp src/test_commands.cpp src/telemetry.cpp src/seed_dialect.cpp
-    src/pose_history.cpp src/lidar.cpp src/gyro.cpp)
+    src/pose_history.cpp src/lidar.cpp src/gyro.cpp src/admission.cpp)
 
 if(ESP_PLATFORM)
     idf_component_register(SRCS ${ROBOT_CORE_SRCS} INCLUDE_DIRS include)

@@ -382,4 +382,12 @@ std::string Robot::status() const {
     return s;
 }
 
+bool run_period(Robot& bot, MotorWatchdog& watchdog, uint64_t now_us, uint32_t frozen_ms) {
+    const bool tripped = watchdog.step_ran(now_us);
+    if (tripped) bot.watchdog_tripped(static_cast<uint32_t>(watchdog.late_us() / 1000));
+    if (frozen_ms > 0) bot.watchdog_tripped(frozen_ms);  // the task watchdog's reset: motors already stopped
+    bot.control_step();
+    return tripped;
+}
+
 }  // namespace robot

@@ -124,7 +124,7 @@ void Session::broken(const std::string& text) {
     close_with(text, Seal::No);
 }
 
-// A failed auth is answered after kAuthFailDelay, and nothing after it is served before; the
+// A failed auth is answered when the admission policy paces it, and nothing after it is served before; the
 // last allowed failure closes the connection.
 void Session::delay_failure(const robot::AuthGate::Result& result) {
     delaying_ = true;
@@ -132,7 +132,7 @@ void Session::delay_failure(const robot::AuthGate::Result& result) {
     const bool last = result.verdict == robot::AuthGate::Verdict::FailClose;
     auth_timer_.expires_at(server_.next_failure_answer());
     std::fprintf(stderr, "robot_net: authentication failed from %s (%d in a row on the robot)\n",
-                 peer().c_str(), server_.failures_in_a_row_);
+                 peer().c_str(), server_.admission_.failures_in_a_row());
     auth_timer_.async_wait([this, self, text = result.text, last](std::error_code ec) {
         if (ec || closed_) return;
         delaying_ = false;
@@ -262,7 +262,7 @@ Server::Server(asio::io_context& io, robot::Robot& robot, const robot::RobotConf
                const std::string& bind_address, std::uint16_t port, AuthSettings auth)
     : io_(io), robot_(robot), cfg_(cfg), auth_(std::move(auth)),
       acceptor_(io, asio::ip::tcp::endpoint(asio::ip::make_address(bind_address), port)),
-      backoff_timer_(io) {
+      backoff_timer_(io), admission_(cfg.max_clients, !auth_.key.empty(), cfg.idle_evict_ms) {
     if (!auth_.key.empty() && auth_.crypto == nullptr)
         throw std::invalid_argument("robot_net::Server: a key needs an AuthCrypto");
     robot_.set_auth_required(!auth_.key.empty());
@@ -293,114 +293,60 @@ void Server::on_accept_error(const std::error_code& ec) {
     });
 }
 
+namespace {
+
+uint64_t ms(Clock::time_point t) {
+    return static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::milliseconds>(t.time_since_epoch()).count());
+}
+
+}  // namespace
+
+std::vector<robot::Connection> Server::connections() const {
+    std::vector<robot::Connection> out;
+    out.reserve(sessions_.size());
+    for (const auto& [id, s] : sessions_)
+        out.push_back({id, s->authenticated(), s->on_probation(), s->failures(), ms(s->opened()),
+                       ms(s->last_request())});
+    return out;
+}
+
+void Server::make_room(const robot::Admission::Decision& d) {
+    if (!d.evict) return;
+    auto it = sessions_.find(*d.evict);
+    if (it == sessions_.end()) return;
+    auto s = it->second;
+    s->close_with(d.why);
+    removed(s->id());  // its slot is free now; the socket closes once the reply is out
+}
+
 void Server::admit(asio::ip::tcp::socket socket) {
     std::error_code ignored;
     socket.set_option(asio::ip::tcp::no_delay(true), ignored);
     enable_keepalive(socket, kKeepIdleS, kKeepIntervalS, kKeepCount);
-    if (!auth_.key.empty()) {
-        // strangers keep to their share of the slots; past it (or on a full server) one of
-        // them makes room, never an authenticated client
-        int strangers = 0, slots = 0;
-        for (auto& [id, s] : sessions_) {
-            if (s->on_probation()) continue;
-            ++slots;
-            strangers += s->authenticated() ? 0 : 1;
-        }
-        const bool full = slots >= cfg_.max_clients;
-        if ((full || strangers >= stranger_slots(cfg_.max_clients)) && !evict_stranger()) {
-            auto s = std::make_shared<Session>(std::move(socket), *this, next_id_++);
-            admit_on_probation(s);
-            return;
-        }
-    } else if (static_cast<int>(sessions_.size()) >= cfg_.max_clients && !evict_idle()) {
+    const robot::Admission::Decision d = admission_.admit(connections(), ms(Clock::now()));
+    if (d.verdict == robot::Admission::Verdict::Busy) {
         reject_busy(std::move(socket));
         return;
     }
+    make_room(d);
     const int id = next_id_++;
     auto s = std::make_shared<Session>(std::move(socket), *this, id);
+    if (d.verdict == robot::Admission::Verdict::Probation) s->set_probation();
     sessions_[id] = s;
     robot_.set_clients(static_cast<int>(sessions_.size()));
     s->start();
 }
 
-// The client silent longest, if silent for idle_evict_ms, makes room; clients that keep
-// talking are never evicted.
-bool Server::evict_idle() {
-    const auto now = Clock::now();
-    std::shared_ptr<Session> oldest;
-    for (auto& [id, s] : sessions_)
-        if (!oldest || s->last_request() < oldest->last_request()) oldest = s;
-    if (!oldest || now - oldest->last_request() < std::chrono::milliseconds(cfg_.idle_evict_ms)) return false;
-    oldest->close_with("error evicted: idle");
-    removed(oldest->id());  // its slot is free now; the socket closes once the reply is out
-    return true;
-}
-
-// With a key, who gives up a slot for a newcomer: a connection that has failed to
-// authenticate (a guesser), else the oldest one that has not authenticated in its first
-// kStrangerGrace (time enough for a client with the key); never an authenticated client.
-bool Server::evict_stranger(bool any) {
-    const auto now = Clock::now();
-    std::shared_ptr<Session> pick;
-    bool pick_failed = false;
-    for (auto& [id, s] : sessions_) {
-        if (s->authenticated() || s->on_probation()) continue;
-        const bool failed = s->failures() > 0;
-        if (!any && !failed && now - s->opened() < kStrangerGrace) continue;
-        if (!pick || (failed && !pick_failed) ||
-            (failed == pick_failed && s->opened() < pick->opened())) {
-            pick = s;
-            pick_failed = failed;
-        }
-    }
-    if (!pick) return false;
-    pick->close_with("error evicted: not authenticated");
-    removed(pick->id());
-    return true;
-}
-
-// Past the strangers' share: a handshake lane without a slot, so that pinging strangers
-// cannot keep the owner's client from authenticating (the oldest waiting one goes first).
-void Server::admit_on_probation(std::shared_ptr<Session> s) {
-    std::shared_ptr<Session> oldest;
-    int waiting = 0;
-    for (auto& [id, other] : sessions_) {
-        if (!other->on_probation() || other->authenticated()) continue;
-        ++waiting;
-        if (!oldest || other->opened() < oldest->opened()) oldest = other;
-    }
-    if (waiting >= kMaxProbation && oldest) {
-        oldest->close_with("error busy");
-        removed(oldest->id());
-    }
-    s->set_probation();
-    sessions_[s->id()] = s;
-    robot_.set_clients(static_cast<int>(sessions_.size()));
-    s->start();
-}
-
 bool Server::promote(Session& s) {
-    int authenticated = 0, used = 0;
-    for (auto& [id, other] : sessions_) {
-        if (other.get() == &s || other->on_probation()) continue;
-        ++used;
-        authenticated += other->authenticated() ? 1 : 0;
-    }
-    if (authenticated >= cfg_.max_clients) return false;
+    const robot::Admission::Decision d = admission_.promote(s.id(), connections(), ms(Clock::now()));
+    if (d.verdict == robot::Admission::Verdict::Busy) return false;
     s.clear_probation();
-    if (used >= cfg_.max_clients) evict_stranger(true);  // a client with the key outranks a stranger
+    make_room(d);
     return true;
 }
 
 Clock::time_point Server::next_failure_answer() {
-    const auto now = Clock::now();
-    if (now - last_failure_answer_ > std::chrono::seconds(60)) failures_in_a_row_ = 0;  // quiet: forgiven
-    // 1 s, 1 s, 2 s, 4 s, 8 s, then 16 s between failures answered, whichever connection
-    const int doublings = std::clamp(failures_in_a_row_ - 1, 0, 4);
-    const auto step = std::min(kMaxAuthDelay, kAuthFailDelay * (1 << doublings));
-    last_failure_answer_ = std::max(now + kAuthFailDelay, last_failure_answer_ + step);
-    ++failures_in_a_row_;
-    return last_failure_answer_;
+    return Clock::time_point(std::chrono::milliseconds(admission_.next_failure_answer(ms(Clock::now()))));
 }
 
 void Server::reject_busy(asio::ip::tcp::socket socket) {

@@ -30,6 +30,7 @@
 #include "robot_core/status_leds.hpp"
 #include "robot_core/test_commands.hpp"
 #include "robot_core/wheel.hpp"
+#include "robot_core/watchdog.hpp"
 #include "robot_core/wheel_test.hpp"
 
 namespace robot {
@@ -175,5 +176,11 @@ private:
     Extension extension_;
     PoseHook pose_hook_;
 };
+
+// One control period as every platform runs it (app_main's timer, robot-sim's lock-step):
+// the motor watchdog learns that the step runs, a trip since the step before (or a freeze of
+// the whole chip the platform saw, frozen_ms) faults a moving robot, then the robot steps.
+// True if the watchdog had tripped.
+bool run_period(Robot& bot, MotorWatchdog& watchdog, uint64_t now_us, uint32_t frozen_ms = 0);
 
 }  // namespace robot

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "robot_core/admission.hpp"
 #include "robot_core/auth.hpp"
 #include "robot_core/config.hpp"
 #include "robot_core/robot.hpp"
@@ -113,35 +114,24 @@ public:
     static constexpr int kStuckTicks = 3;
     // TCP keepalive: idle seconds, probe interval, probes before the peer counts as gone.
     static constexpr int kKeepIdleS = 3, kKeepIntervalS = 1, kKeepCount = 3;
-    // A failed auth is answered this late; requests after it wait (up to kMaxHeld, then the
-    // connection closes).
-    static constexpr std::chrono::milliseconds kAuthFailDelay{1000};
+    // While a failed auth waits for its answer (Admission paces them), the requests after
+    // it wait too: up to kMaxHeld, then the connection closes.
     static constexpr std::size_t kMaxHeld = 16;
-    // Failed authentications are answered one at a time across all connections, each
-    // kAuthFailDelay after the last, doubling from the third failure in a row up to
-    // kMaxAuthDelay; a success or a quiet minute starts again. A correct key is answered at
-    // once: parallel connections cannot guess faster, and the owner still gets in.
-    static constexpr std::chrono::milliseconds kMaxAuthDelay{16000};
-    // With a key, unauthenticated connections hold at most this share of the slots; a
-    // newcomer takes the oldest unauthenticated one's slot, never an authenticated one's.
-    static int stranger_slots(int max_clients) { return std::max(1, max_clients / 2); }
-    static constexpr std::chrono::milliseconds kStrangerGrace{2000};
-    // Connections on probation (only a handshake, no slot): this long, at most this many.
+    // Who is admitted, who makes room, and how failed authentications are paced: the
+    // portable policy (robot_core/admission.hpp). Probation: a handshake only, this long.
     static constexpr std::chrono::milliseconds kProbation{3000};
-    static constexpr int kMaxProbation = 8;
 
 private:
     friend class Session;
     void accept();
     void on_accept_error(const std::error_code& ec);
     void admit(asio::ip::tcp::socket socket);
-    bool evict_idle();
-    bool evict_stranger(bool any = false);  // any: also one still in its grace period
-    void admit_on_probation(std::shared_ptr<Session> s);
+    std::vector<robot::Connection> connections() const;
+    void make_room(const robot::Admission::Decision& d);  // closes the one it names
     bool promote(Session& s);  // a connection on probation authenticated: a slot, or false
-    // When a failed authentication may be answered, and the failures in a row so far.
+    // When a failed authentication may be answered (the policy counts it).
     Clock::time_point next_failure_answer();
-    void auth_succeeded() { failures_in_a_row_ = 0; }
+    void auth_succeeded() { admission_.auth_succeeded(); }
     void reject_busy(asio::ip::tcp::socket socket);
     void removed(int id);
 
@@ -154,8 +144,7 @@ private:
     std::chrono::milliseconds backoff_{0};
     std::map<int, std::shared_ptr<Session>> sessions_;
     int next_id_ = 1;
-    Clock::time_point last_failure_answer_{};
-    int failures_in_a_row_ = 0;
+    robot::Admission admission_;
 };
 
 // Keepalive with short timers, so a vanished peer frees its slot in seconds.
