@@ -11,8 +11,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pathbot.planning import Grid, NoPath, PlanOptions, plan
+from pathbot.planning.searches import SEARCHES
 
-OPTIMAL = ["astar", "dijkstra", "jps", "bidir-astar", "bidir-dijkstra", "ida"]
+# every search that says it is optimal is held to it (a new one is covered by its record)
+OPTIMAL = sorted(s.name for s in SEARCHES.values() if s.optimal)
 
 
 @st.composite
@@ -252,3 +254,20 @@ def test_lazy_theta_never_lets_an_expanded_cells_cost_rise():
     r = plan(build(walls, None), (5, 4), (0, 1), PlanOptions(algorithm="lazy-theta", corner_correction=False))
     assert r.cost == pytest.approx(sum(math.dist(a, b) for a, b in zip(r.path, r.path[1:])))
     assert r.cost == pytest.approx(6.650281539872885)
+
+
+def test_every_search_record_reaches_the_planner_the_panel_and_the_cli():
+    """A search is one record: plan() runs it, the panel lists its label, the CLI its name."""
+    from pathbot.app.panel import ALGORITHMS as PANEL
+    from pathbot.cli import build_parser
+    assert set(OPTIMAL) >= {"astar", "dijkstra", "jps", "ida"}
+    walls = [[False] * 6 for _ in range(5)]
+    walls[2][1:5] = [True] * 4
+    for s in SEARCHES.values():
+        assert PANEL[s.label] == s.name
+        assert build_parser().parse_args(["plan", "maps/m02.json", "-a", s.name]).algorithm == s.name
+        r = plan(build(walls, None), (0, 0), (5, 4), PlanOptions(algorithm=s.name))
+        assert r.found and r.algorithm == s.name, (s.name, r.note)
+        assert r.admissible == s.is_optimal(PlanOptions(), False)
+        if s.any_angle:
+            assert r.cost <= math.dist((0, 0), (5, 4)) + 2.0

@@ -15,12 +15,10 @@ from pygame_gui.elements import (
 )
 
 from ..planning import PlanOptions
+from ..planning.searches import SEARCHES
 from .lang import ui
 
-ALGORITHMS = {"A*": "astar", "Dijkstra": "dijkstra", "JPS": "jps", "BFS": "bfs",
-              "Greedy best-first": "greedy", "Bidirectional A*": "bidir-astar",
-              "Bidir. Dijkstra": "bidir-dijkstra", "IDA*": "ida", "Theta*": "theta",
-              "Lazy Theta*": "lazy-theta"}
+ALGORITHMS = {s.label: s.name for s in SEARCHES.values()}
 OBJECTIVES = {ui("objective.length"): "length", ui("objective.time"): "time"}
 GENERATORS = {ui("generate.maze"): "maze", ui("generate.rooms"): "rooms", ui("generate.random"): "random"}
 TIME_SCALES = {"1x": 1.0, "2x": 2.0, "4x": 4.0, "8x": 8.0}  # the simulated disc's clock

@@ -13,6 +13,7 @@ from pathlib import Path
 from ..app.lang import LANGUAGES
 from ..maps import MapError
 from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
+from ..planning.searches import heuristic_for
 from ..planning.result import OBJECTIVES
 from ..render_ascii import render
 from ..session import LogError
@@ -141,7 +142,7 @@ def cmd_plan(args: argparse.Namespace) -> int:
           + (f" (within {opts.tolerance:g} cells)" if opts.tolerance else ""))
     print(f"algorithm  {result.algorithm}" + (f"  ({result.note})" if result.note else ""))
     print(f"objective  {opts.objective}")
-    print(f"heuristic  {opts.heuristic if result.algorithm != 'dijkstra' else 'zero'}"
+    print(f"heuristic  {heuristic_for(result.algorithm, opts.heuristic)}"
           f" K={opts.weight:g}  diagonal={'on' if opts.diagonal else 'off'}"
           f"  correction={'on' if opts.corner_correction else 'off'}"
           f"  inflation={opts.inflation:g} cells")

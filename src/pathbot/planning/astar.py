@@ -14,11 +14,11 @@ still yields an optimal cost.
 from __future__ import annotations
 
 from array import array
-from functools import cache, lru_cache
+from functools import cache
 from heapq import heappop, heappush
 
 from .grid import Grid
-from .gridindex import DIRECTIONS, legal_moves
+from .gridindex import legal_moves, move_offsets
 from .heuristics import SQRT2
 from .searchcode import LOOP_CONSISTENT, LOOP_GENERAL, parent_chain, relax, search_kind, setup
 
@@ -63,16 +63,6 @@ def prepare(heuristic: str, weight: float, diagonal: bool, d1: float = 1.0,
     _variant(heuristic, weight, diagonal, d1, d2)
 
 
-@lru_cache(maxsize=16)
-def _offsets(stride: int) -> tuple[list[tuple[int, ...]], list[tuple[int, ...]]]:
-    """For each legal-move byte, the index offsets of its straight and of its diagonal moves."""
-    offs = [dx + dy * stride for dx, dy in DIRECTIONS]
-    by_nibble = [[tuple(offs[i + j] for i in range(4) if m >> i & 1) for m in range(16)]
-                 for j in (0, 4)]
-    return ([by_nibble[0][m & 15] for m in range(256)],
-            [by_nibble[1][m >> 4] for m in range(256)])
-
-
 def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: float,
                  diagonal: bool, corner_correction: bool, d1: float = 1.0,
                  d2: float = SQRT2) -> tuple[list[int], float | None, list[int]]:
@@ -80,7 +70,7 @@ def astar_search(grid: Grid, start: int, goal: int, heuristic: str, weight: floa
     search = _variant(heuristic, weight, diagonal, d1, d2)
     k = float(weight)
     moves = legal_moves(grid, diagonal, corner_correction)
-    parent, cost, expanded = search(moves, *_offsets(grid.stride), start, goal, grid.stride,
+    parent, cost, expanded = search(moves, *move_offsets(grid.stride), start, goal, grid.stride,
                                     k * d1, k * (d2 - 2.0 * d1), k)
     if parent is None:
         return [], None, expanded

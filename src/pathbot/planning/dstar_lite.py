@@ -18,6 +18,7 @@ from .gridindex import DIRECTIONS, _move_filter, neighbourhood
 from .heuristics import SQRT2
 from .inflate import disk_offsets, inflate
 from .result import PlanOptions
+from .searches import heuristic_for
 
 INF = math.inf
 # Keys are integers in units of 1e-9: sums of the same float terms in a different order
@@ -62,7 +63,7 @@ class DStarLite:
     def _set_heuristic(self) -> None:
         """Tables of h(start, s) by column and row, rebuilt when the robot moves."""
         o, g = self.opts, self.grid
-        name = "zero" if o.algorithm == "dijkstra" else o.heuristic
+        name = heuristic_for(o.algorithm, o.heuristic)
         sx, sy = g.coords(self.start)
         dx = [abs(x - sx) for x in range(g.width)]
         dy = [abs(y - sy) for y in range(g.height)]

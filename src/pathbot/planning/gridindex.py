@@ -8,7 +8,7 @@ corner rule, the transposed cells, and where straight jumps stop.
 
 from __future__ import annotations
 
-from functools import cache
+from functools import cache, lru_cache
 
 from .grid import Grid
 
@@ -48,6 +48,16 @@ def _move_filter(diagonal: bool, corner_correction: bool) -> bytes:
         e, w, s, n = code & 1, code >> 1 & 1, code >> 2 & 1, code >> 3 & 1
         out[code] = code & (0x0F | (e & s) << 4 | (e & n) << 5 | (w & s) << 6 | (w & n) << 7)
     return bytes(out)
+
+
+@lru_cache(maxsize=16)
+def move_offsets(stride: int) -> tuple[list[tuple[int, ...]], list[tuple[int, ...]]]:
+    """For each legal-move byte, the index offsets of its straight and of its diagonal moves."""
+    offs = [dx + dy * stride for dx, dy in DIRECTIONS]
+    by_nibble = [[tuple(offs[i + j] for i in range(4) if m >> i & 1) for m in range(16)]
+                 for j in (0, 4)]
+    return ([by_nibble[0][m & 15] for m in range(256)],
+            [by_nibble[1][m >> 4] for m in range(256)])
 
 
 def legal_moves(grid: Grid, diagonal: bool, corner_correction: bool) -> bytes:

@@ -8,37 +8,42 @@ from array import array
 from collections.abc import Sequence
 from dataclasses import replace
 
-from . import astar, jps
 from .cells import PaddedCells
-from .finders import EUCLIDEAN_ONLY, FINDERS, space_for
 from .grid import Cell, Grid
-from .heuristics import is_admissible
 from .ida import IDA_TIME_LIMIT
 from .inflate import inflate
 from .limits import Budget, SearchLimit
-from .result import ANY_ANGLE, OPTIMAL, NoPath, PlanOptions, PlanResult
+from .result import NoPath, PlanOptions, PlanResult
+from .searches import SEARCHES
+from .travel_time import plan_time
 
 
 def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None,
          goals: Sequence[Cell] = (), **overrides: object) -> PlanResult:
     """Plan from ``start`` to ``goal`` (or the nearest of ``goal`` and ``goals``) on ``grid``;
-    keyword overrides patch ``options``."""
+    keyword overrides patch ``options``. The objective chooses: the shortest path, or the
+    fastest to drive (travel_time, from the shortest)."""
     opts = options or PlanOptions()
     if overrides:
         opts = PlanOptions(**{**opts.__dict__, **overrides})
     if opts.objective == "time":
-        from .travel_time import plan_time
-        return plan_time(grid, start, goal, opts, goals)
+        return plan_time(grid, start, goal, opts, goals,
+                         plan_length(grid, start, goal, replace(opts, objective="length"), goals))
+    return plan_length(grid, start, goal, opts, goals)
+
+
+def plan_length(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions,
+                goals: Sequence[Cell] = ()) -> PlanResult:
+    """The shortest path by the chosen search (SEARCHES), on the grid inflated as asked."""
     targets = list(dict.fromkeys([goal, *goals]))
     weighted = grid.weighted  # a pass over the cost layer: once a plan
-    algorithm, note = _effective_algorithm(opts, weighted, len(targets) > 1)
-    admissible = _optimal(algorithm, opts, weighted)
-    fast = _fast(algorithm, opts, weighted, targets)
-    heuristic = "zero" if algorithm == "dijkstra" else opts.heuristic
-    if fast and algorithm == "jps":  # generate the search code before the clock starts
-        jps.prepare(heuristic, opts.weight, opts.d1, opts.d2)
-    elif fast:
-        astar.prepare(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
+    search, note = _effective_search(opts, weighted, len(targets) > 1)
+    algorithm = search.name
+    admissible = search.is_optimal(opts, weighted)
+    fast = _fast(search.fast is not None, opts, weighted, targets)
+    heuristic = search.heuristic_for(opts.heuristic)
+    if fast:
+        search.prepare(opts)  # generate the search code before the clock starts
     t0 = time.perf_counter()
 
     def fail(reason: NoPath, work: Grid | None = None) -> PlanResult:
@@ -62,12 +67,12 @@ def plan(grid: Grid, start: Cell, goal: Cell, options: PlanOptions | None = None
         note = "; ".join(filter(None, [note, "left out: goal " + ", goal ".join(dropped)]))
     s = work.index(*start)
     if fast:
-        path, cost, expanded = _fast_search(work, s, work.index(*targets[0]), algorithm, heuristic, opts)
+        path, cost, expanded = search.fast(work, s, work.index(*targets[0]), heuristic, opts)
     else:
-        space = space_for(work, [work.index(*t) for t in targets], opts, algorithm)
+        space = search.space(work, [work.index(*t) for t in targets], opts)
         limit = opts.time_limit or (IDA_TIME_LIMIT if algorithm == "ida" else 0.0)
         try:
-            path, cost, expanded = FINDERS[algorithm](space, s, Budget(opts.max_expansions, limit), opts)
+            path, cost, expanded = search.run(space, s, Budget(opts.max_expansions, limit), opts)
         except SearchLimit as e:
             result = fail(NoPath.SEARCH_LIMIT, work=work)
             result.note = "; ".join(filter(None, [note, f"the search stopped after {e}"]))
@@ -99,29 +104,10 @@ def _check_cells(grid: Grid, start: Cell, targets: list[Cell]):
     return None, usable, [f"{t[0]},{t[1]} {words[r]}" for t, r in why.items()]
 
 
-def _fast(algorithm: str, opts: PlanOptions, weighted: bool, targets: list[Cell]) -> bool:
+def _fast(has_loop: bool, opts: PlanOptions, weighted: bool, targets: list[Cell]) -> bool:
     """The generated A*/Dijkstra/JPS loops serve one goal, uniform costs and no limits."""
-    return (algorithm in ("astar", "dijkstra", "jps") and len(targets) == 1 and not weighted
+    return (has_loop and len(targets) == 1 and not weighted
             and opts.tolerance <= 0 and not opts.max_expansions and not opts.time_limit)
-
-
-def _fast_search(work: Grid, s: int, gl: int, algorithm: str, heuristic: str, opts: PlanOptions):
-    if algorithm == "jps":
-        return jps.jps_search(work, s, gl, heuristic, opts.weight, opts.d1, opts.d2)
-    return astar.astar_search(work, s, gl, heuristic, opts.weight, opts.diagonal,
-                              opts.corner_correction, opts.d1, opts.d2)
-
-
-def _optimal(algorithm: str, opts: PlanOptions, weighted: bool) -> bool:
-    """Whether the result's cost is optimal for the moves chosen."""
-    if algorithm == "bfs":
-        return not opts.diagonal and not weighted
-    if algorithm in ANY_ANGLE or algorithm not in OPTIMAL:
-        return False
-    heuristic = "zero" if algorithm in ("dijkstra", "bidir-dijkstra") else opts.heuristic
-    if algorithm in EUCLIDEAN_ONLY:
-        heuristic = "euclidean"
-    return is_admissible(heuristic, opts.weight, opts.diagonal, opts.d1, opts.d2)
 
 
 def _nearest(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions, failed: PlanResult) -> PlanResult:
@@ -149,19 +135,8 @@ def inflated_grid(grid: Grid, radius: float, edge: bool = False) -> Grid:
     return grid.derived(f"inflate {radius!r} {edge}", lambda g: inflate(g, radius, edge))
 
 
-def _effective_algorithm(opts: PlanOptions, weighted: bool, several_goals: bool) -> tuple[str, str]:
-    """JPS needs 8-connected moves without corner cutting, uniform costs and one goal; BFS
-    uniform costs; elsewhere A* runs, and says so."""
-    if opts.algorithm == "bfs" and weighted:
-        return "astar", "BFS is for uniform costs; A* was used on this weighted map"
-    if opts.algorithm != "jps":
-        return opts.algorithm, ""
-    if not opts.diagonal:
-        return "astar", "JPS needs diagonal moves; A* was used on the 4-connected grid"
-    if not opts.corner_correction:
-        return "astar", "JPS here forbids corner cutting; A* was used without the correction"
-    if weighted:
-        return "astar", "JPS is for uniform costs; A* was used on this weighted map"
-    if several_goals or opts.tolerance > 0 or opts.max_expansions or opts.time_limit:
-        return "astar", "JPS here plans to one exact goal without limits; A* was used"
-    return "jps", ""
+def _effective_search(opts: PlanOptions, weighted: bool, several_goals: bool):
+    """The search asked for, or A* where this query lacks what it needs (and why)."""
+    search = SEARCHES[opts.algorithm]
+    note = search.needs(opts, weighted, several_goals)
+    return (SEARCHES["astar"], note) if note else (search, "")

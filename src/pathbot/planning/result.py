@@ -7,13 +7,9 @@ from enum import StrEnum
 
 from .grid import Grid
 from .heuristics import NAMES, SQRT2
+from .searches import ALGORITHMS
 
 Cell = tuple[int, int]
-ALGORITHMS = ("astar", "dijkstra", "jps", "bfs", "greedy", "bidir-astar", "bidir-dijkstra", "ida",
-              "theta", "lazy-theta")
-# optimal for the moves chosen, given an admissible heuristic (bfs: only where moves cost alike)
-OPTIMAL = frozenset({"astar", "dijkstra", "jps", "bidir-astar", "bidir-dijkstra", "ida"})
-ANY_ANGLE = frozenset({"theta", "lazy-theta"})
 OBJECTIVES = ("length", "time")
 
 

@@ -13,9 +13,8 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterable
 
-from .astar import _offsets
 from .grid import Grid
-from .gridindex import legal_moves
+from .gridindex import legal_moves, move_offsets
 from .heuristics import SQRT2, distance_function
 
 
@@ -27,7 +26,7 @@ class SearchSpace:
                  d1: float = 1.0, d2: float = SQRT2, tolerance: float = 0.0) -> None:
         self.grid, self.stride = grid, grid.stride
         self.moves = legal_moves(grid, diagonal, corner_correction)
-        self.straight, self.diagonal = _offsets(grid.stride)
+        self.straight, self.diagonal = move_offsets(grid.stride)
         self.costs = grid.costs
         self.goals = list(dict.fromkeys(goals))
         self.tolerance = tolerance

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from heapq import heappop, heappush
 
 from .gridindex import DIRECTIONS
@@ -198,10 +198,9 @@ def model_for(opts: PlanOptions) -> DriveModel:
     return DriveModel(cell_size=opts.cell_size or DriveModel.cell_size)
 
 
-def plan_time(grid, start, goal, opts: PlanOptions, goals=()) -> PlanResult:
-    """plan() with the time objective: the fastest path to drive, and both predictions."""
-    from .planner import plan
-    base = plan(grid, start, goal, replace(opts, objective="length"), goals)
+def plan_time(grid, start, goal, opts: PlanOptions, goals, base: PlanResult) -> PlanResult:
+    """plan() with the time objective: the fastest path to drive, and both predictions;
+    ``base`` is the shortest path's plan (its inflated grid and its reason are used)."""
     model = model_for(opts)
     if not base.found and base.reason != NoPath.SEARCH_LIMIT:
         return base  # the same reason holds for any objective (the nearest cell included)

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 from .grid import Cell, Grid
-from .result import PlanResult
+
+if TYPE_CHECKING:
+    from .result import PlanResult
 
 
 def turn_points(path: list[Cell]) -> list[Cell]:
