@@ -13,8 +13,8 @@ from pathlib import Path
 from ..app.lang import LANGUAGES
 from ..maps import MapError
 from ..planning import ALGORITHMS, HEURISTICS, PlanOptions, plan, plan_waypoints
-from ..planning.searches import heuristic_for
 from ..planning.result import OBJECTIVES
+from ..planning.searches import heuristic_for
 from ..render_ascii import render
 from ..session import LogError
 from . import calibrate, generate, localize, plot, replay
