@@ -27,8 +27,8 @@ SCALE = {"maps/m02.json": 8.0, "maps/warehouse.json": 8.0, "maps/campus256.json"
 
 def world_sim(map_path: str, time_scale: float) -> RobotSim:
     """robot-sim started with the map's walls, as ``pathbot sim --robot-sim`` starts it."""
-    from pathbot.cli import _world_args
-    return RobotSim(time_scale=time_scale, extra=tuple(_world_args(load_any(map_path))))
+    from pathbot.link.robot_sim import world_args
+    return RobotSim(time_scale=time_scale, extra=tuple(world_args(load_any(map_path))))
 
 
 @contextlib.contextmanager
@@ -109,16 +109,19 @@ def test_the_window_sends_and_the_robot_arrives_with_the_defaults(map_path):
         check_arrived(sim, map_path)
 
 
-def _busy() -> None:
-    while True:
-        pass
+def _busy(parent: int) -> None:
+    """A busy loop that ends with the test's process (killed, it does not leak)."""
+    n = 0
+    while n % 1_000_000 or os.getppid() == parent:
+        n += 1
 
 
 @pytest.mark.timeout(1200)
 def test_arrives_while_every_core_is_busy():
     """Simulated time runs in lock-step: a busy host slows the run, it never trips the
     watchdog or changes where the robot ends (three busy loops a core, as in issue 19)."""
-    hogs = [multiprocessing.Process(target=_busy, daemon=True) for _ in range(3 * (os.cpu_count() or 2))]
+    hogs = [multiprocessing.Process(target=_busy, args=(os.getpid(),), daemon=True)
+            for _ in range(3 * (os.cpu_count() or 2))]
     for h in hogs:
         h.start()
     sim = world_sim("maps/warehouse.json", 8.0)

@@ -305,15 +305,15 @@ def test_animation_speed_keys_work_before_it_plays_and_the_readout_waits(m02):
         d.frames(2)
         d.click(app.panel.animate)
         assert "[ ]" in app.status  # the keys are shown
-        speed = app.anim_speed
+        speed = app.animation.speed
         pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_RIGHTBRACKET, mod=0,
                                              unicode="]", scancode=0))
         d.frames(2)
-        assert app.anim_speed == speed + 1 and str(SPEEDS[speed + 1]) in app.status
+        assert app.animation.speed == speed + 1 and str(SPEEDS[speed + 1]) in app.status
         d.key(pygame.K_SPACE)
         d.frames(2)
-        assert app.animating and all(lab.text == "" for lab in app.panel.readout)
-        while app.animating:
+        assert app.animation.playing and all(lab.text == "" for lab in app.panel.readout)
+        while app.animation.playing:
             d.frames(1, dt=0.1)
         assert app.panel.readout[0].text != ""
     finally:

@@ -183,25 +183,25 @@ def test_the_search_animates_with_pause_step_and_speed():
         d.click(app.panel.animate)
         d.click(app.panel.find)
         total = len(app.result.explored)
-        assert app.animating and app.anim_index < total / 10  # it has just begun
+        assert app.animation.playing and app.animation.index < total / 10  # it has just begun
         d.frames(3, dt=0.05)
-        assert 0 < app.anim_index < total
+        assert 0 < app.animation.index < total
         d.key(pygame.K_p)
-        shown = app.anim_index
+        shown = app.animation.index
         d.frames(3, dt=0.05)
-        assert app.anim_index == shown and "paused" in app.status
+        assert app.animation.index == shown and "paused" in app.status
         d.key(pygame.K_n)
-        assert app.anim_index == shown + 1
+        assert app.animation.index == shown + 1
         x, y = app.result.explored[shown]
         assert app.view.index[y * app.view.index_w + x] == C.I_EXPLORED
-        before = app.anim_speed
+        before = app.animation.speed
         d.key(pygame.K_RIGHTBRACKET)
-        assert app.anim_speed == before + 1
+        assert app.animation.speed == before + 1
         d.key(pygame.K_p)  # resume
-        while app.animating:
+        while app.animation.playing:
             d.frames(1, dt=0.5)
         px, py = app.result.path[len(app.result.path) // 2]
         assert app.view.index[py * app.view.index_w + px] == C.I_PATH  # the path, at the end
-        assert "search done" in app.status and SPEEDS[app.anim_speed] > 0
+        assert "search done" in app.status and SPEEDS[app.animation.speed] > 0
     finally:
         app.close()

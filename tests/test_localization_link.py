@@ -13,7 +13,7 @@ import threading
 import pytest
 from conftest import ROOT, RobotSim
 
-from pathbot.link import RobotClient
+from pathbot.link import RobotClient, RobotError
 from pathbot.link.send import send_map
 from pathbot.maps.loader import load_any
 
@@ -32,10 +32,11 @@ def true_distance_to_goal(sim: RobotSim, path: str) -> tuple[float, dict[str, st
 
 @pytest.mark.timeout(900)
 @pytest.mark.parametrize("path,scale", [("maps/m02.json", 4.0), ("maps/warehouse.json", 8.0)])
-def test_send_wait_arrives_within_3_cm_in_truth(path, scale, capsys):
+def test_send_wait_arrives_within_3_cm_in_truth(path, scale):
     sim = RobotSim(time_scale=scale)
     try:
-        assert send_map(path, (sim.host, sim.port), wait=True, timeout=800) == 0, capsys.readouterr()
+        r = send_map(path, (sim.host, sim.port), wait=True, timeout=800)
+        assert r.code == 0, r.said
         dist, st = true_distance_to_goal(sim, path)
         assert st["state"] == "arrived" and st["collisions"] == "0", st
         assert dist <= 0.03, dist
@@ -45,7 +46,7 @@ def test_send_wait_arrives_within_3_cm_in_truth(path, scale, capsys):
 
 
 @pytest.mark.timeout(600)
-def test_odometry_alone_misses_where_localization_arrives(capsys):
+def test_odometry_alone_misses_where_localization_arrives():
     """The same run without the localizer ends off the goal: the defaults' wheel errors are real."""
     sim = RobotSim(time_scale=8.0)
     try:
@@ -57,13 +58,13 @@ def test_odometry_alone_misses_where_localization_arrives(capsys):
 
 
 @pytest.mark.timeout(600)
-def test_a_kidnapping_mid_path_is_noticed_and_never_ends_in_a_wall(capsys):
+def test_a_kidnapping_mid_path_is_noticed_and_never_ends_in_a_wall():
     path = "maps/m02.json"
     sim = RobotSim(time_scale=2.0)
     result: list[int] = []
     try:
         t = threading.Thread(target=lambda: result.append(
-            send_map(path, (sim.host, sim.port), wait=True, timeout=400)))
+            send_map(path, (sim.host, sim.port), wait=True, timeout=400)))  # a SendResult
         t.start()
         with RobotClient(sim.host, sim.port, timeout=10) as c:
             while int(c.status().get("wp", "0")) < 3:  # wait for a state: three waypoints done
@@ -73,27 +74,28 @@ def test_a_kidnapping_mid_path_is_noticed_and_never_ends_in_a_wall(capsys):
             c.request("simKidnap 1.7 1.75 1.0")
         t.join(420)
         assert not t.is_alive() and result
-        out = capsys.readouterr()
+        out = "\n".join(result[0].said)
         dist, st = true_distance_to_goal(sim, path)
         assert st["collisions"] == "0", st
-        assert "the robot is lost" in out.err, out  # noticed
-        if result[0] == 0:
-            assert "found again at" in out.err, out
+        assert "the robot is lost" in out, out  # noticed
+        if result[0].code == 0:
+            assert "found again at" in out, out
             assert dist <= 0.03, (dist, out)
         else:
-            assert "the robot is lost" in out.err, out
-            assert "found again" not in out.err, out
+            assert "the robot is lost" in out, out
+            assert "found again" not in out, out
             assert st["state"] == "stopped", st
     finally:
         sim.stop()
 
 
 @pytest.mark.timeout(300)
-def test_a_robot_without_a_lidar_says_so_and_drives_on_odometry(capsys):
+def test_a_robot_without_a_lidar_says_so_and_drives_on_odometry():
     sim = RobotSim(time_scale=8.0, extra=("--lidar", "none", "--ideal-wheels"))
     try:
-        assert send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200) == 0
-        assert "no lidar: driving on odometry alone" in capsys.readouterr().err
+        r = send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200)
+        assert r.code == 0
+        assert "warning: the robot has no lidar: driving on odometry alone" in r.said
         with RobotClient(sim.host, sim.port) as c:
             assert c.status()["lidar"] == "none"
     finally:
@@ -120,15 +122,16 @@ def test_pathbot_localize_finds_the_robot_from_nowhere():
 
 
 @pytest.mark.timeout(300)
-def test_the_scan_stream_is_sealed_like_every_line(tmp_path, capsys):
+def test_the_scan_stream_is_sealed_like_every_line(tmp_path):
     """With a link key the turns and the corrections travel sealed, and send --wait still
     localizes the robot to its goal."""
     key = tmp_path / "robot.key"
     key.write_text("correct horse battery\n")
     sim = RobotSim(time_scale=8.0, extra=("--key-file", str(key)))
     try:
-        assert send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200,
-                        key=b"correct horse battery") == 0, capsys.readouterr()
+        r = send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200,
+                     key=b"correct horse battery")
+        assert r.code == 0, r.said
         with RobotClient(sim.host, sim.port, key=b"correct horse battery") as c:
             assert c.channel is not None  # sealed
             assert len(c.request("getScan").split()) == 6
@@ -138,13 +141,35 @@ def test_the_scan_stream_is_sealed_like_every_line(tmp_path, capsys):
 
 
 @pytest.mark.timeout(300)
-def test_a_lidar_that_stops_turning_is_said_once_and_the_robot_drives_on(capsys):
+def test_a_lidar_that_stops_turning_is_said_once_and_the_robot_drives_on():
     sim = RobotSim(time_scale=8.0, extra=("--ideal-wheels",))
     try:
         with RobotClient(sim.host, sim.port) as c:
             c.request("simFault lidar-stopped")
-        assert send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200) == 0
-        err = capsys.readouterr().err
-        assert err.count("warning: lidar: lidar stalled") == 1, err
+        r = send_map("maps/m02.json", (sim.host, sim.port), wait=True, timeout=200)
+        assert r.code == 0, r.said
+        assert sum("warning: lidar: lidar stalled" in line for line in r.said) == 1, r.said
     finally:
         sim.stop()
+
+
+def test_scan_pace_holds_simulated_time_for_a_lidar_reader_a_turn_behind():
+    """--scan-pace: robot-sim at 50x waits for a slow reader of getScan, a turn at most."""
+    import time as _time
+    for paced, most in ((True, 2), (False, 20)):
+        sim = RobotSim(time_scale=50.0, scan_pace=paced)
+        try:
+            with RobotClient(sim.host, sim.port) as c:
+                seq = lambda: int(c.request("getScan").split()[0])  # noqa: E731
+                while True:  # wait for a state: the first turn
+                    try:
+                        first = seq()
+                        break
+                    except RobotError:
+                        continue
+                _time.sleep(0.5)  # a busy laptop: 25 s of robot time at 50x
+                jump = seq() - first
+                held = int(dict(kv.split("=") for kv in c.request("simStats").split())["scan_held_ms"])
+            assert (jump <= most and held > 0) if paced else (jump > most and held == 0), (jump, held)
+        finally:
+            sim.stop()

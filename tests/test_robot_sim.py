@@ -216,3 +216,4 @@ def test_client_that_stops_reading_is_dropped(robot_sim):
     if not dropped:
         assert wait_until(lambda: status(other)["clients"] == "1", 10)
     hog.close()
+

@@ -301,11 +301,11 @@ def test_umbmark_formulas_recover_a_known_geometry():
 def test_the_robot_sim_that_pathbot_sim_starts_keeps_its_parameters(tmp_path, monkeypatch):
     """make run's robot-sim keeps saveParams in ~/.local/state/pathbot/robot-sim (here a
     temporary XDG_STATE_HOME): a restart finds them, as a robot finds them in flash."""
-    from pathbot.cli import _start_robot_sim, robot_sim_state_dir
+    from pathbot.link.robot_sim import robot_sim_state_dir, start_robot_sim
     monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path))
     exe = str(ROOT / "build" / "host" / "robot-sim")
     for expect in (None, "3.000000"):
-        proc, port = _start_robot_sim(exe, port=0)
+        proc, port = start_robot_sim(exe, port=0)
         try:
             with RobotClient("127.0.0.1", port) as c:
                 if expect is None:

@@ -59,6 +59,14 @@ void LockStep::run() {
             freeze_ms_ = static_cast<uint64_t>(gap);
             ++freezes_;
         }
+        if (hold_ && hold_()) {  // simulated time waits; pacing starts again after
+            std::this_thread::sleep_for(std::chrono::microseconds(200));
+            const auto after = Clock::now();
+            held_us_ += static_cast<uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(after - t).count());
+            base_real = after;
+            base_sim = static_cast<int64_t>(world_.clock.now_us());
+            continue;
+        }
         const auto now = static_cast<int64_t>(world_.clock.now_us());
         const double real_us = std::chrono::duration<double, std::micro>(Clock::now() - base_real).count();
         const int64_t allowed = base_sim + static_cast<int64_t>(real_us * scale_);

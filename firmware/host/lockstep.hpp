@@ -38,6 +38,10 @@ public:
     static constexpr int64_t kFreezeMs = 1000;
     uint64_t take_freeze() { return freeze_ms_.exchange(0); }
     uint64_t freezes() const { return freezes_.load(); }
+    // While hold() says so, simulated time waits (and is not counted behind): robot-sim's
+    // --scan-pace, a client faster than real time still reading every lidar turn.
+    void set_hold(std::function<bool()> hold) { hold_ = std::move(hold); }
+    uint64_t held_ms() const { return held_us_.load() / 1000; }
 
 private:
     void run();
@@ -55,6 +59,8 @@ private:
     std::atomic<uint64_t> stall_until_{0};
     std::atomic<uint64_t> freeze_ms_{0};
     std::atomic<uint64_t> freezes_{0};
+    std::atomic<uint64_t> held_us_{0};
+    std::function<bool()> hold_;
     std::mutex mutex_;
     std::condition_variable cv_;
     uint64_t posted_ = 0, done_ = 0;  // control steps, under mutex_

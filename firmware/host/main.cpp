@@ -44,6 +44,7 @@ struct Options {
     bool two_channel = false;
     bool lidar = true;
     bool ideal_wheels = false;
+    bool scan_pace = false;
     bool gyro = false;
 };
 
@@ -54,6 +55,7 @@ struct Options {
                  "                 [--key-file PATH]\n"
                  "                 [--seed-framing] [--map FILE [--cell-size M] [--radius M]]\n"
                  "                 [--lidar ld06|none] [--gyro] [--ideal-wheels] [--fix-interval S]\n"
+                 "                 [--scan-pace]\n"
                  "  --port P        TCP port (default 3333; 0 picks a free one)\n"
                  "  --bind ADDR     address to listen on (default 127.0.0.1)\n"
                  "  --time-scale N  simulated time runs N times faster than real time (default 1)\n"
@@ -78,6 +80,9 @@ struct Options {
                  "                  noise) every S simulated seconds (default 0: none, as on\n"
                  "                  the real robot)\n"
                  "  --fix-sigma M   the fix's noise, metres (default 0.01)\n"
+                 "  --scan-pace     with --time-scale over 1: simulated time waits while a\n"
+                 "                  client that reads the lidar (getScan) is a turn behind, as\n"
+                 "                  a laptop at real time never is; released after 1 s unread\n"
                  "  --state-dir DIR keep the saved parameters (saveParams) in DIR/params.txt,\n"
                  "                  as the ESP32 keeps them in NVS (default: none, not kept)\n"
                  "  --encoder a|ab  channel A only, as the thesis robot (default), or A and B\n"
@@ -111,6 +116,7 @@ Options parse(int argc, char** argv) {
             else if (a == "--fix-interval") o.fix_interval = std::stod(value());
             else if (a == "--fix-sigma") o.fix_sigma = std::stod(value());
             else if (a == "--ideal-wheels") o.ideal_wheels = true;
+            else if (a == "--scan-pace") o.scan_pace = true;
             else if (a == "--gyro") o.gyro = true;
             else if (a == "--lidar") {
                 const std::string l = value();
@@ -189,6 +195,7 @@ int main(int argc, char** argv) {
         sim.watchdog_trips += (robot::run_period(bot, watchdog, now, static_cast<uint32_t>(froze)) ? 1 : 0) +
                               (froze > 0 ? 1 : 0);
         sim.true_history.push(now, world.true_pose());
+        sim.turns.store(bot.lidar() && bot.lidar()->has_scan() ? bot.lidar()->scan().seq : 0);
         sim.xtrack.step(bot, world.true_pose(), now);
     };
     if (!opt.map.empty()) {
@@ -229,6 +236,7 @@ int main(int argc, char** argv) {
         });
     });
     sim.clock = &clock;
+    if (opt.scan_pace) clock.set_hold([&sim, &bot] { return sim.scan_behind(bot.served_turn()); });
 
     asio::signal_set signals(io, SIGINT, SIGTERM);
     signals.async_wait([&](std::error_code, int) {

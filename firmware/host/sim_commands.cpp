@@ -126,6 +126,7 @@ Reply stats(SimSession& s, const Words& w) {
                   " sim_s=" + robot::fmt((s.world.clock.now_us() - 1'000'000) / 1e6) +
                   " real_s=" + robot::fmt(s.clock->real_seconds()) +
                   " behind_ms=" + robot::fmt(s.clock->behind_ms()) +
+                  " scan_held_ms=" + std::to_string(s.clock->held_ms()) +
                   " xtrack_max_m=" + robot::fmt(s.xtrack.max()) +
                   " xtrack_x=" + robot::fmt(s.xtrack.at().x) + " xtrack_y=" + robot::fmt(s.xtrack.at().y) +
                   " run_s=" + robot::fmt(s.xtrack.run_seconds()) +
@@ -155,6 +156,15 @@ void SimSession::place_true(const robot::Pose& p) {
     world.set_true_pose(p);
     true_history = robot::PoseHistory{};
     true_history.push(world.clock.now_us(), world.true_pose());
+}
+
+bool SimSession::scan_behind(uint32_t served) {
+    const auto now = std::chrono::steady_clock::now();
+    if (served != last_served_) {
+        last_served_ = served;
+        served_at_ = now;
+    }
+    return served > 0 && turns.load() > served + 1 && now - served_at_ < std::chrono::seconds(1);
 }
 
 const std::vector<SimCommand>& sim_command_table() {

@@ -3,6 +3,8 @@
 // pose's history, the control loop's statistics, the cross-track measure, a map upload.
 #pragma once
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <string_view>
@@ -38,6 +40,14 @@ struct SimSession {
     uint64_t watchdog_trips = 0;
     CrossTrack xtrack;
     MapUpload upload;
+    std::atomic<uint32_t> turns{0};    // the core's newest lidar turn, after each step
+
+    // --scan-pace: a client reading the lidar (the newest turn it was served) is a turn
+    // behind, and has been served one within the last second of real time.
+    bool scan_behind(uint32_t served);
+
+    uint32_t last_served_ = 0;
+    std::chrono::steady_clock::time_point served_at_{};
 
     // The true robot is put at p (setPose, simKidnap): no pose is interpolated across it.
     void place_true(const robot::Pose& p);

@@ -26,7 +26,7 @@ from ..planning import (
 )
 from ..sim import DiscRobot
 from . import colors as C
-from .animation import AnimationMixin
+from .animation import SearchAnimation
 from .editing import EditMixin
 from .exploring import ExploreMixin
 from .finder import RobotFinder
@@ -57,8 +57,7 @@ IDLE_FPS = 20          # the loop's rate while nothing changes (events still ans
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 
 
-class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin,
-          AnimationMixin):
+class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -119,6 +118,10 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
                            self.doc.options)
         self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status,  # Tuning, Plots, Faults
                                 resync_world=lambda: setattr(self, "world_sent", None))
+        self.animation = SearchAnimation(  # Animate
+            self.panel, self.view, self.set_status,
+            lambda: self.view.rebuild(self.doc.grid, self.inflated, [], []),
+            lambda: self._rebuild(), lambda: self._update_readout())
         self.localization = Localization(  # the lidar and its localizer
             self.link, self.set_status, lambda scan, est: self.session.recording.on_localized(scan, est))
         self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
@@ -176,10 +179,10 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         keep = [(name, getattr(old, name).get_text()) for name in ("host", "port", "key", "new_w", "new_h")]
         old.c.kill()
         self.panel = Panel(self.manager, old.rect, options)
-        self.tools.panel = self.panel
+        self.tools.panel = self.animation.panel = self.panel
         for name, text in keep:
             getattr(self.panel, name).set_text(text)
-        self.animate = False
+        self.animation.on = False
 
     def save(self, path: Path | None = None) -> bool:
         """Save the map where it came from, or to ``path`` (Save as); False on failure,
@@ -293,7 +296,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
     def moving(self) -> bool:
         """Something changes by itself from frame to frame: draw every frame."""
         e = self.explorer
-        return (self.robot.running or self.animating or (e is not None and not e.done)
+        return (self.robot.running or self.animation.playing or (e is not None and not e.done)
                 or self.dragging is not None or self.held.cmd is not None
                 or self.session.gif is not None or self.planner.pending or self.typing()
                 or self.prompt is not None or self.file_dialog is not None)
@@ -321,7 +324,7 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.robot.step(dt * self.panel.time_scale_value())
         if self.follow:
             self.follow_robot()
-        self.update_animation(dt)
+        self.animation.update(dt)
         if self.was_simulating and self.robot.arrived:
             self.set_status("arrived", cells=f"{self.robot.distance:.1f}")
         self.was_simulating = self.robot.running

@@ -46,7 +46,7 @@ class InputMixin:
             self.on_robot_picked(self.finder.pick(event))
         if consumed:
             return
-        animation_p = event.type == pygame.KEYDOWN and event.key == pygame.K_p and self.animating
+        animation_p = event.type == pygame.KEYDOWN and event.key == pygame.K_p and self.animation.playing
         if not animation_p and not self.typing() and self.localization.handle(
                 event, self.view, self.doc.cell_size):
             return
@@ -75,7 +75,8 @@ class InputMixin:
     def on_button(self, b) -> None:
         p = self.panel
         actions = {
-            p.find: self.request_plan, p.clear_path: self.clear_plan, p.animate: self.toggle_animation,
+            p.find: self.request_plan, p.clear_path: self.clear_plan,
+            p.animate: lambda: self.animation.toggle(self.result),
             p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
             p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
             p.explore: self.toggle_explore,
@@ -112,7 +113,7 @@ class InputMixin:
             send = self.held.press(cmd) if event.type == pygame.KEYDOWN else self.held.release(cmd)
             if send:
                 self.send_drive(send)
-        elif event.type == pygame.KEYDOWN and self.animation_key(event.unicode or pygame.key.name(event.key)):
+        elif event.type == pygame.KEYDOWN and self.animation.key(event.unicode or pygame.key.name(event.key)):
             return
         elif event.type == pygame.KEYDOWN and self.edit_mode and self.terrain.key(event.unicode):
             level = self.terrain.level

@@ -135,10 +135,11 @@ class PlanningMixin:
             self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self._update_readout()
-        if self.animate and self.dragging is None and not preview:
-            self.start_animation()  # a drag re-plans live: no replay until it ends
+        if self.animation.on and self.dragging is None and not preview:
+            # a drag re-plans live: no replay until it ends
+            self.animation.start(self.result)
         else:
-            self.animating = False
+            self.animation.drop()
             if self.explorer is None:
                 self.view.show_index(done.index, d.grid.width)
 

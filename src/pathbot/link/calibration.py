@@ -88,10 +88,12 @@ def odometry_alone(client: RobotClient):
 
 
 def wait_arrived(client: RobotClient, timeout: float = 600.0) -> None:
+    """Until the robot has arrived and its wheels stand still (a wheel still turning down
+    moves it on: where it stops must not depend on when it is asked)."""
     end = time.monotonic() + timeout
     while time.monotonic() < end:
         st = client.status()
-        if st["state"] == "arrived":
+        if st["state"] == "arrived" and float(st.get("left", 0)) == 0 and float(st.get("right", 0)) == 0:
             return
         if st["state"] in ("fault", "blocked", "stopped"):
             raise RuntimeError(f"the square stopped: state {st['state']}, reason {st.get('reason')}")

@@ -1,10 +1,13 @@
-"""``pathbot send``: plan a map for the robot's body, send the path, and optionally wait."""
+"""Plan a map for the robot's body, send the path, and optionally wait for the end: what
+``pathbot send`` does, returned as a ``SendResult`` (the CLI prints it). Progress goes to a
+``say(text, warning)`` callback as it happens."""
 
 from __future__ import annotations
 
 import math
-import sys
 import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
 
 from ..maps.loader import load_any
 from ..planning import plan_body, plan_waypoints, to_metres
@@ -17,12 +20,37 @@ from .stops import stop_reason
 from .telemetry import TelemetrySampler
 
 ENDED = ("arrived", "stopped", "idle", "blocked", "fault")
+Say = Callable[[str, bool], None]  # a line of progress; True: a warning or an error
+
+
+@dataclass
+class SendResult:
+    """How a send ended: the exit status (0 sent, and with wait arrived within the map's
+    tolerance; 1 not; 2 an error) and, after a wait, the robot's last state and pose."""
+
+    code: int
+    state: str = ""
+    pose: tuple[float, float, float] | None = None
+    distance: float | None = None  # m from the goal
+    tolerance: float | None = None
+    stopped: str = ""              # why the robot stopped, when it did
+    said: list[str] = field(default_factory=list)  # every progress line, in order
+
+    def summary(self) -> str:
+        """The final line: state, pose and the distance to the goal."""
+        x, y, th = self.pose
+        return (f"state {self.state or 'unknown'}; final pose {x:.3f} {y:.3f} {th:+.3f}; "
+                f"{self.distance:.3f} m from the goal (tolerance {self.tolerance:.3f} m)")
+
+
+def _silent(text: str, warning: bool) -> None:
+    pass
 
 
 def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeout: float = 120.0,
              shortcut_on: bool = False, key: bytes | None = None, recorder=None,
-             localize: bool = True) -> int:
-    """Exit status: 0 sent (and with wait, arrived within the map's tolerance), 1 not, 2 error.
+             localize: bool = True, say: Say = _silent) -> SendResult:
+    """Send ``map_path``'s plan to the robot at ``address``; with ``wait``, until it ends.
 
     ``timeout`` bounds everything: planning, connecting, authenticating, upload and waiting.
     robot-sim is given the map's walls first; a real robot is not asked. A session
@@ -30,14 +58,20 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
     While waiting, with ``localize``, the robot's lidar scans are matched to the map (Monte
     Carlo localization) and the estimates sent back; a robot that is lost is stopped."""
     deadline = time.monotonic() + timeout
+    said: list[str] = []
+
+    def tell(text: str, warning: bool = True) -> None:
+        said.append(text)
+        say(text, warning)
+
     doc = load_any(map_path)
     if doc.start is None or doc.goal is None:
-        print(f"error: {map_path} has no start and goal", file=sys.stderr)
-        return 2
+        tell(f"error: {map_path} has no start and goal")
+        return SendResult(2, said=said)
     r = plan_body(doc.grid, doc.start, doc.goal, doc.options, doc.robot.body(doc.cell_size))
     if not r.found:
-        print(f"no path: {no_path_text(r, doc.cell_size)}", file=sys.stderr)
-        return 1
+        tell(f"no path: {r.reason_text(doc.cell_size)}")
+        return SendResult(1, said=said)
     cells = plan_waypoints(r, shortcut_on)
     points = to_metres(cells, doc.cell_size)
     rec = recorder
@@ -61,27 +95,26 @@ def send_map(map_path: str, address: tuple[str, int], wait: bool = False, timeou
                 c.path_start()
             if rec is not None:
                 rec.event("sent", metres=[list(p) for p in points])
-            print(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}")
+            tell(f"sent {len(points)} waypoints ({r.cost * doc.cell_size:.3f} m) to {where}", False)
             if not wait:
-                return 0
+                return SendResult(0, said=said)
             sampler = TelemetrySampler(c)
-            wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on))
+            wait_for_end(c, deadline, rec, sampler, loc, lambda est: _replan(doc, est, shortcut_on),
+                         say=tell)
             status = c.status()  # the final pose: the same reading as the log's last sample
             if rec is not None:
                 rec.event("telemetry", **sampler.event(status))
             x, y, th = _pose_of(status) or c.pose()
     except LinkError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        tell(f"error: {e}")
+        return SendResult(2, said=said)
     state = status.get("state", "")
     gx, gy = points[-1]
     dist = math.hypot(x - gx, y - gy)
     tol = doc.robot.tolerance * doc.cell_size
-    print(f"state {state or 'unknown'}; final pose {x:.3f} {y:.3f} {th:+.3f}; "
-          f"{dist:.3f} m from the goal (tolerance {tol:.3f} m)")
-    if state in ("blocked", "fault", "stopped"):
-        print(f"the robot stopped: {stop_reason(status)}", file=sys.stderr)
-    return 0 if state == "arrived" and dist <= tol else 1
+    stopped = stop_reason(status) if state in ("blocked", "fault", "stopped") else ""
+    return SendResult(0 if state == "arrived" and dist <= tol else 1, state, (x, y, th), dist, tol,
+                      stopped, said)
 
 
 def _replan(doc, est, shortcut_on: bool) -> list[tuple[float, float]] | None:
@@ -93,7 +126,7 @@ def _replan(doc, est, shortcut_on: bool) -> list[tuple[float, float]] | None:
     return to_metres(plan_waypoints(r, shortcut_on), doc.cell_size)[1:] or None
 
 
-def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan,
+def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan, say: Say,
              robot_seconds: float = 60.0) -> bool:
     """The robot stands, lost: localize (globally, once the cloud is nowhere near) until it
     is found again and its pose agrees, then drive on from there. False if not found in
@@ -118,13 +151,13 @@ def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan,
     points = replan(est)
     if not points:
         return False
-    print(f"found again at {est.x:.2f} {est.y:.2f}: driving on to the goal", file=sys.stderr)
+    say(f"found again at {est.x:.2f} {est.y:.2f}: driving on to the goal", True)
     c.send_path(points, set_start=False)
     return True
 
 
 def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
-                  loc: RobotLocalizer | None = None, replan=None) -> dict[str, str]:
+                  loc: RobotLocalizer | None = None, replan=None, say: Say = _silent) -> dict[str, str]:
     """Poll until the robot ends its run (arrived, blocked, fault, ...) or time is up; each
     status poll is a telemetry sample for the recorder (with robot-sim's true pose). With a
     localizer, every new scan is matched in between; a robot adrift for LOST_SCANS turns
@@ -138,12 +171,11 @@ def wait_for_end(c: RobotClient, deadline: float, rec, sample: TelemetrySampler,
         if loc is not None and loc.problem != said:  # no lidar, or a lidar that stalled: once
             said = loc.problem
             if said:
-                print(f"warning: {said}", file=sys.stderr)
+                say(f"warning: {said}", True)
         if est is not None and watch.turn(est):
             c.stop()
-            print(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind",
-                  file=sys.stderr)
-            if replan is not None and recoveries < 3 and _recover(c, loc, deadline, replan):
+            say(f"the robot is lost: {lost_text(est)}; stopped it rather than drive blind", True)
+            if replan is not None and recoveries < 3 and _recover(c, loc, deadline, replan, say):
                 recoveries += 1
                 watch.reset()
         now = time.monotonic()
@@ -175,13 +207,3 @@ def _pose_of(status: dict[str, str]) -> tuple[float, float, float] | None:
         return float(status["x"]), float(status["y"]), float(status["theta"])
     except (KeyError, ValueError):
         return None
-
-
-def no_path_text(r, cell_size: float) -> str:
-    """The no-path reason, with where and how wide the way is when the body does not fit."""
-    text = r.reason.value if r.reason else "unknown"
-    if r.narrow:
-        (x, y), width = r.narrow
-        text += (f": at cell {x},{y} the way is {width * cell_size:.3f} m wide; the robot needs "
-                 f"{2 * r.options.inflation * cell_size:.3f} m (2 x (radius + clearance))")
-    return text

@@ -109,6 +109,15 @@ class PlanResult:
         """Path cost in metres for a given cell size."""
         return None if self.cost is None else self.cost * cell_size
 
+    def reason_text(self, cell_size: float) -> str:
+        """Why there is no path, with where and how wide the way is when the body does not fit."""
+        text = self.reason.value if self.reason else "unknown"
+        if self.narrow:
+            (x, y), width = self.narrow
+            text += (f": at cell {x},{y} the way is {width * cell_size:.3f} m wide; the robot needs "
+                     f"{2 * self.options.inflation * cell_size:.3f} m (2 x (radius + clearance))")
+        return text
+
     def summary(self, cell_size: float | None = None) -> str:
         """A one-line human readout."""
         if not self.found:

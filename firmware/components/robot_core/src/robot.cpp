@@ -235,6 +235,7 @@ Reply Robot::scan_command(const std::vector<std::string_view>& w) const {
                             " ms (is its motor turning?)");
     if (!lidar_->has_scan()) return Reply::error("no scan yet");
     if (seen >= lidar_->scan().seq) return {std::to_string(lidar_->scan().seq)};  // nothing newer
+    served_turn_ = lidar_->scan().seq;
     return {scan_reply(lidar_->scan())};
 }
 

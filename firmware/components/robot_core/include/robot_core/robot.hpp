@@ -3,6 +3,7 @@
 // control_step() every period, from one thread (or under one lock).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -73,6 +74,8 @@ public:
     // The lidar's UART (lidar.hpp): read every control step; getScan serves its turns.
     void set_lidar(ByteSource* port);
     const Lidar* lidar() const { return lidar_ ? &*lidar_ : nullptr; }
+    // The newest turn getScan has served, by its number (any thread: robot-sim's --scan-pace).
+    uint32_t served_turn() const { return served_turn_.load(); }
     // A rate gyro (gyro.hpp): the heading follows it between scans instead of the wheels.
     void set_gyro(RateGyro* gyro);
     const GyroHeading* gyro() const { return gyro_ ? &*gyro_ : nullptr; }
@@ -172,6 +175,7 @@ private:
     std::optional<Lidar> lidar_;
     std::optional<GyroHeading> gyro_;
     uint32_t corrections_ = 0;
+    mutable std::atomic<uint32_t> served_turn_{0};
     bool booting_ = false, wifi_ = true;
     Extension extension_;
     PoseHook pose_hook_;
