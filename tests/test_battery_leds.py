@@ -124,7 +124,7 @@ def test_find_lists_robots_and_picking_fills_the_address():
         d = Driver(app)
         d.frames(2)
         d.click(app.panel.find_robots)
-        assert "searching" in app.status_log  # (this browse answers at once)
+        assert "searching" in app.status_line.log  # (this browse answers at once)
         assert wait_frames(d, lambda: app.finder.list is not None, 5), app.status
         assert app.status == "found 2 robot(s): pick one" and not app.status_error
         item = app.finder.list.item_list[0]["button_element"]

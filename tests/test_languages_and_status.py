@@ -160,9 +160,9 @@ def make(path: str = "maps/m02.json") -> tuple[App, Driver]:
 def test_planning_shows_before_the_result_and_no_path_says_why():
     app, d = make()
     try:
-        app.status_log.clear()
+        app.status_line.log.clear()
         d.click(app.panel.find)
-        assert list(app.status_log)[-2:] == ["planning", "path_found"]
+        assert list(app.status_line.log)[-2:] == ["planning", "path_found"]
         gx, gy = app.doc.goal
         ring = [(gx + dx, gy + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if (dx, dy) != (0, 0)]
         for x, y in ring:  # wall the goal in, one stroke a cell (a click on a wall erases it)

@@ -71,14 +71,14 @@ def test_legend_markers_and_l_toggles_the_legend():
     try:
         d.frames(2)
         area = app.view.area
-        assert not app.show_legend  # it starts closed: nothing of the map is hidden
+        assert not app.status_line.show_legend  # it starts closed: nothing of the map is hidden
         corner = app.screen.get_at((area.x + 20, area.bottom - 20))[:3]
-        d.click(app.legend_button)  # the Legend button in the status line opens it
-        assert app.show_legend and shown(app.legend_button) == "Legend ×"
+        d.click(app.status_line.legend_button)  # the Legend button in the status line opens it
+        assert app.status_line.show_legend and shown(app.status_line.legend_button) == "Legend ×"
         d.frames(1)
         assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] != corner
         d.key(pygame.K_l)  # and L still toggles it
-        assert not app.show_legend
+        assert not app.status_line.show_legend
         d.frames(1)
         assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] == corner
         # campus256 cells are ~3 px here: the start marker stays at least 9 px wide
@@ -94,7 +94,7 @@ def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
     try:
         connect(d, app, robot_sim)
         # robot-sim's robot starts at the origin, in m02's corner wall: it is put on the start
-        assert wait_frames(d, lambda: "robot_placed" in app.status_log, 5), app.status
+        assert wait_frames(d, lambda: "robot_placed" in app.status_line.log, 5), app.status
         assert wait_frames(d, app.pose_reported, 5)
         t = app.telemetry
         assert (t["x"], t["y"]) == pytest.approx((0.35, 1.25), abs=0.01)

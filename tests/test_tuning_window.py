@@ -93,14 +93,14 @@ def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_s
 def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robot_sim):
     d = Driver(app)
     connect(d, app, robot_sim)  # real time: the held W key outpaces the deadman
-    assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
+    assert wait_frames(d, lambda: "robot_placed" in app.status_line.log or app.world_sent is False, 10)
     d.choose(app.panel.faults, "left encoder dead")
-    assert wait_frames(d, lambda: "fault_injected" in app.status_log, 60), app.status
+    assert wait_frames(d, lambda: "fault_injected" in app.status_line.log, 60), app.status
     assert "robot-sim: encoder-dead L" in app.status
     d.key(__import__("pygame").K_w, up=False)
-    assert wait_frames(d, lambda: "fault" in shown(app.panel.link_state), 30), list(app.status_log)
+    assert wait_frames(d, lambda: "fault" in shown(app.panel.link_state), 30), list(app.status_line.log)
     d.key_up(__import__("pygame").K_w)
-    assert "robot_fault_why" in app.status_log
+    assert "robot_fault_why" in app.status_line.log
     assert "left encoder gives no pulses" in shown(app.panel.link_state)
 
 
@@ -109,12 +109,12 @@ def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
     sim = RobotSim(time_scale=20.0)
     try:
         connect(d, app, sim)
-        assert wait_frames(d, lambda: "robot_placed" in app.status_log or app.world_sent is False, 10)
+        assert wait_frames(d, lambda: "robot_placed" in app.status_line.log or app.world_sent is False, 10)
         d.choose(app.panel.faults, "left radius +3 %")
-        assert wait_frames(d, lambda: "fault_injected" in app.status_log, 60), app.status
+        assert wait_frames(d, lambda: "fault_injected" in app.status_line.log, 60), app.status
         tuning = open_tuning(d, app)
         d.click(tuning.calibration.button)
-        assert wait_frames(d, lambda: "calibrated" in app.status_log, 300), app.status
+        assert wait_frames(d, lambda: "calibrated" in app.status_line.log, 300), app.status
         left = float(tuning.entries["wheel_radius_left"].get_text())
         right = float(tuning.entries["wheel_radius_right"].get_text())
         assert left / right == pytest.approx(1.03, rel=0.01)
@@ -148,14 +148,14 @@ def test_calibrate_on_a_real_robot_asks_where_it_stopped(monkeypatch):
             if direction == "cw":
                 d.click(tuning.calibration.button)
             assert wait_frames(d, lambda want=direction: tuning.calibration.asking == want, 120), app.status
-            assert "calibrate_measure" in app.status_log
+            assert "calibrate_measure" in app.status_line.log
             x, y, _ = (float(v) for v in tape.request("simTruePose").split())
             d.type_into(tuning.calibration.forward, f"{(x - 1.75) * 100:.1f}")  # the start faced +x
             d.type_into(tuning.calibration.right, f"{(y - 1.75) * 100:.1f}")
             d.click(tuning.calibration.ok)
             if direction == "cw":
                 tape._ok("setPose 1.75 1.75 0")  # back on the start mark, as a person would put it
-        assert wait_frames(d, lambda: "calibrated" in app.status_log, 60), app.status
+        assert wait_frames(d, lambda: "calibrated" in app.status_line.log, 60), app.status
         left = float(tuning.entries["wheel_radius_left"].get_text())
         right = float(tuning.entries["wheel_radius_right"].get_text())
         assert left / right == pytest.approx(1.03, rel=0.01)

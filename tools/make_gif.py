@@ -24,7 +24,7 @@ def main() -> int:
               gif_settings=GifSettings(fps=10, width=400, max_mb=3))
     dt = 1 / 30
     try:
-        app.show_legend = False  # the key L: the legend would cover a corner of the map
+        app.status_line.show_legend = False  # the key L: the legend would cover a corner of the map
         app.toggle_animation()  # Animate: on, so the plan plays its search
         app.find_path()
         while app.animating:

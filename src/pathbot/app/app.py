@@ -8,12 +8,10 @@ import os
 import statistics
 import sys
 import time
-from collections import deque
 from pathlib import Path
 
 import pygame
 import pygame_gui
-from pygame_gui.elements import UIButton
 
 from ..link import HeldDrive, LinkWorker
 from ..maps import MapError
@@ -32,7 +30,7 @@ from .exploring import ExploreMixin
 from .finder import RobotFinder
 from .history import History
 from .input import InputMixin
-from .lang import choose, tr, translation_paths, ui
+from .lang import choose, translation_paths, ui
 from .legend import draw_legend
 from .localization import Localization
 from .panel import PANEL_W, TURN_SPEED, Panel
@@ -42,7 +40,7 @@ from .replanning import PlanningMixin
 from .robot_link import RobotLinkMixin
 from .robot_tools import RobotTools
 from .saving import SavingMixin
-from .status_line import STATUS_H, StatusLineMixin
+from .status_line import STATUS_H, StatusLine, cursor_text, status_rect
 from .terrain import TerrainBrush
 from .view import MapView
 
@@ -57,7 +55,7 @@ IDLE_FPS = 20          # the loop's rate while nothing changes (events still ans
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 
 
-class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
+class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -78,15 +76,12 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - PANEL_W, SIZE[1] - STATUS_H))
         self.font = pygame.font.Font(None, 22)
         self.small_font = pygame.font.Font(None, 18)
-        self.status_key: tuple[str, dict] = ("", {})  # a status.* key and its values
-        self.status_error = False
-        self.status_log: deque[str] = deque(maxlen=64)  # the keys shown, newest last
+        self.status_line = StatusLine(lambda text, error: self.session.recording.on_status(text, error))
         self.session = SessionControls(record, gif, gif_settings, self.set_status)
         self.robot_seen: tuple[str, str] | None = None  # the robot's last mode and state
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self.history = History()
-        self.show_legend = False  # the Legend button (or L) opens it over the map's corner
         self.follow = False       # C: the view keeps the robot in its centre
         self.was_simulating = False
         self.running = True
@@ -132,8 +127,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
             self.panel.host.set_text(robot_address[0])
             self.panel.port.set_text(str(robot_address[1]))
         self.robot = DiscRobot()
-        self.session.build(self.manager, self.status_rect())
-        self.legend_button = UIButton(self.legend_rect(), ui("panel.legend"), self.manager)
+        self.session.build(self.manager, status_rect(self.size))
+        self.status_line.build(self.manager, self.size)
         self._apply_doc()
         if record:
             self.toggle_record()
@@ -214,8 +209,8 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.view.area = pygame.Rect(0, 0, w - PANEL_W, h - STATUS_H)
         self.view.fit(self.doc.grid)
         self.panel.resize(pygame.Rect(w - PANEL_W, 0, PANEL_W, h))
-        self.session.place(self.status_rect())
-        self.legend_button.set_relative_position(self.legend_rect().topleft)
+        self.session.place(status_rect(self.size))
+        self.status_line.place(self.size)
 
     def undo(self) -> None:
         if self.history.undo(self.doc):
@@ -247,20 +242,20 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
 
     # -- status -----------------------------------------------------------------------------
     def set_status(self, name: str, /, error: bool = False, **values: object) -> None:
-        """Show the message ``status.<name>`` (translated when drawn), until the next one;
-        the message already shown again changes nothing (held keys repeat theirs)."""
-        if (name, values) == self.status_key and error == self.status_error:
-            return
-        self.status_key = (name, values)
-        self.status_error = error
-        self.status_log.append(name)
-        self.session.recording.on_status(self.status, error)
+        """The status line's message ``status.<name>`` (StatusLine.set)."""
+        self.status_line.set(name, error, **values)
 
     @property
     def status(self) -> str:
         """The status line's message in the window's language."""
-        name, values = self.status_key
-        return tr("status." + name, **values) if name else ""
+        return self.status_line.text
+
+    @property
+    def status_error(self) -> bool:
+        return self.status_line.error
+
+    def cursor_text(self) -> str:
+        return cursor_text(self.view, self.doc)
 
     # -- the loop -----------------------------------------------------------------------------
     def run(self, frames: int | None = None) -> None:
@@ -305,10 +300,10 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         """What the picture depends on that can change without an event: a new status,
         plan, telemetry, view, legend or cursor cell means a redraw."""
         v = self.view
-        return (self.status_key, self.status_error, id(self.result), id(self.telemetry),
+        return (self.status_line.key, self.status_line.error, id(self.result), id(self.telemetry),
                 len(self.reported_trail), v.ox, v.oy, v.scale, id(v.image), v.dirty,
                 self.localization.version, self.localization.drag,
-                self.show_legend, self.cursor_text(), self.link_state, self.size)
+                self.status_line.show_legend, self.cursor_text(), self.link_state, self.size)
 
     def frame_stats(self) -> tuple[float, float]:
         """Median and 95th percentile of the frame work time, in ms (first frames skipped)."""
@@ -465,11 +460,12 @@ class App(InputMixin, PlanningMixin, StatusLineMixin, EditMixin, RobotLinkMixin,
         self.localization.draw(self.screen, self.view, self.doc.cell_size,
                                self.telemetry.get("true") if self.telemetry else None)
         self.draw_contact()
-        if self.show_legend:
+        if self.status_line.show_legend:
             draw_legend(self.screen, self.small_font, self.view.area)
         self.screen.set_clip(clip)
         self.draw_robot_lights()
-        self.draw_status()
+        mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
+        self.status_line.draw(self.screen, self.size, self.font, self.small_font, mode, self.cursor_text())
         self.manager.draw_ui(self.screen)
 
     def screenshot(self, path: str) -> None:
@@ -541,6 +537,6 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
         saved = app.close()
         if recording is not None:
             print(f"recorded {recording.lines} events to {recording.path}")
-        if "gif_written" in app.status_log or "gif_failed" in app.status_log:
+        if "gif_written" in app.status_line.log or "gif_failed" in app.status_line.log:
             print(f"gif: {app.status}")
     return 0 if saved else 1

@@ -88,7 +88,8 @@ class InputMixin:
             p.open: lambda: self.open_file_dialog("open"),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
             p.find_robots: self.find_robots, self.session.record_button: self.toggle_record,
-            self.session.gif_button: self.toggle_gif, self.legend_button: self.toggle_legend,
+            self.session.gif_button: self.toggle_gif,
+            self.status_line.legend_button: self.status_line.toggle_legend,
             p.robot_start: lambda: self.robot_call("path start", lambda c: c.path_start()),
             p.robot_stop: lambda: self.robot_call("stop", lambda c: c.stop()),
             p.halt: lambda: self.send_drive("noMovment"), p.estop: self.emergency_stop,
@@ -127,7 +128,7 @@ class InputMixin:
                 self.placing = None
                 self.emergency_stop()
             elif event.key == pygame.K_l:
-                self.toggle_legend()
+                self.status_line.toggle_legend()
             elif event.key == pygame.K_f:
                 self.follow = False
                 self.view.fit(self.doc.grid)

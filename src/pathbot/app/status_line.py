@@ -1,9 +1,14 @@
 """The status line: the message, the cell under the cursor, and its Legend, Record and GIF
-buttons at the right end."""
+buttons at the right end. A component of the window: it owns the message shown (a
+``status.*`` key, translated when drawn), the keys shown so far and the Legend's state."""
 
 from __future__ import annotations
 
+from collections import deque
+from collections.abc import Callable
+
 import pygame
+from pygame_gui.elements import UIButton
 
 from .lang import tr, ui
 from .panel import PANEL_W
@@ -13,44 +18,77 @@ STATUS_H = 26
 LEGEND_W = 84  # the Legend button in the status line
 
 
-class StatusLineMixin:
-    """The status line of :class:`pathbot.app.app.App` (its message is ``set_status``'s)."""
+def status_rect(size: tuple[int, int]) -> pygame.Rect:
+    """The status line of a window of ``size``: under the map, left of the panel."""
+    return pygame.Rect(0, size[1] - STATUS_H, size[0] - PANEL_W, STATUS_H)
 
-    def legend_rect(self) -> pygame.Rect:
+
+class StatusLine:
+    """The message and the Legend button; ``on_message(text, error)`` hears each new one."""
+
+    def __init__(self, on_message: Callable[[str, bool], None]) -> None:
+        self.on_message = on_message
+        self.key: tuple[str, dict] = ("", {})  # a status.* key and its values
+        self.error = False
+        self.log: deque[str] = deque(maxlen=64)  # the keys shown, newest last
+        self.show_legend = False  # the Legend button (or L) opens it over the map's corner
+        self.legend_button: UIButton | None = None
+
+    def build(self, manager, size: tuple[int, int]) -> None:
+        self.legend_button = UIButton(self.legend_rect(size), ui("panel.legend"), manager)
+
+    def place(self, size: tuple[int, int]) -> None:
+        """After a resize: the Legend button moves with the line."""
+        self.legend_button.set_relative_position(self.legend_rect(size).topleft)
+
+    @staticmethod
+    def legend_rect(size: tuple[int, int]) -> pygame.Rect:
         """The Legend button: in the status line, left of Record and GIF."""
-        r = self.status_rect()
+        r = status_rect(size)
         return pygame.Rect(r.right - SESSION_BUTTONS_W - LEGEND_W, r.y + 2, LEGEND_W - 4, r.h - 4)
+
+    def set(self, name: str, /, error: bool = False, **values: object) -> None:
+        """Show the message ``status.<name>`` until the next one; the message already shown
+        again changes nothing (held keys repeat theirs)."""
+        if (name, values) == self.key and error == self.error:
+            return
+        self.key, self.error = (name, values), error
+        self.log.append(name)
+        self.on_message(self.text, error)
+
+    @property
+    def text(self) -> str:
+        """The message in the window's language."""
+        name, values = self.key
+        return tr("status." + name, **values) if name else ""
 
     def toggle_legend(self) -> None:
         self.show_legend = not self.show_legend
         self.legend_button.set_text(ui("panel.legend_close" if self.show_legend else "panel.legend"))
 
-    def status_rect(self) -> pygame.Rect:
-        return pygame.Rect(0, self.size[1] - STATUS_H, self.size[0] - PANEL_W, STATUS_H)
-
-    def draw_status(self) -> pygame.Rect:
-        rect = self.status_rect()
-        self.screen.fill((28, 28, 32), rect)
-        color = (255, 120, 110) if self.status_error else (216, 216, 216)
-        mode = "explore" if self.explorer is not None else "edit" if self.edit_mode else "view"
-        text = f"[{tr('mode.' + mode)}] {self.status}"
-        img = self.font.render(text[:150], True, color)
+    def draw(self, screen: pygame.Surface, size: tuple[int, int], font, small_font, mode: str,
+             cursor: str) -> pygame.Rect:
+        """The line: ``[mode] message`` and, at its right, the cursor's cell."""
+        rect = status_rect(size)
+        screen.fill((28, 28, 32), rect)
+        color = (255, 120, 110) if self.error else (216, 216, 216)
+        img = font.render(f"[{tr('mode.' + mode)}] {self.text}"[:150], True, color)
         right = rect.w - SESSION_BUTTONS_W - LEGEND_W  # the buttons on the right
-        cursor = self.cursor_text()
         if cursor:
-            c = self.small_font.render(cursor, True, (160, 160, 170))
+            c = small_font.render(cursor, True, (160, 160, 170))
             right -= c.get_width() + 12
-            self.screen.blit(c, (right + 6, rect.y + 8))
-        self.screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, right - 14, img.get_height()))
+            screen.blit(c, (right + 6, rect.y + 8))
+        screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, right - 14, img.get_height()))
         return rect
 
-    def cursor_text(self) -> str:
-        """The cell under the mouse, and its centre in metres; empty off the map."""
-        pos = pygame.mouse.get_pos()
-        if not self.view.area.collidepoint(pos):
-            return ""
-        x, y = self.view.to_cell(pos)
-        if not self.doc.grid.in_bounds(x, y):
-            return ""
-        size = self.doc.cell_size
-        return tr("readout.cursor", x=x, y=y, mx=f"{(x + 0.5) * size:.2f}", my=f"{(y + 0.5) * size:.2f}")
+
+def cursor_text(view, doc) -> str:
+    """The cell under the mouse, and its centre in metres; empty off the map."""
+    pos = pygame.mouse.get_pos()
+    if not view.area.collidepoint(pos):
+        return ""
+    x, y = view.to_cell(pos)
+    if not doc.grid.in_bounds(x, y):
+        return ""
+    size = doc.cell_size
+    return tr("readout.cursor", x=x, y=y, mx=f"{(x + 0.5) * size:.2f}", my=f"{(y + 0.5) * size:.2f}")
