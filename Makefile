@@ -9,7 +9,7 @@ MAP ?= maps/m02.json
 APT_PKGS := cmake g++ make libgtest-dev libasio-dev libmbedtls-dev xvfb xauth
 FUZZ_SECONDS ?= 60
 
-.PHONY: all setup sysdeps venv firmware firmware-check run test pytest ctest lint bench fuzz clean
+.PHONY: all setup sysdeps venv firmware firmware-check run test test-fast pytest ctest lint bench fuzz clean
 
 all: test
 
@@ -62,6 +62,12 @@ test: setup
 	$(MAKE) --no-print-directory firmware-check
 	$(MAKE) --no-print-directory lint
 	$(MAKE) --no-print-directory pytest
+
+# The quick loop while editing: ctest, lint and the tests not marked slow (tests/conftest.py).
+test-fast: setup
+	$(MAKE) --no-print-directory ctest
+	$(MAKE) --no-print-directory lint
+	ROBOT_SIM=$(abspath $(ROBOT_SIM)) SDL_VIDEODRIVER=dummy SDL_AUDIODRIVER=dummy $(PY) -m pytest -q -m "not slow"
 
 bench: setup
 	$(PY) -m pip install -q -e '.[dev,plot,bench]'

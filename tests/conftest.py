@@ -83,3 +83,29 @@ def m02(tmp_path):
     shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m02.json")
     shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
     return tmp_path / "m02.json"
+
+
+# `make test-fast` runs what is not slow: the tests that drive the window, robot-sim or a
+# robot run are slow, and so is any test that allows itself more than a minute.
+SLOW_MODULES = {
+    "test_app", "test_app_link", "test_arrival", "test_battery_leds", "test_editor_second_pass",
+    "test_explore", "test_hostile_server", "test_languages_and_status", "test_leftovers",
+    "test_live_editor", "test_localization_link", "test_never_lose_work", "test_owner_slots",
+    "test_recording_window", "test_relay", "test_replay", "test_terrain_window", "test_thesis_firmware",
+    "test_thesis_maps", "test_tuning", "test_tuning_window", "test_window_localization", "test_movingai",
+    "test_firmware_check", "test_discovery_flood", "test_package", "test_saves", "test_link",
+    "test_auth", "test_robot_sim", "test_travel_time", "test_framing", "test_hold", "test_inputs",
+    "test_protocol_doc", "test_figures",
+}
+
+
+def pytest_configure(config) -> None:
+    config.addinivalue_line("markers", "slow: drives the window, robot-sim or a long run (make test-fast skips it)")
+
+
+def pytest_collection_modifyitems(config, items) -> None:
+    for item in items:
+        timeout = item.get_closest_marker("timeout")
+        if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES or (
+                timeout is not None and timeout.args and timeout.args[0] > 60):
+            item.add_marker(pytest.mark.slow)
