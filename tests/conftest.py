@@ -95,12 +95,13 @@ SLOW_MODULES = {
     "test_thesis_maps", "test_tuning", "test_tuning_window", "test_window_localization", "test_movingai",
     "test_firmware_check", "test_discovery_flood", "test_package", "test_saves", "test_link",
     "test_auth", "test_robot_sim", "test_travel_time", "test_framing", "test_hold", "test_inputs",
-    "test_protocol_doc", "test_figures", "test_architecture",
+    "test_protocol_doc", "test_figures",
 }
 
 
 def pytest_configure(config) -> None:
-    config.addinivalue_line("markers", "slow: drives the window, robot-sim or a long run (make test-fast skips it)")
+    config.addinivalue_line("markers",
+                            "slow: drives the window, robot-sim or a long run (make test-fast skips it)")
 
 
 def pytest_collection_modifyitems(config, items) -> None:
