@@ -51,6 +51,8 @@ MISS = 0.03  # m: the true pose this close to the goal at the end
 
 def start_sim(exe: str, time_scale: float, oracle: bool = False) -> tuple[subprocess.Popen, int]:
     extra = ["--fix-interval", "0.2"] if oracle else []
+    if time_scale > 1:  # the laptop's localizer sees every turn, as at real time
+        extra.append("--scan-pace")
     p = subprocess.Popen([exe, "--port", "0", "--quiet", "--time-scale", str(time_scale), *extra],
                          stdout=subprocess.PIPE, text=True)
     word, port = p.stdout.readline().split()

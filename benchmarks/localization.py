@@ -122,12 +122,7 @@ def global_time(c: RobotClient, loc: RobotLocalizer, points, limit_s: float = 30
     loc.correct = False
     loc.start_global()
     first = None
-    end = time.monotonic() + 120
-    while time.monotonic() < end:
-        est = loc.poll()
-        if est is None:
-            time.sleep(0.005)
-            continue
+    for est in loc.estimates(time.monotonic() + 120, idle_s=0.005):
         first = est.stamp_us if first is None else first
         true = truth(c, est.stamp_us)
         if true is None:

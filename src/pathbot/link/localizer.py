@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
 from ..localize import Estimate, LikelihoodField, MclParams, MonteCarlo, Scan, ScanError, parse_scan
@@ -72,6 +72,15 @@ class RobotLocalizer:
     def start_global(self) -> None:
         self.mcl.start_global()
         self.last_seq, self.fresh_from = None, None
+
+    def estimates(self, deadline: float, idle_s: float = 0.01) -> Iterator[Estimate]:
+        """Each new estimate until the monotonic ``deadline`` (polling, idle_s between)."""
+        while time.monotonic() < deadline:
+            est = self.poll()
+            if est is None:
+                time.sleep(idle_s)
+                continue
+            yield est
 
     def poll(self) -> Estimate | None:
         """One getScan; with a new turn, update and (when localized) correct the robot.

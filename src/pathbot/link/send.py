@@ -133,11 +133,7 @@ def _recover(c: RobotClient, loc: RobotLocalizer, deadline: float, replan, say: 
     ``robot_seconds`` of the robot's clock."""
     first = None
     found = 0
-    while time.monotonic() < deadline:
-        est = loc.poll()
-        if est is None:
-            time.sleep(0.01)
-            continue
+    for est in loc.estimates(deadline):
         first = est.stamp_us if first is None else first
         if (est.stamp_us - first) / 1e6 > robot_seconds:
             return False

@@ -11,20 +11,6 @@
 
 namespace robot {
 
-namespace {
-
-// Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
-std::optional<Reply> parse_numbers(const Words& w, std::size_t first, std::size_t n, double* out) {
-    for (std::size_t i = 0; i < n; ++i) {
-        auto v = parse_number(w[first + i]);
-        if (!v) return Reply::error("bad number: " + std::string(w[first + i].substr(0, 32)));
-        out[i] = *v;
-    }
-    return std::nullopt;
-}
-
-}  // namespace
-
 const std::vector<Command>& Robot::commands() {
     using R = Robot;
     // the thesis drove manual commands at 0.8 of its wheel speed setting

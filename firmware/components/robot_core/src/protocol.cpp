@@ -19,6 +19,16 @@ std::vector<std::string_view> split_words(std::string_view line) {
     return words;
 }
 
+std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::size_t first,
+                                   std::size_t n, double* out) {
+    for (std::size_t i = 0; i < n; ++i) {
+        auto v = parse_number(w[first + i]);
+        if (!v) return Reply::error("bad number: " + std::string(w[first + i].substr(0, 32)));
+        out[i] = *v;
+    }
+    return std::nullopt;
+}
+
 std::optional<double> parse_number(std::string_view word) {
     if (word.empty() || word.size() > 64) return std::nullopt;
     for (char c : word) {

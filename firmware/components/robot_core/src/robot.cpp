@@ -9,21 +9,6 @@
 
 namespace robot {
 
-namespace {
-
-// Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply.
-std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::size_t first,
-                                   std::size_t n, double* out) {
-    for (std::size_t i = 0; i < n; ++i) {
-        auto v = parse_number(w[first + i]);
-        if (!v) return Reply::error("bad number: " + std::string(w[first + i].substr(0, 32)));
-        out[i] = *v;
-    }
-    return std::nullopt;
-}
-
-}  // namespace
-
 const char* to_string(Mode m) { return m == Mode::Manual ? "manual" : "auto"; }
 
 const char* to_string(State s) {

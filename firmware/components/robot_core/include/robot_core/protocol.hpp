@@ -26,4 +26,9 @@ struct Reply {
     static Reply error(std::string_view reason) { return {"error " + std::string(reason), false}; }
 };
 
+// Parses w[first], w[first + 1], ... into out[0..n); on failure, the error reply
+// (`bad number: WORD`). The caller has counted the words.
+std::optional<Reply> parse_numbers(const std::vector<std::string_view>& w, std::size_t first,
+                                   std::size_t n, double* out);
+
 }  // namespace robot
