@@ -26,7 +26,7 @@ from ..sim import DiscRobot
 from . import colors as C
 from .animation import SearchAnimation
 from .editing import EditMixin
-from .exploring import ExploreMixin
+from .exploring import ExploreMode
 from .finder import RobotFinder
 from .history import History
 from .input import InputMixin
@@ -55,7 +55,7 @@ IDLE_FPS = 20          # the loop's rate while nothing changes (events still ans
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 
 
-class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, SavingMixin):
+class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, SavingMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -113,6 +113,8 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, Sa
                            self.doc.options)
         self.tools = RobotTools(self.manager, self.link, self.panel, self.set_status,  # Tuning, Plots, Faults
                                 resync_world=lambda: setattr(self, "world_sent", None))
+        self.explore = ExploreMode(self.panel, self.view, self.set_status,  # Explore
+                                   lambda: self._rebuild(), self._explore_started)
         self.animation = SearchAnimation(  # Animate
             self.panel, self.view, self.set_status,
             lambda: self.view.rebuild(self.doc.grid, self.inflated, [], []),
@@ -174,7 +176,7 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, Sa
         keep = [(name, getattr(old, name).get_text()) for name in ("host", "port", "key", "new_w", "new_h")]
         old.c.kill()
         self.panel = Panel(self.manager, old.rect, options)
-        self.tools.panel = self.animation.panel = self.panel
+        self.tools.panel = self.animation.panel = self.explore.panel = self.panel
         for name, text in keep:
             getattr(self.panel, name).set_text(text)
         self.animation.on = False
@@ -257,6 +259,15 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, Sa
     def cursor_text(self) -> str:
         return cursor_text(self.view, self.doc)
 
+    @property
+    def explorer(self):
+        """The exploring robot while Explore mode is on (ExploreMode's), else None."""
+        return self.explore.explorer
+
+    def _explore_started(self, explorer) -> None:
+        self.robot.running = False  # the disc's own run ends: the explorer drives
+        self.session.recording.on_explore_start(explorer, self.doc.cell_size)
+
     # -- the loop -----------------------------------------------------------------------------
     def run(self, frames: int | None = None) -> None:
         n = 0
@@ -323,7 +334,7 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, Sa
         if self.was_simulating and self.robot.arrived:
             self.set_status("arrived", cells=f"{self.robot.distance:.1f}")
         self.was_simulating = self.robot.running
-        self.update_explore(dt)
+        self.explore.update(dt)
         rec = self.session.recording
         for ev in self.link.events():
             if self.localization.on_link_event(ev):
@@ -429,7 +440,7 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, ExploreMixin, Sa
             for p in pts:
                 pygame.draw.circle(self.screen, C.WAYPOINT, p, max(2, s / 5))
         if self.explorer is not None:
-            self.draw_explore()
+            self.explore.draw(self.screen)
         elif len(self.robot.trail) > 1:
             pts = [self.view.to_screen(x, y) for x, y in self.robot.trail]
             pygame.draw.lines(self.screen, C.TRAIL, False, pts, max(1, int(s / 8)))
@@ -510,7 +521,7 @@ def run_app(map_path: str | None, headless: bool = False, do_plan: bool = False,
         if connect:
             app.toggle_connect()
         if explore is not None:
-            app.start_explore(*explore)
+            app.explore.start(app.doc, *explore)
         if app.load_error is not None:
             print(f"error: {app.status}", file=sys.stderr)  # and the window says it too
         elif app.doc.start is not None and app.doc.goal is not None and explore is None:

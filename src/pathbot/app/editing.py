@@ -122,7 +122,7 @@ class EditMixin:
                 continue
             changed |= self.terrain.paint(g, x, y, erase=not wall)
         if changed:
-            self.painted_while_exploring()
+            self.explore.painted()
             self.dirty_map = True
             self.result = None
             self.waypoints = []

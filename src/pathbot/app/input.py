@@ -79,7 +79,7 @@ class InputMixin:
             p.animate: lambda: self.animation.toggle(self.result),
             p.sim_start: self.start_simulation, p.sim_pause: self.pause_simulation,
             p.sim_reset: self.reset_simulation, p.edit: self.toggle_edit,
-            p.explore: self.toggle_explore,
+            p.explore: lambda: self.explore.toggle(self.doc, self.options()),
             p.set_start: lambda: self.begin_placing("start"),
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,

@@ -174,7 +174,7 @@ class PlanningMixin:
 
     def _rebuild(self) -> None:
         if self.explorer is not None:
-            self.rebuild_explore()
+            self.explore.rebuild()
             return
         r = self.result
         explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
