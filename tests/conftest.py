@@ -30,8 +30,8 @@ class RobotSim:
 
     def __init__(self, time_scale: float = 1.0, seed: int = 1, extra: tuple[str, ...] = (),
                  preexec_fn=None, bind: str = "127.0.0.1", scan_pace: bool | None = None) -> None:
-        # faster than real time, simulated time waits for a localizer a turn behind (as a
-        # laptop at real time never is): no outcome depends on how busy the host is
+        # faster than real time, simulated time waits for a localizer over 3 turns behind (as
+        # a laptop at real time never is): no outcome depends on how busy the host is
         if scan_pace if scan_pace is not None else time_scale > 1:
             extra = ("--scan-pace", *extra)
         exe = Path(os.environ.get("ROBOT_SIM", ROOT / "build" / "host" / "robot-sim"))

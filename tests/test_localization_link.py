@@ -153,10 +153,10 @@ def test_a_lidar_that_stops_turning_is_said_once_and_the_robot_drives_on():
         sim.stop()
 
 
-def test_scan_pace_holds_simulated_time_for_a_lidar_reader_a_turn_behind():
-    """--scan-pace: robot-sim at 50x waits for a slow reader of getScan, a turn at most."""
+def test_scan_pace_holds_simulated_time_for_a_lidar_reader_behind():
+    """--scan-pace: robot-sim at 50x waits for a slow reader of getScan, 3 turns at most."""
     import time as _time
-    for paced, most in ((True, 2), (False, 20)):
+    for paced, most in ((True, 4), (False, 20)):
         sim = RobotSim(time_scale=50.0, scan_pace=paced)
         try:
             with RobotClient(sim.host, sim.port) as c:

@@ -164,7 +164,7 @@ bool SimSession::scan_behind(uint32_t served) {
         last_served_ = served;
         served_at_ = now;
     }
-    return served > 0 && turns.load() > served + 1 && now - served_at_ < std::chrono::seconds(1);
+    return served > 0 && turns.load() > served + kScanLag && now - served_at_ < std::chrono::seconds(1);
 }
 
 const std::vector<SimCommand>& sim_command_table() {

@@ -42,8 +42,9 @@ struct SimSession {
     MapUpload upload;
     std::atomic<uint32_t> turns{0};    // the core's newest lidar turn, after each step
 
-    // --scan-pace: a client reading the lidar (the newest turn it was served) is a turn
-    // behind, and has been served one within the last second of real time.
+    // --scan-pace: a client reading the lidar (the newest turn it was served) is more than
+    // kScanLag turns behind, and has been served one within the last second of real time.
+    static constexpr uint32_t kScanLag = 3;
     bool scan_behind(uint32_t served);
 
     uint32_t last_served_ = 0;
