@@ -56,7 +56,7 @@ def test_autosave_saves_on_close_without_asking(m02):
     before = md5(m02, m02.with_suffix(".txt"))
     stroke(d, (12, 3), (14, 3))
     d.quit()
-    assert app.prompt is None and not app.running  # no question: it closes
+    assert app.files.prompt is None and not app.running  # no question: it closes
     assert app.close()
     assert md5(m02, m02.with_suffix(".txt")) != before
 
@@ -68,9 +68,9 @@ def test_discard_never_saves_even_with_autosave(m02):
     before = md5(m02, m02.with_suffix(".txt"))
     stroke(d, (12, 3), (14, 3))
     d.quit()
-    assert app.prompt is not None
+    assert app.files.prompt is not None
     app.save_on_close = True  # had --autosave been on as well, Discard must still win
-    discard = next(b for b, c in app.prompt_buttons.items() if c == "Discard")
+    discard = next(b for b, c in app.files.prompt_buttons.items() if c == "Discard")
     d.click(discard)
     assert not app.running
     app.close()
@@ -125,12 +125,12 @@ def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(tmp_path):
     d.frames(2)
     stroke(d, (12, 3), (14, 3))
     d.quit()
-    save = next(b for b, c in app.prompt_buttons.items() if c == "Save")
+    save = next(b for b, c in app.files.prompt_buttons.items() if c == "Save")
     d.click(save)
-    assert app.file_dialog is not None and app.running  # a Save as dialog, the window open
+    assert app.files.file_dialog is not None and app.running  # a Save as dialog, the window open
     target = tmp_path / "mine.json"
-    d.type_into(app.file_dialog.file_path_text_line, str(target))
-    d.click(app.file_dialog.ok_button)
+    d.type_into(app.files.file_dialog.file_path_text_line, str(target))
+    d.click(app.files.file_dialog.ok_button)
     d.frames(3)
     assert target.exists() and not app.running
     app.close()
@@ -152,8 +152,8 @@ def test_explore_keeps_its_plan_and_status_while_walls_are_painted(m02):
         assert app.status == status  # the planner did not take over the status line
         assert app.unsaved()
         d.quit()
-        assert app.prompt is not None  # painted walls are edits: closing asks
-        cancel = next(b for b, c in app.prompt_buttons.items() if c == "Cancel")
+        assert app.files.prompt is not None  # painted walls are edits: closing asks
+        cancel = next(b for b, c in app.files.prompt_buttons.items() if c == "Cancel")
         d.click(cancel)
         for _ in range(600):
             if app.explorer.done:

@@ -108,14 +108,14 @@ def test_the_polish_window_through_real_events(tmp_path):
         assert pygame.display.get_caption()[0] == "pathbot — m02.json *"
         pygame.event.post(pygame.event.Event(pygame.QUIT))
         d.frames(2)
-        assert app.prompt is not None and shown(app.prompt.title_bar) == "Niezapisane zmiany"
-        assert sorted(shown(b) for b in app.prompt_buttons) == ["Anuluj", "Odrzuć", "Zapisz"]
-        cancel = next(b for b in app.prompt_buttons if shown(b) == "Anuluj")
+        assert app.files.prompt is not None and shown(app.files.prompt.title_bar) == "Niezapisane zmiany"
+        assert sorted(shown(b) for b in app.files.prompt_buttons) == ["Anuluj", "Odrzuć", "Zapisz"]
+        cancel = next(b for b in app.files.prompt_buttons if shown(b) == "Anuluj")
         d.click(cancel)
         assert app.running and app.status == "zamykanie anulowane"
         d.key(pygame.K_o, mod=pygame.KMOD_CTRL)  # pygame_gui's own dialog speaks Polish too
-        assert shown(app.file_dialog.title_bar) == "Otwórz mapę"
-        assert shown(app.file_dialog.cancel_button) == "Anuluj"
+        assert shown(app.files.file_dialog.title_bar) == "Otwórz mapę"
+        assert shown(app.files.file_dialog.cancel_button) == "Anuluj"
     finally:
         app.running = False
         app.close()

@@ -72,12 +72,12 @@ def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(app, m02):
     before = m02.read_text(), (m02.parent / "m02.txt").read_text()
     d.click(app.panel.new_map)  # the one click that used to overwrite the map on close
     d.quit()
-    assert app.running and app.prompt is not None
-    buttons = {v: k for k, v in app.prompt_buttons.items()}
+    assert app.running and app.files.prompt is not None
+    buttons = {v: k for k, v in app.files.prompt_buttons.items()}
     d.click(buttons["Cancel"])
-    assert app.running and app.prompt is None and "cancelled" in app.status
+    assert app.running and app.files.prompt is None and "cancelled" in app.status
     d.quit()
-    buttons = {v: k for k, v in app.prompt_buttons.items()}
+    buttons = {v: k for k, v in app.files.prompt_buttons.items()}
     d.click(buttons["Discard"])
     assert not app.running
     app.close()
@@ -92,13 +92,13 @@ def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(app, m02):
     blocker = m02.parent / ".m02.txt.pending" / "x"
     blocker.mkdir(parents=True)  # the grid cannot be written
     d.quit()
-    d.click({v: k for k, v in app.prompt_buttons.items()}["Save"])
+    d.click({v: k for k, v in app.files.prompt_buttons.items()}["Save"])
     assert app.running and "save failed" in app.status and app.status_error
     assert not app.doc.grid.is_free(13, 3)  # the edits are still there
     blocker.rmdir()
     blocker.parent.rmdir()
     d.quit()
-    d.click({v: k for k, v in app.prompt_buttons.items()}["Save"])
+    d.click({v: k for k, v in app.files.prompt_buttons.items()}["Save"])
     assert not app.running
     from pathbot.maps.loader import load_any
     assert not load_any(m02).grid.is_free(13, 3)
@@ -109,7 +109,7 @@ def test_save_as_through_the_file_dialog(app, m02):
     d.frames(2)
     stroke(d, app, (12, 3), (14, 3))
     d.click(app.panel.save_as)
-    dialog = app.file_dialog
+    dialog = app.files.file_dialog
     assert dialog is not None
     target = m02.parent / "copy.json"
     d.type_into(dialog.file_path_text_line, str(target))

@@ -30,7 +30,7 @@ from .exploring import ExploreMode
 from .finder import RobotFinder
 from .history import History
 from .input import InputMixin
-from .lang import choose, translation_paths, ui
+from .lang import choose, tr, translation_paths, ui
 from .legend import draw_legend
 from .localization import Localization
 from .panel import PANEL_W, TURN_SPEED, Panel
@@ -39,7 +39,7 @@ from .recording import SessionControls
 from .replanning import PlanningMixin
 from .robot_link import RobotLinkMixin
 from .robot_tools import RobotTools
-from .saving import SavingMixin
+from .saving import FileDialogs
 from .status_line import STATUS_H, StatusLine, cursor_text, status_rect
 from .terrain import TerrainBrush
 from .view import MapView
@@ -55,7 +55,7 @@ IDLE_FPS = 20          # the loop's rate while nothing changes (events still ans
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 
 
-class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, SavingMixin):
+class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin):
     """The whole program; ``frame()`` runs one iteration of the loop (tests call it directly)."""
 
     def __init__(self, map_path: str | None, save_on_close: bool = False, fps: int = 60,
@@ -82,6 +82,10 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, SavingMixin):
         self.save_on_close = save_on_close  # --autosave: save on close without asking
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self.history = History()
+        self.files = FileDialogs(  # Save as, Open, and the question on close
+            self.manager, lambda: self.screen, self.set_status, self.save, self.open_map,
+            self.quit, lambda: setattr(self, "save_on_close", False))
+        self._title = ""
         self.follow = False       # C: the view keeps the robot in its centre
         self.was_simulating = False
         self.running = True
@@ -200,6 +204,47 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, SavingMixin):
         self.set_status("saved", path=target)
         return True
 
+    def quit(self) -> None:
+        self.running = False
+
+    def unsaved(self) -> bool:
+        return self.dirty_map
+
+    def update_title(self) -> None:
+        d = self.doc
+        name = d.path.name if d.path else tr("title.new_map")
+        title = tr("title.window", name=name, mark=" *" if self.unsaved() else "")
+        if title != self._title:
+            self._title = title
+            pygame.display.set_caption(title)
+
+    def open_map(self, path: str) -> None:
+        """Open ``path`` in place of this map (not over unsaved edits)."""
+        if self.unsaved():
+            self.set_status("open_unsaved", error=True)
+            return
+        try:
+            doc = load_any(path)
+        except MapError as e:
+            self.set_status("open_failed", error=True, why=e)
+            return
+        self.doc = doc
+        self.history.clear()
+        self.dirty_map = False
+        self.load_error = None
+        self._apply_doc()
+        self.reset_for_new_map(doc.options)
+        self.find_path()  # the new map's plan, at once
+        self.set_status("opened", path=path)
+
+    def request_close(self) -> None:
+        """The window's close button: ask first if there are unsaved edits (with --autosave
+        they are saved on close without asking)."""
+        if not self.unsaved() or not self.ask_on_close or self.save_on_close:
+            self.running = False
+            return
+        self.files.ask_before_close(self.doc.path)
+
     def resize(self, w: int, h: int) -> None:
         """The window was resized: map view, panel and status line follow (not below MIN_SIZE)."""
         w, h = max(MIN_SIZE[0], w), max(MIN_SIZE[1], h)
@@ -305,7 +350,7 @@ class App(InputMixin, PlanningMixin, EditMixin, RobotLinkMixin, SavingMixin):
         return (self.robot.running or self.animation.playing or (e is not None and not e.done)
                 or self.dragging is not None or self.held.cmd is not None
                 or self.session.gif is not None or self.planner.pending or self.typing()
-                or self.prompt is not None or self.file_dialog is not None)
+                or self.files.open)
 
     def scene(self) -> tuple:
         """What the picture depends on that can change without an event: a new status,

@@ -25,12 +25,12 @@ class InputMixin:
         if self.tools.handle(event):
             return
         if event.type == pygame_gui.UI_BUTTON_PRESSED:
-            if not self.on_prompt_button(event.ui_element):
+            if not self.files.on_prompt_button(event.ui_element):
                 self.on_button(event.ui_element)
         elif event.type == FILE_PICKED:
-            self.on_file_picked(event.text)
+            self.files.on_file_picked(event.text)
         elif event.type == pygame_gui.UI_WINDOW_CLOSE:
-            self.on_window_closed(event.ui_element)
+            self.files.on_window_closed(event.ui_element)
         elif event.type in (pygame_gui.UI_CHECK_BOX_CHECKED, pygame_gui.UI_CHECK_BOX_UNCHECKED):
             self.on_option_changed(event.ui_element)
         elif event.type == pygame_gui.UI_DROP_DOWN_MENU_CHANGED:
@@ -84,8 +84,8 @@ class InputMixin:
             p.set_goal: lambda: self.begin_placing("goal"),
             p.clear_walls: self.clear_walls, p.save: self.save, p.new_map: self.new_map,
             p.generate: self.generate_map,
-            p.save_as: lambda: self.open_file_dialog("save as"),
-            p.open: lambda: self.open_file_dialog("open"),
+            p.save_as: lambda: self.files.open_dialog("save as", self.doc.path),
+            p.open: lambda: self.files.open_dialog("open", self.doc.path),
             p.connect: self.toggle_connect, p.send_path: self.send_path,
             p.find_robots: self.find_robots, self.session.record_button: self.toggle_record,
             self.session.gif_button: self.toggle_gif,
@@ -139,8 +139,9 @@ class InputMixin:
     def on_shortcut(self, event: pygame.event.Event) -> None:
         """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
         shift = event.mod & pygame.KMOD_SHIFT
-        actions = {pygame.K_s: (lambda: self.open_file_dialog("save as")) if shift else self.save,
-                   pygame.K_o: lambda: self.open_file_dialog("open"),
+        save_as = lambda: self.files.open_dialog("save as", self.doc.path)  # noqa: E731
+        actions = {pygame.K_s: save_as if shift else self.save,
+                   pygame.K_o: lambda: self.files.open_dialog("open", self.doc.path),
                    pygame.K_z: self.redo if shift else self.undo, pygame.K_y: self.redo}
         if event.key in actions:
             actions[event.key]()

@@ -1,8 +1,10 @@
-"""Never losing work: the title's unsaved mark, Save / Save As / Open through pygame_gui's
-file dialog, and the Save / Discard / Cancel question when the window closes."""
+"""Never losing work: Save As / Open through pygame_gui's file dialog, and the Save / Discard /
+Cancel question when the window closes with unsaved edits. A component of the window: it owns
+the dialog and the prompt while they are open; what a choice does is the window's callbacks."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import pygame
@@ -10,39 +12,40 @@ import pygame_gui
 from pygame_gui.elements import UIButton, UILabel, UIWindow
 from pygame_gui.windows import UIFileDialog
 
-from ..maps.errors import MapError
-from ..maps.loader import load_any
 from .lang import tr, ui
 
+FILE_PICKED = pygame_gui.UI_FILE_DIALOG_PATH_PICKED
 
-class SavingMixin:
-    """Files and the close prompt of :class:`pathbot.app.app.App`."""
 
-    file_dialog: UIFileDialog | None = None
-    file_action: str | None = None       # "save as" or "open"
-    prompt: UIWindow | None = None
-    prompt_buttons: dict | None = None
-    _title = ""
-    close_after_save = False  # the close prompt's Save on an untitled map: close once saved
+class FileDialogs:
+    """The file dialog and the close prompt. ``save(path)`` saves (to the map's own file
+    with None) and says whether it did; ``open_map(path)`` opens; ``close()`` ends the
+    window; ``discard()`` drops the edits for good (no save on close)."""
 
-    def update_title(self) -> None:
-        d = self.doc
-        name = d.path.name if d.path else tr("title.new_map")
-        title = tr("title.window", name=name, mark=" *" if self.unsaved() else "")
-        if title != self._title:
-            self._title = title
-            pygame.display.set_caption(title)
+    def __init__(self, manager, screen: Callable[[], pygame.Surface], say: Callable[..., None],
+                 save: Callable[[Path | None], bool], open_map: Callable[[str], None],
+                 close: Callable[[], None], discard: Callable[[], None]) -> None:
+        self.manager, self.screen, self.say = manager, screen, say
+        self.save, self.open_map, self.close, self.discard = save, open_map, close, discard
+        self.file_dialog: UIFileDialog | None = None
+        self.file_action: str | None = None       # "save as" or "open"
+        self.prompt: UIWindow | None = None
+        self.prompt_buttons: dict | None = None
+        self.close_after_save = False  # the prompt's Save on an untitled map: close once saved
+        self._untitled = False         # the prompt is about a map without a file
 
-    def unsaved(self) -> bool:
-        return self.dirty_map
+    @property
+    def open(self) -> bool:
+        """A dialog or the prompt is on screen."""
+        return self.prompt is not None or self.file_dialog is not None
 
-    # -- dialogs ------------------------------------------------------------------------------
-    def open_file_dialog(self, action: str) -> None:
+    def open_dialog(self, action: str, current: Path | None) -> None:
+        """Save as or Open, starting at ``current`` (the map's file)."""
         if self.file_dialog is not None:
             self.file_dialog.kill()
-        start = str(self.doc.path) if self.doc.path else str(Path.cwd() / "map.json")
+        start = str(current) if current else str(Path.cwd() / "map.json")
         rect = pygame.Rect(0, 0, 520, 420)
-        rect.center = self.screen.get_rect().center
+        rect.center = self.screen().get_rect().center
         title = ui("dialog.save_as" if action == "save as" else "dialog.open")
         self.file_dialog = UIFileDialog(rect, self.manager, title, initial_file_path=start,
                                         allow_existing_files_only=action == "open",
@@ -53,49 +56,27 @@ class SavingMixin:
         action, self.file_dialog, self.file_action = self.file_action, None, None
         if action == "save as":
             if self.save(Path(path)) and self.close_after_save:
-                self.running = False
+                self.close()
             self.close_after_save = False
         elif action == "open":
             self.open_map(path)
 
-    def open_map(self, path: str) -> None:
-        if self.unsaved():
-            self.set_status("open_unsaved", error=True)
-            return
-        try:
-            doc = load_any(path)
-        except MapError as e:
-            self.set_status("open_failed", error=True, why=e)
-            return
-        self.doc = doc
-        self.history.clear()
-        self.dirty_map = False
-        self.load_error = None
-        self._apply_doc()
-        self.reset_for_new_map(doc.options)
-        self.find_path()  # the new map's plan, at once
-        self.set_status("opened", path=path)
-
-    # -- closing ------------------------------------------------------------------------------
-    def request_close(self) -> None:
-        """The window's close button: ask first if there are unsaved edits (with --autosave
-        they are saved on close without asking)."""
-        if not self.unsaved() or not self.ask_on_close or self.save_on_close:
-            self.running = False
-            return
+    def ask_before_close(self, name: Path | None) -> None:
+        """Save / Discard / Cancel for the map ``name`` (None: untitled)."""
         if self.prompt is not None:
             return
         rect = pygame.Rect(0, 0, 420, 150)
-        rect.center = self.screen.get_rect().center
+        rect.center = self.screen().get_rect().center
         self.prompt = UIWindow(rect, self.manager, ui("dialog.unsaved"), object_id="#unsaved")
-        name = self.doc.path.name if self.doc.path else tr("dialog.the_new_map")
+        shown = name.name if name else tr("dialog.the_new_map")
         UILabel(pygame.Rect(10, 8, 380, 24), ui("dialog.save_changes"), self.manager,
-                container=self.prompt, text_kwargs={"name": name})
+                container=self.prompt, text_kwargs={"name": shown})
         self.prompt_buttons = {}
         for i, choice in enumerate(("Save", "Discard", "Cancel")):
             b = UIButton(pygame.Rect(10 + i * 130, 46, 120, 32), ui("dialog." + choice.lower()),
                          self.manager, container=self.prompt)
             self.prompt_buttons[b] = choice
+        self._untitled = name is None
 
     def on_prompt_button(self, button) -> bool:
         """A button of the close prompt; True if it was one."""
@@ -105,17 +86,17 @@ class SavingMixin:
         self.prompt.kill()
         self.prompt, self.prompt_buttons = None, None
         if choice == "Discard":
-            self.save_on_close = False  # discarded means discarded, --autosave or not
-            self.running = False
+            self.discard()  # discarded means discarded, --autosave or not
+            self.close()
         elif choice == "Save":
-            if self.doc.path is None:  # an untitled map: choose where, then close
+            if self._untitled:  # an untitled map: choose where, then close
                 self.close_after_save = True
-                self.open_file_dialog("save as")
-            elif self.save():
-                self.running = False
+                self.open_dialog("save as", None)
+            elif self.save(None):
+                self.close()
             # a failed save has said why in the status line; the window and the edits stay
         else:
-            self.set_status("close_cancelled")
+            self.say("close_cancelled")
         return True
 
     def on_window_closed(self, window) -> None:
@@ -124,6 +105,3 @@ class SavingMixin:
         if window is self.file_dialog:
             self.file_dialog, self.file_action = None, None
             self.close_after_save = False
-
-
-FILE_PICKED = pygame_gui.UI_FILE_DIALOG_PATH_PICKED
