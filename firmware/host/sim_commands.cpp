@@ -16,13 +16,7 @@ using robot::Words;
 
 // Parses w[1..n] into v; false if there are not exactly n or one is not a number.
 bool numbers(const Words& w, std::size_t n, double* v) {
-    if (w.size() != n + 1) return false;
-    for (std::size_t i = 0; i < n; ++i) {
-        const auto x = robot::parse_number(w[i + 1]);
-        if (!x) return false;
-        v[i] = *x;
-    }
-    return true;
+    return w.size() == n + 1 && !robot::parse_numbers(w, 1, n, v);
 }
 
 // now, or at robot time T_US of the last 12.8 s (to measure a scan's estimate)

@@ -184,7 +184,7 @@ TEST(Commands, EveryRowOfTheTableIsHelpedCheckedAndServed) {
         for (int i = 0; i < std::max(c.args, 0); ++i) line += " 1";
         EXPECT_EQ(r.cmd(line).rfind("error unknown command", 0), std::string::npos) << line;
     }
-    EXPECT_EQ(robot::fixed_arity("setPose"), std::optional<std::size_t>(3));
-    EXPECT_FALSE(robot::fixed_arity("path"));  // counted by its handler
-    EXPECT_FALSE(robot::fixed_arity("fly"));
+    EXPECT_EQ(robot::find_command("setPose")->args, 3);
+    EXPECT_EQ(robot::find_command("path")->args, robot::kAnyArgs);  // counted by its handler
+    EXPECT_EQ(robot::find_command("fly"), nullptr);
 }

@@ -12,12 +12,6 @@ const Command* find_command(std::string_view name) {
     return nullptr;
 }
 
-std::optional<std::size_t> fixed_arity(std::string_view name) {
-    const Command* c = find_command(name);
-    if (c == nullptr || c->args == kAnyArgs) return std::nullopt;
-    return static_cast<std::size_t>(c->args);
-}
-
 std::string help_text() {
     std::string out = "commands:";
     for (const auto& c : command_table()) out += " " + std::string(c.usage);

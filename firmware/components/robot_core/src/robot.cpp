@@ -63,14 +63,14 @@ Reply Robot::handle(int client, std::string_view line) {
     const auto words = split_words(line);
     if (words.empty()) return Reply::error("empty line");
     if (seed_clients_.count(client)) return seed_handle(client, words);
-    if (const auto n = fixed_arity(words[0]); n && words.size() - 1 != *n && find_command(words[0])->run)
-        return Reply::error("wrong number of arguments: " + std::string(words[0]) + " takes " + std::to_string(*n));
-    return dispatch(client, words);
+    const Command* c = find_command(words[0]);  // once a request
+    if (c != nullptr && c->run != nullptr && c->args != kAnyArgs && words.size() - 1 != std::size_t(c->args))
+        return Reply::error("wrong number of arguments: " + std::string(words[0]) + " takes " + std::to_string(c->args));
+    return dispatch(client, words, c);
 }
 
-Reply Robot::dispatch(int client, const std::vector<std::string_view>& w) {
-    if (const Command* c = find_command(w[0]); c != nullptr && c->run != nullptr)
-        return c->run(*this, client, w);
+Reply Robot::dispatch(int client, const std::vector<std::string_view>& w, const Command* c) {
+    if (c != nullptr && c->run != nullptr) return c->run(*this, client, w);
     if (extension_) {
         Reply r;
         if (extension_(w, r)) return r;
@@ -163,28 +163,34 @@ void Robot::set_mode(Mode m) {
     mode_ = m;
 }
 
-void Robot::stop_all(const char* why) {
-    const bool moving = state_ == State::Driving || state_ == State::Testing;
+void Robot::drop_motion() {
     if (test_) {
         test_.reset();
         test_result_ = "aborted";
     }
     follower_.clear();
     moves_.clear();
+}
+
+void Robot::stop_all(const char* why) {
+    const bool moving = state_ == State::Driving || state_ == State::Testing;
+    drop_motion();
     halt(moving ? State::Stopped : state_, moving ? why : nullptr);
 }
 
 void Robot::watchdog_tripped(uint32_t gap_ms) {
-    const bool was_moving = state_ == State::Driving;
-    stop_all();
-    if (!was_moving) return;
+    if (state_ != State::Driving) {
+        stop_all();
+        return;
+    }
+    drop_motion();
     halt(State::Fault, "watchdog");
     late_ms_ = gap_ms > cfg_.period_ms ? gap_ms - cfg_.period_ms : 0;
 }
 
 void Robot::collided() {
     ++collisions_;
-    stop_all();
+    drop_motion();
     halt(State::Blocked, "collision");
 }
 
@@ -300,7 +306,7 @@ void Robot::check_faults(double dt) {
     fault_ = l != WheelFault::None ? l : r;
     fault_reason_ = std::string(to_string(fault_)) + (l != WheelFault::None ? "_left" : "_right");
     const bool testing = test_ != nullptr;
-    stop_all();
+    drop_motion();
     if (testing) test_result_ = "aborted: " + fault_reason_;
     halt(State::Fault, fault_reason_.c_str());
 }

@@ -23,16 +23,18 @@ double thesis_atof(std::string_view word) {
 
 Reply Robot::seed_handle(int client, std::vector<std::string_view> w) {
     const Reply unknown{"Unknow command"};
-    if (const auto n = fixed_arity(w[0])) {
-        if (w.size() - 1 < *n) return unknown;  // the thesis: `setMode` alone fell through
-        w.resize(*n + 1);                        // extra arguments were never looked at
+    const Command* c = find_command(w[0]);
+    if (c != nullptr && c->args != kAnyArgs) {
+        const auto n = static_cast<std::size_t>(c->args);
+        if (w.size() - 1 < n) return unknown;  // the thesis: `setMode` alone fell through
+        w.resize(n + 1);                        // extra arguments were never looked at
     }
     if (w[0] == "setMode" && w[1] != "manual" && w[1] != "auto") return Reply::ok();  // kept the mode
     if (w[0] == "setWheelRadialSpeed") {
         manual_speed_ = std::clamp(thesis_atof(w[1]), -cfg_.max_wheel_speed, cfg_.max_wheel_speed);
         return Reply::ok();
     }
-    Reply r = dispatch(client, w);
+    Reply r = dispatch(client, w, c);
     if (r.text.rfind("error unknown command", 0) == 0) return unknown;
     return r;
 }

@@ -24,11 +24,7 @@ Reply TestCommands::self_test() {
 Reply TestCommands::step_test(const std::vector<std::string_view>& w) {
     if (w[1] != "L" && w[1] != "R") return Reply::error("out of range: stepTest takes the wheel L or R");
     double v[2];
-    for (int i = 0; i < 2; ++i) {
-        const auto n = parse_number(w[2 + i]);
-        if (!n) return Reply::error("bad number: " + std::string(w[2 + i].substr(0, 32)));
-        v[i] = *n;
-    }
+    if (auto err = parse_numbers(w, 2, 2, v)) return *err;
     const double top = robot_.config().max_wheel_speed;
     if (std::fabs(v[0]) > top || v[0] == 0.0)
         return Reply::error("out of range: stepTest takes a speed of 0 < |SPEED| <= top_speed (" + fmt(top) + ")");

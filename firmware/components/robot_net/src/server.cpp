@@ -124,8 +124,8 @@ void Session::broken(const std::string& text) {
     close_with(text, Seal::No);
 }
 
-// A failed auth is answered when the admission policy paces it, and nothing after it is served before; the
-// last allowed failure closes the connection.
+// A failed auth is answered when the admission policy paces it, and nothing after it is
+// served before; the last allowed failure closes the connection.
 void Session::delay_failure(const robot::AuthGate::Result& result) {
     delaying_ = true;
     auto self = shared_from_this();

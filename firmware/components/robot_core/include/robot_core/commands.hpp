@@ -4,7 +4,6 @@
 // checked against it (tests/test_protocol_doc.py).
 #pragma once
 
-#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,8 +27,6 @@ struct Command {
 
 const std::vector<Command>& command_table();
 const Command* find_command(std::string_view name);
-// How many arguments a command of fixed arity takes (nothing for the others and unknowns).
-std::optional<std::size_t> fixed_arity(std::string_view name);
 // The help line: "commands: " and every row's usage.
 std::string help_text();
 

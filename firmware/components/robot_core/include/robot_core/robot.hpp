@@ -117,7 +117,8 @@ public:
     std::string telemetry() const;
 
 private:
-    Reply dispatch(int client, const std::vector<std::string_view>& w);
+    // The command c (find_command(w[0]), its arguments counted), or the platform's extension.
+    Reply dispatch(int client, const std::vector<std::string_view>& w, const Command* c);
     // A connection in the thesis's seed framing gets the thesis's leniency (seed_dialect.cpp).
     Reply seed_handle(int client, std::vector<std::string_view> w);
     Reply manual_drive(int client, double left, double right);
@@ -138,6 +139,7 @@ private:
     // The one way motion ends: wheels stopped, nobody owns them, state s because why
     // (nullptr keeps the reason).
     void halt(State s, const char* why);
+    void drop_motion();  // a wheel test aborted, the path and the follower's legs dropped
     void check_faults(double dt);
     void run_test(double dt);
 
