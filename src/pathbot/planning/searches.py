@@ -47,6 +47,7 @@ class Search:
     any_angle: bool = False   # paths between cell centres in any direction (Theta*)
     heuristic: str = ""       # a fixed heuristic ("zero", "euclidean"), or "" for the user's
     fast: FastRun | None = None
+    fast_prepare: Callable[[str, PlanOptions], None] | None = None  # its code, generated ahead
     needs: Needs = _anything
     uniform_only: bool = False  # optimal only where every move costs the same (BFS)
 
@@ -65,11 +66,8 @@ class Search:
 
     def prepare(self, opts: PlanOptions) -> None:
         """Generate its fast loop's code for these options (before the clock starts)."""
-        h = self.heuristic_for(opts.heuristic)
-        if self.name == "jps":
-            jps.prepare(h, opts.weight, opts.d1, opts.d2)
-        elif self.fast is not None:
-            astar.prepare(h, opts.weight, opts.diagonal, opts.d1, opts.d2)
+        if self.fast_prepare is not None:
+            self.fast_prepare(self.heuristic_for(opts.heuristic), opts)
 
     def space(self, grid: Grid, goals: list[int], opts: PlanOptions) -> SearchSpace:
         """The SearchSpace of a query with these options."""
@@ -80,6 +78,14 @@ class Search:
 
 def _astar_fast(g: Grid, s: int, gl: int, h: str, o: PlanOptions) -> tuple:
     return astar.astar_search(g, s, gl, h, o.weight, o.diagonal, o.corner_correction, o.d1, o.d2)
+
+
+def _astar_prepare(h: str, o: PlanOptions) -> None:
+    astar.prepare(h, o.weight, o.diagonal, o.d1, o.d2)
+
+
+def _jps_prepare(h: str, o: PlanOptions) -> None:
+    jps.prepare(h, o.weight, o.d1, o.d2)
 
 
 def _jps_fast(g: Grid, s: int, gl: int, h: str, o: PlanOptions) -> tuple:
@@ -103,11 +109,12 @@ def _bfs_needs(opts: PlanOptions, weighted: bool, several: bool) -> str:
 
 
 _SEARCHES = (
-    Search("astar", "A*", lambda sp, s, b, o: best_first(sp, s, b, "astar"), True, fast=_astar_fast),
+    Search("astar", "A*", lambda sp, s, b, o: best_first(sp, s, b, "astar"), True, fast=_astar_fast,
+           fast_prepare=_astar_prepare),
     Search("dijkstra", "Dijkstra", lambda sp, s, b, o: best_first(sp, s, b, "dijkstra"), True,
-           heuristic="zero", fast=_astar_fast),
+           heuristic="zero", fast=_astar_fast, fast_prepare=_astar_prepare),
     Search("jps", "JPS", lambda sp, s, b, o: best_first(sp, s, b, "astar"), True, fast=_jps_fast,
-           needs=_jps_needs),
+           fast_prepare=_jps_prepare, needs=_jps_needs),
     Search("bfs", "BFS", lambda sp, s, b, o: breadth_first(sp, s, b), False, needs=_bfs_needs,
            uniform_only=True),
     Search("greedy", "Greedy best-first", lambda sp, s, b, o: best_first(sp, s, b, "greedy"), False),
