@@ -68,30 +68,30 @@ def interactive(map_path: Path) -> list[tuple[str, float, float, float | None]]:
     out = []
     try:
         app.frame()
-        app.toggle_animation()
-        app.find_path()
-        app.frame_times.clear()
-        while app.animating and len(app.frame_times) < 3000:
+        app.animation.toggle(None)
+        app.plans.find_path()
+        app.pacer.frame_times.clear()
+        while app.animation.playing and len(app.pacer.frame_times) < 3000:
             app.frame()
-        out.append(("animated search", *app.frame_stats(), None))
-        app.toggle_animation()
-        app.toggle_edit()
-        gx, gy = app.doc.goal
-        cells = [(x, gy) for x in range(gx, max(0, gx - 120), -1) if app.doc.grid.is_free(x, gy)]
+        out.append(("animated search", *app.pacer.stats(), None))
+        app.animation.toggle(None)
+        app.editor.toggle_edit()
+        gx, gy = app.document.doc.goal
+        cells = [(x, gy) for x in range(gx, max(0, gx - 120), -1) if app.document.doc.grid.is_free(x, gy)]
 
         def at(c):
             sx, sy = app.view.to_screen(c[0] + 0.5, c[1] + 0.5)
             return int(sx), int(sy)
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONDOWN, pos=at(cells[0]), button=1))
         app.frame()
-        app.frame_times.clear()
+        app.pacer.frame_times.clear()
         for c in cells[1:]:
             pygame.event.post(pygame.event.Event(pygame.MOUSEMOTION, pos=at(c), rel=(0, 0),
                                                  buttons=(1, 0, 0)))
             app.frame()
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(cells[-1]), button=1))
         app.frame()
-        out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.frame_stats(), None))
+        out.append((f"marker drag ({len(cells) - 1} re-plans)", *app.pacer.stats(), None))
         med, p95, worst, bare = live_plots(app)
         out.append((f"live plots, 30 s of 20 Hz telemetry ({bare:.1f} ms the worst frame with them "
                     f"closed)", med, p95, worst))
@@ -105,20 +105,20 @@ def live_plots(app) -> tuple[float, float, float, float]:
     frame as 20 Hz telemetry arrives at 60 frames a second: frame median, p95 and max (ms),
     and the max of as many frames with the plots closed (what the rest of the frame costs)."""
     from pathbot.app.live_plots import LivePlots
-    app.frame_times.clear()
+    app.pacer.frame_times.clear()
     for _ in range(300):
         app.frame()
-    bare = max(app.frame_times[5:]) * 1000
+    bare = max(app.pacer.frame_times[5:]) * 1000
     plots = app.tools.plots = LivePlots(app.manager, app.link)
     try:
         for i in range(600):
             plots.add(sample(i))
-        app.frame_times.clear()
+        app.pacer.frame_times.clear()
         for f in range(300):
             if f % 3 == 0:
                 plots.add(sample(600 + f // 3))
             app.frame()
-        return (*app.frame_stats(), max(app.frame_times[5:]) * 1000, bare)
+        return (*app.pacer.stats(), max(app.pacer.frame_times[5:]) * 1000, bare)
     finally:
         plots.close()
         app.tools.plots = None
@@ -148,14 +148,14 @@ def stroke(algorithm: str) -> tuple[float, float, int]:
     app = App(str(MAZE), save_on_close=False, ask_on_close=False)
     try:
         s = load_scenarios(str(MAZE) + ".scen")[-1]
-        app.doc.start, app.doc.goal = s.start, s.goal
+        app.document.doc.start, app.document.doc.goal = s.start, s.goal
         if algorithm == "jps":
             app.panel.algorithm.selected_option = ("JPS", "JPS")
-        app.find_path()
+        app.plans.find_path()
         for _ in range(5):
             app.frame()
         y = 256
-        free = [(x, y) for x in range(200, 320) if app.doc.grid.is_free(x, y)][:6]
+        free = [(x, y) for x in range(200, 320) if app.document.doc.grid.is_free(x, y)][:6]
 
         def at(c):
             sx, sy = app.view.to_screen(c[0] + 0.5, c[1] + 0.5)
@@ -167,17 +167,17 @@ def stroke(algorithm: str) -> tuple[float, float, int]:
                                                  buttons=(1, 0, 0)))
             app.frame()
         pygame.event.post(pygame.event.Event(pygame.MOUSEBUTTONUP, pos=at(free[-1]), button=1))
-        gen0 = app.planner.generation
+        gen0 = app.plans.worker.generation
         t0 = time.perf_counter()
-        app.frame_times.clear()
+        app.pacer.frame_times.clear()
         while True:  # the release's frame asks for the plan; then frames until it is shown
             app.frame()
-            if app.planner.generation > gen0 and not app.planner.pending and app.result:
+            if app.plans.worker.generation > gen0 and not app.plans.worker.pending and app.plans.result:
                 break
             if time.perf_counter() - t0 > 60:
                 raise RuntimeError("no plan after 60 s")
         shown = (time.perf_counter() - t0) * 1000
-        ts = sorted(app.frame_times)
+        ts = sorted(app.pacer.frame_times)
         return shown, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000, len(ts)
     finally:
         app.close()
@@ -220,7 +220,7 @@ def idle_cpu(map_path: Path, seconds: float = 5.0) -> float:
     from pathbot.app.app import App
     app = App(str(map_path), save_on_close=False, ask_on_close=False)
     try:
-        app.find_path()
+        app.plans.find_path()
         for _ in range(30):
             app.frame()
         c0, t0 = time.thread_time(), time.monotonic()

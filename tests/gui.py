@@ -31,7 +31,8 @@ class Driver:
     def settle(self, seconds: float = 120) -> None:
         """Wait for a plan the window asked its worker for (it plans off the frame loop), as a
         user waits for the path to appear: frames that advance no simulated time."""
-        planner = getattr(self.app, "planner", None)
+        plans = getattr(self.app, "plans", None)
+        planner = plans.worker if plans is not None else None
         end = time.monotonic() + seconds
         while planner is not None and planner.pending and time.monotonic() < end:
             time.sleep(0.002)

@@ -33,7 +33,7 @@ def app():
 def connect(d: Driver, app, sim) -> None:
     d.type_into(app.panel.port, str(sim.port))
     d.click(app.panel.connect)
-    assert wait_frames(d, lambda: app.telemetry, 5), app.status
+    assert wait_frames(d, lambda: app.robot_panel.telemetry, 5), app.status
     assert "connected" in shown(app.panel.link_state) and "rtt" in shown(app.panel.link_state)
 
 
@@ -56,13 +56,13 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
     d.click(app.panel.robot_start)
     gx, gy = (31.5 * 0.1, 17.5 * 0.1)
     assert wait_frames(d, lambda: app.status == "robot driving the path", 5), app.status
-    assert wait_frames(d, lambda: app.telemetry.get("status", {}).get("state") == "arrived", 30)
+    assert wait_frames(d, lambda: app.robot_panel.telemetry.get("status", {}).get("state") == "arrived", 30)
     wait_frames(d, lambda: False, 0.3)
     assert app.status == "robot arrived" and not app.status_error  # the old news is gone
-    t = app.telemetry
+    t = app.robot_panel.telemetry
     assert math.hypot(t["x"] - gx, t["y"] - gy) < 0.05
-    assert len(app.reported_trail) > 15
-    err = app.cross_track_error()
+    assert len(app.robot_panel.reported_trail) > 15
+    err = app.robot_panel.cross_track_error()
     # within 3 cm of the planned path: the follower stops at each corner and turns on the
     # spot (it turned 4 cm before a corner once, 5.03 cm off seen then)
     assert err is not None and err * 0.1 < 0.03
@@ -104,7 +104,7 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     assert wait_frames(d, lambda: not app.link.connected and app.status_error, 5), app.status
     assert app.running
     assert app.status.startswith("lost link to the robot")
-    assert shown(app.panel.link_state) == "link lost" and app.link_colour() == (220, 70, 60)
+    assert shown(app.panel.link_state) == "link lost" and app.robot_panel.link_colour() == (220, 70, 60)
     assert shown(app.panel.connect) == "Connect"
     d.click(app.panel.connect)  # reconnecting to a dead robot is an error line, not a crash
     assert wait_frames(d, lambda: "refused" in app.status, 5), app.status
@@ -158,8 +158,8 @@ def test_the_key_field_unlocks_a_keyed_robot(app, tmp_path):
         assert wait_frames(d, lambda: "refused the key" in app.status, 5), app.status
         d.type_into(app.panel.key, "gui key")
         d.click(app.panel.connect)
-        assert wait_frames(d, lambda: app.telemetry, 5), app.status
-        assert app.telemetry["status"]["auth"] == "on"
+        assert wait_frames(d, lambda: app.robot_panel.telemetry, 5), app.status
+        assert app.robot_panel.telemetry["status"]["auth"] == "on"
         assert app.panel.key.is_text_hidden  # typed as dots
     finally:
         sim.stop()

@@ -24,3 +24,19 @@ def test_the_architecture_document_names_every_module():
     named = set(re.findall(r"`([A-Za-z_][A-Za-z0-9_]*)(?:\.[A-Za-z_]\w*)*(?:\(\))?[`(\s]", doc))
     missing = [str(p.relative_to(ROOT)) for p in found if p.stem not in named]
     assert not missing, f"docs/ARCHITECTURE.md does not name: {', '.join(missing)}"
+
+
+def test_the_window_is_components_and_no_module_outgrows_its_reader():
+    """No window class mixes in another's state, and the window and each command stay short."""
+    import ast
+    app_dir = ROOT / "src" / "pathbot" / "app"
+    for path in app_dir.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.ClassDef):
+                bases = [ast.unparse(b) for b in node.bases]
+                assert not any("Mixin" in b for b in bases) and "Mixin" not in node.name, (path, node.name)
+                if path.name == "app.py" and node.name == "App":
+                    assert bases == [], f"App mixes in {bases}"
+    for path in [app_dir / "app.py", *(ROOT / "src" / "pathbot" / "cli").glob("*.py")]:
+        lines = len(path.read_text().splitlines())
+        assert lines < 300, f"{path.relative_to(ROOT)} has {lines} lines"

@@ -101,11 +101,11 @@ def test_the_window_sends_and_the_robot_arrives_with_the_defaults(map_path):
         d.click(app.panel.send_path)  # no Find first: Send path plans the robot's path itself
         assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
         assert shown(app.panel.inflate) == "Robot body" and app.panel.inflate.get_state()
-        assert app.result.options.body and app.inflated  # the robot's plan, inflated cells shown
+        assert app.plans.result.options.body and app.plans.inflated  # the robot's plan, inflated cells shown
         d.click(app.panel.robot_start)
-        state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
+        state = lambda: app.robot_panel.telemetry.get("status", {}).get("state")  # noqa: E731
         assert wait_frames(d, lambda: state() in ("arrived", "blocked", "fault"), 900), app.status
-        assert state() == "arrived", app.telemetry
+        assert state() == "arrived", app.robot_panel.telemetry
         check_arrived(sim, map_path)
 
 
@@ -141,12 +141,12 @@ def test_an_edit_after_robot_sim_started_reaches_robot_sim():
     sim = world_sim("maps/m02.json", 20.0)
     with window("maps/m02.json", sim) as (app, d):
         d.drag(d.cell_pos(8, 9), d.cell_pos(8, 15), button=3)  # right-drag erases the wall
-        assert all(app.doc.grid.is_free(8, y) for y in range(9, 16))
+        assert all(app.document.doc.grid.is_free(8, y) for y in range(9, 16))
         d.click(app.panel.send_path)
         assert wait_frames(d, lambda: "path sent" in app.status, 60), app.status
-        assert any(x == 8 and 9 <= y <= 15 for x, y in app.result.path)  # through the gap
+        assert any(x == 8 and 9 <= y <= 15 for x, y in app.plans.result.path)  # through the gap
         d.click(app.panel.robot_start)
-        state = lambda: app.telemetry.get("status", {}).get("state")  # noqa: E731
+        state = lambda: app.robot_panel.telemetry.get("status", {}).get("state")  # noqa: E731
         assert wait_frames(d, lambda: state() in ("arrived", "blocked", "fault"), 300), app.status
         check_arrived(sim, "maps/m02.json")
 
@@ -192,8 +192,8 @@ def test_the_window_says_why_the_robot_stopped():
         d.drag(d.cell_pos(4, 26), d.cell_pos(10, 26))  # across the run down x = 7
         assert wait_frames(d, lambda: app.status.startswith("robot blocked"), 120), app.status
         assert "touched a wall at" in app.status and app.status_error
-        (cx, cy), (wx, wy) = app.contact()
-        x, y, _ = app.telemetry["true"]
+        (cx, cy), (wx, wy) = app.robot_panel.contact()
+        x, y, _ = app.robot_panel.telemetry["true"]
         assert (cx, cy) == pytest.approx((x / 0.1, y / 0.1))
         assert wy == pytest.approx(26.0) and 4 <= wx <= 11  # on the painted wall's edge
         assert math.hypot(wx - cx, wy - cy) <= 0.7 + 0.3  # the disc (0.7 cells) touches it

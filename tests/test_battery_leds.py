@@ -97,12 +97,12 @@ def test_the_robot_panel_shows_leds_and_a_red_battery(tmp_path):
         d = Driver(app)
         d.frames(2)
         connect(d, app, sim)
-        assert wait_frames(d, lambda: app.telemetry.get("leds"), 3)
+        assert wait_frames(d, lambda: app.robot_panel.telemetry.get("leds"), 3)
         rect = app.panel.leds_rect
         assert app.screen.get_at((rect.x + 10, rect.centery))[:3] == (0, 0, 255)  # blue, scaled
         with RobotClient(sim.host, sim.port) as c:
             c.request("simBattery 13.3")
-        assert wait_frames(d, lambda: app.telemetry["status"].get("battery_level") == "low", 5)
+        assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("battery_level") == "low", 5)
         d.frames(2)
         reds = [app.screen.get_at((x, rect.centery)) for x in range(rect.x + 80, rect.right)]
         assert any(p.r > 200 and p.g < 110 for p in reds)  # the battery text turned red

@@ -39,11 +39,10 @@ def test_a_map_that_cannot_be_read_says_so_in_the_window_and_the_terminal(tmp_pa
     assert why in p.stderr and str(path) in p.stderr, p.stderr
     assert "path found" not in p.stdout
     assert f"status: could not load map: {path}" in p.stdout
-    from pathbot.app.app import run_app  # noqa: F401  (the same through the real window)
     app = make_app(path)
     try:
         Driver(app).frames(10)
-        assert app.status_error and why in app.status and app.result is None
+        assert app.status_error and why in app.status and app.plans.result is None
     finally:
         app.close()
 
@@ -84,17 +83,18 @@ def test_undo_and_redo_keep_the_plan_and_clear_the_mark(m02):
     try:
         d.frames(2)
         d.key(pygame.K_SPACE)
-        assert app.result.found
+        assert app.plans.result.found
         stroke(d, (12, 3), (14, 3))
         assert pygame.display.get_caption()[0].endswith(" *")
         d.key(pygame.K_z, mod=CTRL)
-        assert app.result is not None and app.result.found and app.waypoints and app.inflated
+        plans = app.plans
+        assert plans.result is not None and plans.result.found and plans.waypoints and plans.inflated
         assert pygame.display.get_caption()[0] == "pathbot — m02.json"  # back as saved
-        assert not app.unsaved()
+        assert not app.document.unsaved()
         d.key(pygame.K_y, mod=CTRL)
-        assert app.result.found and pygame.display.get_caption()[0].endswith(" *")
+        assert app.plans.result.found and pygame.display.get_caption()[0].endswith(" *")
         d.key(pygame.K_z, mod=CTRL)
-        app.open_map(str(m02))  # nothing to lose: Open goes ahead
+        app.document.open(str(m02))  # nothing to lose: Open goes ahead
         assert app.status.startswith("opened")
     finally:
         app.close()
@@ -107,20 +107,20 @@ def test_new_drops_the_file_name_and_undo_brings_it_back(m02):
     try:
         d.frames(2)
         d.click(app.panel.new_map)
-        assert app.doc.path is None
+        assert app.document.doc.path is None
         assert pygame.display.get_caption()[0] == "pathbot — new map *"
         before = md5(m02, m02.with_suffix(".txt"))
         d.key(pygame.K_s, mod=CTRL)  # Save: no file yet, so nothing is written over m02
         assert md5(m02, m02.with_suffix(".txt")) == before
         d.key(pygame.K_z, mod=CTRL)
-        assert app.doc.path == m02 and not app.unsaved()
+        assert app.document.doc.path == m02 and not app.document.unsaved()
     finally:
         app.close()
 
 
 def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(tmp_path):
     app = make_app(ROOT / "maps" / "m02.json")
-    app.doc.path = None  # as `pathbot sim` opens the bundled map
+    app.document.doc.path = None  # as `pathbot sim` opens the bundled map
     d = Driver(app)
     d.frames(2)
     stroke(d, (12, 3), (14, 3))
@@ -146,11 +146,11 @@ def test_explore_keeps_its_plan_and_status_while_walls_are_painted(m02):
         assert app.explorer is not None
         d.frames(5, dt=0.1)
         status = app.status
-        assert app.result is None
+        assert app.plans.result is None
         stroke(d, (25, 20), (28, 20))  # walls in front of it: edits it must discover
-        assert app.result is None and app.waypoints == []  # no grid plan drawn over its own
+        assert app.plans.result is None and app.plans.waypoints == []  # no grid plan drawn over its own
         assert app.status == status  # the planner did not take over the status line
-        assert app.unsaved()
+        assert app.document.unsaved()
         d.quit()
         assert app.files.prompt is not None  # painted walls are edits: closing asks
         cancel = next(b for b, c in app.files.prompt_buttons.items() if c == "Cancel")
@@ -170,10 +170,10 @@ def test_explore_keeps_its_plan_and_status_while_walls_are_painted(m02):
 
 
 def test_explore_window_asks_before_losing_painted_walls(monkeypatch, m02):
-    import pathbot.app.app as appmod
+    import pathbot.cli.sim as simmod
     from pathbot import cli
     seen = {}
-    monkeypatch.setattr(appmod, "run_app", lambda *a, **kw: seen.update(kw) or 0)
+    monkeypatch.setattr(simmod, "run_window", lambda *a, **kw: seen.update(kw) or 0)
     assert cli.main(["explore", str(m02)]) == 0
     assert seen.get("ask", True) is True and not seen.get("untitled")
     assert cli.main(["explore"]) == 0
@@ -186,13 +186,13 @@ def test_set_start_on_a_wall_waits_for_the_next_click(m02):
     d = Driver(app)
     try:
         d.frames(2)
-        wall = next(c for c in app.doc.grid.blocked_cells() if 0 < c[0] < 30 and 0 < c[1] < 30)
+        wall = next(c for c in app.document.doc.grid.blocked_cells() if 0 < c[0] < 30 and 0 < c[1] < 30)
         d.click(app.panel.set_start)
         d.click_at(d.cell_pos(*wall))
-        assert "wall" in app.status and app.placing == "start"
+        assert "wall" in app.status and app.editor.placing == "start"
         d.click_at(d.cell_pos(20, 5))
-        assert app.doc.start == (20, 5) and app.doc.grid.is_free(20, 5)
-        assert app.placing is None
+        assert app.document.doc.start == (20, 5) and app.document.doc.grid.is_free(20, 5)
+        assert app.editor.placing is None
     finally:
         app.close()
 
@@ -219,14 +219,14 @@ def test_gain_k_replans_as_it_is_typed(m02):
     try:
         d.frames(2)
         d.key(pygame.K_SPACE)
-        assert app.result.options.weight == 1
+        assert app.plans.result.options.weight == 1
         d.click(app.panel.gain)
         d.key(pygame.K_END)
         for _ in range(4):
             d.key(pygame.K_BACKSPACE)
         pygame.event.post(pygame.event.Event(pygame.TEXTINPUT, text="3"))
         d.frames(3)  # no Enter
-        assert app.result.options.weight == 3 and not app.result.admissible
+        assert app.plans.result.options.weight == 3 and not app.plans.result.admissible
     finally:
         app.close()
 
@@ -248,14 +248,14 @@ def test_the_cell_under_the_cursor_and_follow_the_robot(m02):
         assert app.cursor_text() == ""
         app.view.zoom(3.0, app.view.area.center)
         d.key(pygame.K_c)
-        assert app.follow and "follows the robot" in app.status
+        assert app.follow.on and "follows the robot" in app.status
         d.click(app.panel.sim_start)
         for _ in range(20):
             d.frames(1, dt=0.1)
             cx, cy = app.view.to_screen(app.robot.x, app.robot.y)
             assert abs(cx - app.view.area.centerx) < 1 and abs(cy - app.view.area.centery) < 1
         d.key(pygame.K_c)
-        assert not app.follow
+        assert not app.follow.on
     finally:
         app.close()
 
@@ -271,10 +271,10 @@ def test_open_takes_the_maps_planner_options_and_drops_the_old_trail(m02, tmp_pa
     d = Driver(app)
     try:
         d.frames(2)
-        app.reported_trail = [(1.0, 1.0), (2.0, 2.0)]
-        app.open_map(str(other))
+        app.robot_panel.reported_trail = [(1.0, 1.0), (2.0, 2.0)]
+        app.document.open(str(other))
         assert app.panel.heuristic_name() == "manhattan" and not app.panel.diagonal.get_state()
-        assert app.result.options.heuristic == "manhattan" and app.reported_trail == []
+        assert app.plans.result.options.heuristic == "manhattan" and app.robot_panel.reported_trail == []
     finally:
         app.close()
 
@@ -284,14 +284,14 @@ def test_the_link_dot_sits_left_of_the_link_text():
     try:
         d = Driver(app)
         d.frames(2)
-        app.show_link("connecting", where="[fd00:1234:5678:9abc::17]:3333")  # a long line
+        app.robot_panel.show_link("connecting", where="[fd00:1234:5678:9abc::17]:3333")  # a long line
         d.frames(1)
         lab = app.panel.link_state.rect
         text = app.screen.subsurface(lab).copy()  # where the label drew its letters
         bg = text.get_at((0, 0))
         xs = [x for x in range(lab.w) for y in range(lab.h) if text.get_at((x, y)) != bg]
         dot_right = max(x for x in range(lab.x - 30, lab.x + 30)
-                        if app.screen.get_at((x, lab.centery)) == app.link_colour())
+                        if app.screen.get_at((x, lab.centery)) == app.robot_panel.link_colour())
         assert xs and dot_right < lab.x + min(xs)  # the dot ends before the first letter
     finally:
         app.close()

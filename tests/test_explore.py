@@ -101,7 +101,7 @@ def test_explore_mode_goes_around_a_wall_painted_in_front_of_it():
         replans = e.report.replans
         x, y = ahead
         d.drag(d.cell_pos(x - 1, y), d.cell_pos(x + 1, y))  # a wall across its way
-        assert not app.doc.grid.is_free(x, y)
+        assert not app.document.doc.grid.is_free(x, y)
         while not e.done and time.monotonic() < end + 30:
             d.frames(1, dt=1 / 30)
         assert e.report.reached and e.report.collisions == 0

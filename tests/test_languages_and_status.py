@@ -163,10 +163,10 @@ def test_planning_shows_before_the_result_and_no_path_says_why():
         app.status_line.log.clear()
         d.click(app.panel.find)
         assert list(app.status_line.log)[-2:] == ["planning", "path_found"]
-        gx, gy = app.doc.goal
+        gx, gy = app.document.doc.goal
         ring = [(gx + dx, gy + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if (dx, dy) != (0, 0)]
         for x, y in ring:  # wall the goal in, one stroke a cell (a click on a wall erases it)
-            if app.doc.grid.is_free(x, y):
+            if app.document.doc.grid.is_free(x, y):
                 d.click_at(d.cell_pos(x, y))
         assert app.status == "no path: goal is in another connected region" and app.status_error
         d.click_at(d.cell_pos(gx - 1, gy), button=3)  # open it again: the message goes at once
@@ -178,18 +178,18 @@ def test_planning_shows_before_the_result_and_no_path_says_why():
 def test_markers_drag_in_view_mode_and_a_drop_on_a_wall_is_refused_visibly():
     app, d = make()
     try:
-        app.find_path()
+        app.plans.find_path()
         d.key(pygame.K_e)  # view mode: the markers still drag
-        assert not app.edit_mode
-        sx, sy = app.doc.start
-        g = app.doc.grid
+        assert not app.editor.edit_mode
+        sx, sy = app.document.doc.start
+        g = app.document.doc.grid
         wall = next((x, sy) for x in range(sx + 1, g.width) if not g.is_free(x, sy))
         d.drag(d.cell_pos(sx, sy), d.cell_pos(*wall), steps=3 * (wall[0] - sx))
-        assert app.doc.start == (wall[0] - 1, sy)  # the last free cell it passed
+        assert app.document.doc.start == (wall[0] - 1, sy)  # the last free cell it passed
         assert app.status_error
         assert app.status == f"the start cannot be on a wall: it stays at {wall[0] - 1},{sy}"
-        assert app.result is not None and app.result.found  # and it re-planned from there
-        assert app.dirty_map and app.history.undos
+        assert app.plans.result is not None and app.plans.result.found  # and it re-planned from there
+        assert app.document.dirty and app.document.history.undos
     finally:
         app.close()
 
@@ -211,12 +211,13 @@ def test_a_and_d_turn_at_the_turn_speed_not_the_drive_speed(robot_sim):
         slider = app.panel.turn
         knob = slider.sliding_button.rect.center
         d.drag(knob, (slider.rect.left + 25, knob[1]))  # towards the slow end
-        assert app.turn_speed < 0.8 and shown(app.panel.captions[slider]) == f"Turn {app.turn_speed:.1f}"
+        turn = app.robot_panel.turn_speed
+        assert turn < 0.8 and shown(app.panel.captions[slider]) == f"Turn {turn:.1f}"
         d.click_at(d.cell_pos(20, 20))
         d.key(pygame.K_a, up=False)
-        assert wait_frames(d, lambda: watcher.wheel_speeds()[1] > app.turn_speed * 0.7, 3)
+        assert wait_frames(d, lambda: watcher.wheel_speeds()[1] > app.robot_panel.turn_speed * 0.7, 3)
         left, right = watcher.wheel_speeds()
-        assert right == pytest.approx(app.turn_speed, abs=0.3) and left < 0
+        assert right == pytest.approx(app.robot_panel.turn_speed, abs=0.3) and left < 0
         d.key_up(pygame.K_a)
         d.key(pygame.K_w, up=False)  # W still drives at the drive speed (0.8 x 6 rad/s)
         assert wait_frames(d, lambda: min(watcher.wheel_speeds()) > 4.0, 3)

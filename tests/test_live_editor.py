@@ -19,21 +19,21 @@ def make(path="maps/m02.json") -> tuple[App, Driver]:
     app = App(path, save_on_close=False, ask_on_close=False)
     d = Driver(app)
     d.frames(2)
-    app.find_path()
+    app.plans.find_path()
     return app, d
 
 
 def test_a_stroke_replans_when_it_ends_and_the_old_path_never_lingers():
     app, d = make()
     try:
-        old = list(app.result.path)
+        old = list(app.plans.result.path)
         x, y = old[len(old) // 2]
         d.press(d.cell_pos(x - 1, y - 1))
         d.move(d.cell_pos(x + 1, y + 1), buttons=(1, 0, 0))
-        assert app.result is None  # mid-stroke: no stale path on screen
+        assert app.plans.result is None  # mid-stroke: no stale path on screen
         d.release(d.cell_pos(x + 1, y + 1))
-        assert app.result is not None and app.result.found
-        assert (x, y) not in app.result.path and "path found" in app.status
+        assert app.plans.result is not None and app.plans.result.found
+        assert (x, y) not in app.plans.result.path and "path found" in app.status
     finally:
         app.close()
 
@@ -41,12 +41,12 @@ def test_a_stroke_replans_when_it_ends_and_the_old_path_never_lingers():
 def test_dragging_a_marker_replans_live():
     app, d = make()
     try:
-        gx, gy = app.doc.goal
-        target = next((gx - k, gy) for k in range(3, 12) if app.doc.grid.is_free(gx - k, gy))
+        gx, gy = app.document.doc.goal
+        target = next((gx - k, gy) for k in range(3, 12) if app.document.doc.grid.is_free(gx - k, gy))
         d.press(d.cell_pos(gx, gy))
         d.move(d.cell_pos(*target), buttons=(1, 0, 0))
-        assert app.doc.goal == target
-        assert app.result.found and app.result.path[-1] == target  # before the release
+        assert app.document.doc.goal == target
+        assert app.plans.result.found and app.plans.result.path[-1] == target  # before the release
         d.release(d.cell_pos(*target))
     finally:
         app.close()
@@ -83,7 +83,7 @@ def test_legend_markers_and_l_toggles_the_legend():
         assert app.screen.get_at((area.x + 20, area.bottom - 20))[:3] == corner
         # campus256 cells are ~3 px here: the start marker stays at least 9 px wide
         assert app.view.scale < 4
-        sx, sy = app.view.to_screen(app.doc.start[0] + 0.5, app.doc.start[1] + 0.5)
+        sx, sy = app.view.to_screen(app.document.doc.start[0] + 0.5, app.document.doc.start[1] + 0.5)
         assert app.screen.get_at((round(sx) + 2, round(sy)))[:3] == C.START  # a 3 px cell ends at +1.5
     finally:
         app.close()
@@ -95,8 +95,8 @@ def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
         connect(d, app, robot_sim)
         # robot-sim's robot starts at the origin, in m02's corner wall: it is put on the start
         assert wait_frames(d, lambda: "robot_placed" in app.status_line.log, 5), app.status
-        assert wait_frames(d, app.pose_reported, 5)
-        t = app.telemetry
+        assert wait_frames(d, app.robot_panel.pose_reported, 5)
+        t = app.robot_panel.telemetry
         assert (t["x"], t["y"]) == pytest.approx((0.35, 1.25), abs=0.01)
         d.key(pygame.K_w, up=False)  # hold W: drive
         c = Line(robot_sim.port)
@@ -112,9 +112,9 @@ def test_esc_is_the_emergency_stop_and_the_pose_waits_for_a_report(robot_sim):
 def test_teleop_speed_slider_big_stop_lit_keys_and_link_colour(robot_sim):
     app, d = make()
     try:
-        assert app.link_colour() == (120, 120, 120)
+        assert app.robot_panel.link_colour() == (120, 120, 120)
         connect(d, app, robot_sim)
-        assert app.link_colour() == (80, 200, 90)
+        assert app.robot_panel.link_colour() == (80, 200, 90)
         c = Line(robot_sim.port)
         slider = app.panel.speed
         knob = slider.sliding_button.rect.center
@@ -160,10 +160,10 @@ def test_the_window_resizes_and_the_panel_scrolls():
 def test_octile_costs_time_scale_and_the_line_cost_readout():
     app, d = make()
     try:
-        assert app.options().d2 == 2 ** 0.5  # the default, exactly
-        base = app.result.expanded
+        assert app.plans.options().d2 == 2 ** 0.5  # the default, exactly
+        base = app.plans.result.expanded
         d.type_into(app.panel.d2, "1.0")  # an under-estimate: more expansions, same cost
-        assert app.options().d2 == 1.0 and app.result.expanded > base
+        assert app.plans.options().d2 == 1.0 and app.plans.result.expanded > base
         d.click(app.panel.shortcut)
         assert ", line " in shown(app.panel.readout[0])
         d.choose(app.panel.time_scale, "8x")
@@ -182,7 +182,7 @@ def test_the_search_animates_with_pause_step_and_speed():
     try:
         d.click(app.panel.animate)
         d.click(app.panel.find)
-        total = len(app.result.explored)
+        total = len(app.plans.result.explored)
         assert app.animation.playing and app.animation.index < total / 10  # it has just begun
         d.frames(3, dt=0.05)
         assert 0 < app.animation.index < total
@@ -192,7 +192,7 @@ def test_the_search_animates_with_pause_step_and_speed():
         assert app.animation.index == shown and "paused" in app.status
         d.key(pygame.K_n)
         assert app.animation.index == shown + 1
-        x, y = app.result.explored[shown]
+        x, y = app.plans.result.explored[shown]
         assert app.view.index[y * app.view.index_w + x] == C.I_EXPLORED
         before = app.animation.speed
         d.key(pygame.K_RIGHTBRACKET)
@@ -200,7 +200,7 @@ def test_the_search_animates_with_pause_step_and_speed():
         d.key(pygame.K_p)  # resume
         while app.animation.playing:
             d.frames(1, dt=0.5)
-        px, py = app.result.path[len(app.result.path) // 2]
+        px, py = app.plans.result.path[len(app.plans.result.path) // 2]
         assert app.view.index[py * app.view.index_w + px] == C.I_PATH  # the path, at the end
         assert "search done" in app.status and SPEEDS[app.animation.speed] > 0
     finally:

@@ -20,7 +20,7 @@ def app(m02):
 
 
 def stroke(d: Driver, app, a, b):
-    if not app.edit_mode:
+    if not app.editor.edit_mode:
         d.click(app.panel.edit)
     d.drag(d.cell_pos(*a), d.cell_pos(*b))
 
@@ -41,29 +41,30 @@ def test_the_title_marks_unsaved_edits_and_ctrl_s_saves(app, m02):
 def test_undo_and_redo_cover_strokes_markers_clear_and_new(app):
     d = Driver(app)
     d.frames(2)
-    g0 = app.doc.grid.copy()
+    g0 = app.document.doc.grid.copy()
     stroke(d, app, (12, 3), (16, 3))
-    assert not app.doc.grid.is_free(14, 3)
+    assert not app.document.doc.grid.is_free(14, 3)
     d.key(pygame.K_z, mod=CTRL)
-    assert app.doc.grid == g0
+    assert app.document.doc.grid == g0
     d.key(pygame.K_y, mod=CTRL)
-    assert not app.doc.grid.is_free(14, 3)
+    assert not app.document.doc.grid.is_free(14, 3)
     d.key(pygame.K_z, mod=CTRL)
     d.key(pygame.K_z, mod=CTRL | SHIFT)  # redo, the other way
-    assert not app.doc.grid.is_free(14, 3)
+    assert not app.document.doc.grid.is_free(14, 3)
     d.click(app.panel.set_start)
     d.click_at(d.cell_pos(2, 30))
-    assert app.doc.start == (2, 30)
+    assert app.document.doc.start == (2, 30)
     d.click(app.panel.clear_walls)
-    assert not app.doc.grid.blocked_cells()
+    assert not app.document.doc.grid.blocked_cells()
     d.click(app.panel.new_map)
-    assert (app.doc.grid.width, app.doc.grid.height) == (35, 35) and app.doc.goal == (34, 34)
+    doc = app.document.doc
+    assert (doc.grid.width, doc.grid.height) == (35, 35) and doc.goal == (34, 34)
     d.key(pygame.K_z, mod=CTRL)  # New undone: the cleared map
-    assert app.doc.grid.width == 35 and not app.doc.grid.blocked_cells()
+    assert app.document.doc.grid.width == 35 and not app.document.doc.grid.blocked_cells()
     d.key(pygame.K_z, mod=CTRL)  # Clear walls undone
-    assert app.doc.start == (2, 30) and not app.doc.grid.is_free(14, 3)
+    assert app.document.doc.start == (2, 30) and not app.document.doc.grid.is_free(14, 3)
     d.key(pygame.K_z, mod=CTRL)
-    assert app.doc.start != (2, 30)
+    assert app.document.doc.start != (2, 30)
 
 
 def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(app, m02):
@@ -94,7 +95,7 @@ def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(app, m02):
     d.quit()
     d.click({v: k for k, v in app.files.prompt_buttons.items()}["Save"])
     assert app.running and "save failed" in app.status and app.status_error
-    assert not app.doc.grid.is_free(13, 3)  # the edits are still there
+    assert not app.document.doc.grid.is_free(13, 3)  # the edits are still there
     blocker.rmdir()
     blocker.parent.rmdir()
     d.quit()
@@ -117,7 +118,7 @@ def test_save_as_through_the_file_dialog(app, m02):
     d.frames(3)
     assert target.exists() and (m02.parent / "copy.txt").exists()
     assert pygame.display.get_caption()[0] == "pathbot — copy.json"
-    assert app.doc.path == target
+    assert app.document.doc.path == target
 
 
 def test_no_save_and_autosave_flags(m02, tmp_path):
@@ -129,6 +130,6 @@ def test_no_save_and_autosave_flags(m02, tmp_path):
     (m02.parent / ".m02.txt.pending" / "x").mkdir(parents=True)
     from pathbot.app.app import App
     a = App(str(m02), save_on_close=True)
-    a.doc.grid.set_blocked(12, 3)
-    a.dirty_map = True
-    assert a.close() is False  # an autosave that fails says so (exit code 1 from run_app)
+    a.document.doc.grid.set_blocked(12, 3)
+    a.document.dirty = True
+    assert a.close() is False  # an autosave that fails says so (exit code 1 from run_window)

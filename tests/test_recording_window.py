@@ -70,7 +70,7 @@ def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(app, tmp_path):
     assert maps[0]["rows"] == maps[1]["rows"]  # no wall: only the costs changed
     grid = map_grid(maps[1])
     assert [grid.cost(x, 5) for x in range(19, 26)] == [1, 7, 7, 7, 7, 7, 1]
-    assert grid == app.doc.grid
+    assert grid == app.document.doc.grid
 
 
 def test_record_button_logs_the_robot_link_and_telemetry(app, tmp_path):
@@ -84,7 +84,8 @@ def test_record_button_logs_the_robot_link_and_telemetry(app, tmp_path):
         d.click(app.panel.send_path)
         assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
         d.click(app.panel.robot_start)
-        assert wait_frames(d, lambda: app.telemetry.get("status", {}).get("state") == "arrived", 60)
+        rp = app.robot_panel
+        assert wait_frames(d, lambda: rp.telemetry.get("status", {}).get("state") == "arrived", 60)
         wait_frames(d, lambda: False, 0.5)  # one more telemetry sample
         d.click(app.session.record_button)
     finally:

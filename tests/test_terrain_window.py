@@ -26,18 +26,18 @@ def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(app):
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
-    shortest = app.result
+    shortest = app.plans.result
     assert shortest.options.objective == "length" and "drive" in shown(app.panel.readout[2])
     d.choose(app.panel.objective, "Fastest")
     d.settle()
-    fast = app.result
+    fast = app.plans.result
     assert fast.options.objective == "time" and fast.found
     assert fast.drive_time["time"] < fast.drive_time["length"]
     for name, algorithm in (("Theta*", "theta"), ("Bidirectional A*", "bidir-astar"), ("BFS", "bfs")):
         d.choose(app.panel.objective, "Shortest")
         d.choose(app.panel.algorithm, name)
         d.settle()
-        assert app.result.algorithm == algorithm and app.result.found
+        assert app.plans.result.algorithm == algorithm and app.plans.result.found
 
 
 def test_tolerance_and_limits_from_the_panel(app):
@@ -47,14 +47,14 @@ def test_tolerance_and_limits_from_the_panel(app):
     d.settle()
     d.type_into(app.panel.tolerance, "4")
     d.settle()
-    r = app.result
-    gx, gy = app.doc.goal
+    r = app.plans.result
+    gx, gy = app.document.doc.goal
     assert r.found and r.options.tolerance == 4
     assert (r.reached[0] - gx) ** 2 + (r.reached[1] - gy) ** 2 <= 16
     d.type_into(app.panel.tolerance, "0")
     d.type_into(app.panel.max_expansions, "20")
     d.settle()
-    assert not app.result.found and app.result.reason == NoPath.SEARCH_LIMIT
+    assert not app.plans.result.found and app.plans.result.reason == NoPath.SEARCH_LIMIT
     assert "search limit" in app.status
     d.type_into(app.panel.max_expansions, "x")
     d.settle()
@@ -66,16 +66,16 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
-    before = app.result.cost
-    path = list(app.result.path)
+    before = app.plans.result.cost
+    path = list(app.plans.result.path)
     d.key(pygame.K_9, char="9")
-    assert app.terrain.level == 9 and "cost 9" in app.status
+    assert app.editor.terrain.level == 9 and "cost 9" in app.status
     a, b = path[len(path) // 3], path[2 * len(path) // 3]
     d.drag(d.cell_pos(*a), d.cell_pos(*b))
     d.settle()
-    g = app.doc.grid
+    g = app.document.doc.grid
     assert g.weighted and g.cost(*a) == 9 and g.is_free(*a)
-    r = app.result
+    r = app.plans.result
     painted = {(x, y) for y in range(g.height) for x in range(g.width) if g.cost(x, y) == 9}
     assert r.found and (r.cost > before or not painted & set(r.path))  # paid for, or walked around
     assert r.cost >= before
@@ -87,12 +87,12 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02
     assert g.cost(*a) == 1
     # undo brings the cost back; save writes the layer; it loads again
     d.key(pygame.K_z, mod=pygame.KMOD_CTRL)
-    assert app.doc.grid.cost(*a) == 9
+    assert app.document.doc.grid.cost(*a) == 9
     d.key(pygame.K_s, mod=pygame.KMOD_CTRL)
     assert (m02.parent / "m02.costs.txt").exists()
     assert load_any(m02).grid.cost(*a) == 9
     d.key(pygame.K_0, char="0")
-    assert app.terrain.level is None and "walls" in app.status
+    assert app.editor.terrain.level is None and "walls" in app.status
 
 
 def test_generate_makes_a_maze_of_the_panel_size(app):
@@ -103,13 +103,13 @@ def test_generate_makes_a_maze_of_the_panel_size(app):
     d.choose(app.panel.generator, "Maze")
     d.click(app.panel.generate)
     d.settle()
-    g = app.doc.grid
+    g = app.document.doc.grid
     assert (g.width, g.height) == (31, 21) and g.has_walls()
-    assert app.result is not None and app.result.found and app.doc.path is None
+    assert app.plans.result is not None and app.plans.result.found and app.document.doc.path is None
     first = g.to_rows()
     d.click(app.panel.generate)
     d.settle()
-    assert app.doc.grid.to_rows() != first  # a new seed each press
+    assert app.document.doc.grid.to_rows() != first  # a new seed each press
 
 
 def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
@@ -117,14 +117,14 @@ def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
-    far = app.result.cost
-    near = app.result.path[8]  # on the way: free for the body, and nearer than the goal
+    far = app.plans.result.cost
+    near = app.plans.result.path[8]  # on the way: free for the body, and nearer than the goal
     shift_click(d, near)
-    assert app.extra_goals == [near]
-    r = app.result
+    assert app.editor.extra_goals == [near]
+    r = app.plans.result
     assert r.found and r.reached == near and r.cost < far
     shift_click(d, near)
-    assert app.extra_goals == [] and app.result.reached == app.doc.goal
+    assert app.editor.extra_goals == [] and app.plans.result.reached == app.document.doc.goal
 
 
 def shift_click(d: Driver, cell) -> None:

@@ -192,7 +192,7 @@ def test_the_simulator_edits_a_thesis_map_and_saves_it_as_one(tmp_path):
     d = Driver(app)
     d.frames(2)
     d.click(app.panel.find)
-    assert app.result.found
+    assert app.plans.result.found
     d.drag(d.cell_pos(3, 0), d.cell_pos(3, 1), button=1)
     app.close()
     saved = json.loads(path.read_text())

@@ -56,7 +56,7 @@ def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
         d.click(app.panel.connect)  # the link was lost: Connect again, to the new robot-sim
         d.type_into(app.panel.port, str(sim.port))
         d.click(app.panel.connect)
-        assert wait_frames(d, lambda: app.link.connected and app.telemetry, 10), app.status
+        assert wait_frames(d, lambda: app.link.connected and app.robot_panel.telemetry, 10), app.status
         d.click(tuning.reload_b)
         assert wait_frames(d, lambda: tuning.entries and tuning.entries["pid_kp"].get_text() == "10", 60), \
             tuning.entries["pid_kp"].get_text()
@@ -93,7 +93,8 @@ def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_s
 def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robot_sim):
     d = Driver(app)
     connect(d, app, robot_sim)  # real time: the held W key outpaces the deadman
-    assert wait_frames(d, lambda: "robot_placed" in app.status_line.log or app.world_sent is False, 10)
+    assert wait_frames(d, lambda: "robot_placed" in app.status_line.log
+                       or app.robot_panel.world_sent is False, 10)
     d.choose(app.panel.faults, "left encoder dead")
     assert wait_frames(d, lambda: "fault_injected" in app.status_line.log, 60), app.status
     assert "robot-sim: encoder-dead L" in app.status
@@ -109,7 +110,8 @@ def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
     sim = RobotSim(time_scale=20.0)
     try:
         connect(d, app, sim)
-        assert wait_frames(d, lambda: "robot_placed" in app.status_line.log or app.world_sent is False, 10)
+        assert wait_frames(d, lambda: "robot_placed" in app.status_line.log
+                       or app.robot_panel.world_sent is False, 10)
         d.choose(app.panel.faults, "left radius +3 %")
         assert wait_frames(d, lambda: "fault_injected" in app.status_line.log, 60), app.status
         tuning = open_tuning(d, app)

@@ -35,7 +35,7 @@ def localized(app) -> bool:
 
 
 def state(app) -> str | None:
-    return app.telemetry.get("status", {}).get("state")
+    return app.robot_panel.telemetry.get("status", {}).get("state")
 
 
 def drive_localized(d: Driver, app, sim) -> None:
@@ -55,7 +55,7 @@ def test_connect_localizes_and_the_robot_arrives_in_truth(window_sim):
     assert len(shot.particles) > 50 and len(shot.points) > 100
     assert wait_frames(d, lambda: "localized ±" in shown(app.panel.link_state), 10)
     app.draw()
-    e, v, size = shot.estimate, app.view, app.doc.cell_size
+    e, v, size = shot.estimate, app.view, app.document.doc.cell_size
     cx, cy = (int(c) for c in v.to_screen(e.x / size, e.y / size))
     teal = sum(1 for x in range(cx - 30, cx + 30) for y in range(cy - 30, cy + 30)
                if app.screen.get_at((x, y))[:3] == (20, 150, 160))
@@ -65,7 +65,7 @@ def test_connect_localizes_and_the_robot_arrives_in_truth(window_sim):
     with RobotClient(sim.host, sim.port) as c:
         x, y, _ = c.true_pose()
         st = c.status()
-    doc = app.doc
+    doc = app.document.doc
     gx, gy = (doc.goal[0] + 0.5) * doc.cell_size, (doc.goal[1] + 0.5) * doc.cell_size
     assert math.hypot(x - gx, y - gy) <= 0.03, (x, y, gx, gy)
     assert st["collisions"] == "0" and int(st["corrections"]) > 10, st
@@ -85,7 +85,8 @@ def test_p_and_a_drag_set_the_pose_estimate(window_sim):
                        and abs(app.localization.shot.estimate.y - 2.05) < 0.3, 30)
     est = app.localization.shot.estimate
     assert est.status != "localized" or math.hypot(est.x - 2.05, est.y - 2.05) > 0.2  # nothing there fits
-    assert app.doc.grid.is_free(20, 20) and app.doc.grid.is_free(20, 21)  # the drag painted no wall
+    grid = app.document.doc.grid
+    assert grid.is_free(20, 20) and grid.is_free(20, 21)  # the drag painted no wall
 
 
 @pytest.mark.timeout(300)
@@ -96,7 +97,7 @@ def test_a_robot_carried_away_is_stopped_and_the_window_says_why(window_sim):
         c.request("simKidnap 1.7 1.75 1.0")
     assert wait_frames(d, lambda: app.status.startswith("robot lost"), 60), app.status
     assert app.status_error and "rather than drive blind" in app.status
-    assert wait_frames(d, lambda: state(app) == "stopped", 30), app.telemetry
+    assert wait_frames(d, lambda: state(app) == "stopped", 30), app.robot_panel.telemetry
     with RobotClient(sim.host, sim.port) as c:
         assert c.status()["collisions"] == "0"
 

@@ -26,17 +26,17 @@ def main() -> int:
     try:
         app.status_line.show_legend = False  # the key L: the legend would cover a corner of the map
         app.toggle_animation()  # Animate: on, so the plan plays its search
-        app.find_path()
+        app.plans.find_path()
         while app.animating:
             app.frame(dt)
         for _ in range(15):
             app.frame(dt)
-        app.start_simulation()
+        app.drive.start()
         while not app.robot.arrived:
             app.frame(dt * 2)  # the drive at twice its speed
         for _ in range(20):
             app.frame(dt)
-        app.toggle_gif()
+        app.session.toggle_gif()
         print(app.status)
     finally:
         app.close()

@@ -39,20 +39,20 @@ def main() -> int:
     app = App(str(ROOT / "maps" / "m02.json"), save_on_close=False, robot_address=("127.0.0.1", port),
               lang=args.lang)
     try:
-        app.toggle_connect()
-        app.find_path()
+        app.robot_panel.toggle_connect()
+        app.plans.find_path()
         until = time.monotonic() + 5
-        while not app.telemetry and time.monotonic() < until:
+        while not app.robot_panel.telemetry and time.monotonic() < until:
             app.frame()
-        app.send_path()
+        app.robot_panel.send_path()
         until = time.monotonic() + 5
-        while not app.sent_path and time.monotonic() < until:
+        while not app.robot_panel.sent_path and time.monotonic() < until:
             app.frame()
         app.link.call("path start", lambda c: c.path_start())
         if args.localization:
             localization_view(app)
         else:
-            app.start_simulation()
+            app.drive.start()
             for _ in range(60 * 6):
                 app.frame()
         app.screenshot(out)

@@ -2,14 +2,37 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import pygame
 
 from ..planning import Grid
+from . import colors as C
 from .lang import tr, ui
+from .terrain import TerrainBrush
 
 
-class EditMixin:
-    """Mouse handling and map edits of :class:`pathbot.app.app.App`."""
+class Editor:
+    """The map editor, a component of the window: it owns the mouse's stroke or drag, the
+    Set start / Set goal placing, the terrain brush and the Shift+click goals. Built with
+    the document, view, planner, Explore mode, disc and panel it edits for, the status line,
+    and ``forget()``, which drops what belonged to the last map (New)."""
+
+    def __init__(self, document, view, plans, explore, robot, panel, say: Callable[..., None],
+                 forget: Callable[[], None]) -> None:
+        self.document, self.view, self.plans, self.explore = document, view, plans, explore
+        self.robot, self.panel, self.say, self.forget = robot, panel, say, forget
+        self.edit_mode = True   # drag draws walls at once, as in PathFinding.js; E toggles view
+        self.placing: str | None = None     # "start" or "goal" after a Set button
+        self.dragging: str | None = None    # "start", "goal", "paint", "erase" or "pan"
+        self.last_cell: tuple[int, int] | None = None
+        self.terrain = TerrainBrush()  # walls, or a cost level (keys 0-9)
+        self.generated = 0  # Generate's seed: a new map each press
+        self.extra_goals: list[tuple[int, int]] = []  # Shift+click adds goals beside the map's
+
+    @property
+    def doc(self):
+        return self.document.doc
 
     # -- mouse: editing, markers, zoom and pan ----------------------------------------------
     def on_mouse(self, event: pygame.event.Event) -> None:
@@ -25,16 +48,16 @@ class EditMixin:
             if event.button == 1 and pygame.key.get_mods() & pygame.KMOD_SHIFT:
                 self.toggle_goal(cell)
             elif event.button == 1 and self.placing:
-                self.history.record(self.doc)
+                self.document.edit()
                 if self.place_marker(self.placing, cell):
                     self.placing = None  # on a wall or off the map: click again
             elif event.button == 1 and cell in (self.doc.start, self.doc.goal):
-                self.history.record(self.doc)  # the markers drag in any mode
+                self.document.edit()  # the markers drag in any mode
                 self.dragging = "start" if cell == self.doc.start else "goal"
             elif event.button == 2 or (event.button == 1 and not self.edit_mode):
                 self.dragging = "pan"
             elif event.button in (1, 3) and self.edit_mode:
-                self.history.record(self.doc)  # one stroke, one undo
+                self.document.edit()  # one stroke, one undo
                 g = self.doc.grid
                 on_wall = g.in_bounds(*cell) and not g.is_free(*cell)  # PathFinding.js: from a wall, erase
                 walls = self.terrain.level is None
@@ -56,10 +79,10 @@ class EditMixin:
             was = self.dragging
             self.dragging = None
             self.last_cell = None
-            if self.explorer is not None:
+            if self.explore.on:
                 pass  # Explore re-plans by itself when it senses the new walls
             elif was in ("paint", "erase", "start", "goal") and self.doc.start and self.doc.goal:
-                self.request_plan()  # after every stroke: the old path never lingers
+                self.plans.request_plan()  # after every stroke: the old path never lingers
             if was in ("start", "goal"):
                 self.check_drop(was, self.view.to_cell(event.pos))  # after the plan's own line
 
@@ -68,21 +91,21 @@ class EditMixin:
         g = self.doc.grid
         if not g.in_bounds(*cell):
             if not quiet:
-                self.set_status("off_map", error=True, which=tr("marker." + which))
+                self.say("off_map", error=True, which=tr("marker." + which))
             return False
         if not g.is_free(*cell):
             if not quiet:
-                self.set_status("on_wall", error=True, which=tr("marker." + which))
+                self.say("on_wall", error=True, which=tr("marker." + which))
             return False
         setattr(self.doc, which, cell)
-        self.dirty_map = True
+        self.document.dirty = True
         if self.doc.start and self.doc.goal:
-            self.request_plan(preview=self.dragging in ("start", "goal"))  # live while dragged
-            if self.result is not None and not self.result.found and self.dragging is None:
+            self.plans.request_plan(preview=self.dragging in ("start", "goal"))  # live while dragged
+            if self.plans.result is not None and not self.plans.result.found and self.dragging is None:
                 return True  # the status says why there is no path
         else:
             self.robot.load([self.doc.start] if self.doc.start else [])
-        self.set_status("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])
+        self.say("marker_at", which=tr("marker." + which), x=cell[0], y=cell[1])
         return True
 
     def toggle_goal(self, cell: tuple[int, int]) -> None:
@@ -90,22 +113,22 @@ class EditMixin:
         the nearest of the map's goal and these."""
         if cell in self.extra_goals:
             self.extra_goals.remove(cell)
-            self.set_status("goal_removed", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
+            self.say("goal_removed", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
         elif not self.doc.grid.is_free(*cell) or cell == self.doc.goal:
-            self.set_status("on_wall", error=True, which=tr("marker.goal"))
+            self.say("on_wall", error=True, which=tr("marker.goal"))
             return
         else:
             self.extra_goals.append(cell)
-            self.set_status("goal_added", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
+            self.say("goal_added", x=cell[0], y=cell[1], n=len(self.extra_goals) + 1)
         if self.doc.start and self.doc.goal:
-            self.request_plan()
+            self.plans.request_plan()
 
     def check_drop(self, which: str, cell: tuple[int, int]) -> None:
         """A marker let go over a wall stays on the last free cell it passed; say so."""
         at = getattr(self.doc, which)
         g = self.doc.grid
         if cell != at and g.in_bounds(*cell) and not g.is_free(*cell):
-            self.set_status("dropped_on_wall", error=True, which=tr("marker." + which),
+            self.say("dropped_on_wall", error=True, which=tr("marker." + which),
                             x=at[0], y=at[1])
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
@@ -114,7 +137,7 @@ class EditMixin:
         g = self.doc.grid
         changed = False
         for x, y in _line(a, b):
-            robot = self.explorer.pos if self.explorer is not None else None
+            robot = self.explore.explorer.pos if self.explore.on else None
             if not g.in_bounds(x, y):
                 continue
             marker = (x, y) in (self.doc.start, self.doc.goal, robot)
@@ -123,28 +146,24 @@ class EditMixin:
             changed |= self.terrain.paint(g, x, y, erase=not wall)
         if changed:
             self.explore.painted()
-            self.dirty_map = True
-            self.result = None
-            self.waypoints = []
-            self.inflated = []
-            self._update_readout()
-            self._rebuild()
+            self.document.dirty = True
+            self.plans.forget()
 
     def toggle_edit(self) -> None:
         self.edit_mode = not self.edit_mode
         self.panel.edit.set_text(ui("panel.edit_on" if self.edit_mode else "panel.edit_off"))
-        self.set_status("edit_help" if self.edit_mode else "view_help")
+        self.say("edit_help" if self.edit_mode else "view_help")
 
     def begin_placing(self, which: str) -> None:
         self.placing = which
-        self.set_status("click_to_place", which=tr("marker." + which))
+        self.say("click_to_place", which=tr("marker." + which))
 
     def clear_walls(self) -> None:
-        self.history.record(self.doc)
+        self.document.edit()
         self.doc.grid = Grid(self.doc.grid.width, self.doc.grid.height)
-        self.dirty_map = True
-        self.clear_plan()
-        self.set_status("walls_cleared")
+        self.document.dirty = True
+        self.plans.clear_plan()
+        self.say("walls_cleared")
 
     def _new_size(self) -> tuple[int, int] | None:
         try:
@@ -152,7 +171,7 @@ class EditMixin:
             if not (2 <= w <= 2048 and 2 <= h <= 2048):
                 raise ValueError
         except ValueError:
-            self.set_status("bad_new_size", error=True)
+            self.say("bad_new_size", error=True)
             return None
         return w, h
 
@@ -162,17 +181,17 @@ class EditMixin:
         if size is None:
             return
         w, h = size
-        self.history.record(self.doc)
+        self.document.edit()
         d = self.doc
         d.grid = grid or Grid(w, h)
         d.start, d.goal = (start, goal) if grid is not None else ((0, 0), (w - 1, h - 1))
         # a new map has no file: Save asks where, and never writes over the old one
         d.path, d.grid_name, d.source, d.original = None, None, "pathbot", None
-        self.dirty_map = True
-        self.reset_for_new_map()
-        self.clear_plan()
+        self.document.dirty = True
+        self.forget()
+        self.plans.clear_plan()
         self.view.fit(d.grid)
-        self.set_status("new_map", w=w, h=h)
+        self.say("new_map", w=w, h=h)
 
     def generate_map(self) -> None:
         """Generate: a maze, rooms or random map of the panel's size (a new seed each time)."""
@@ -187,7 +206,48 @@ class EditMixin:
         doc = generate(kind, *size, seed=self.generated, scale=int(2 * body) + 2)
         self.new_map(doc.grid, doc.start, doc.goal)
         if doc.start and doc.goal:
-            self.request_plan()
+            self.plans.request_plan()
+
+
+    def undo(self) -> None:
+        if self.document.undo():
+            self._after_history("undone")
+        else:
+            self.say("nothing_to_undo")
+
+    def redo(self) -> None:
+        if self.document.redo():
+            self._after_history("redone")
+        else:
+            self.say("nothing_to_redo")
+
+    def _after_history(self, what: str) -> None:
+        """After undo or redo: re-planned at once, so the path never goes missing."""
+        d, img = self.doc, self.view.image
+        if img is None or d.grid.width * d.grid.height != img.get_width() * img.get_height():
+            self.view.fit(d.grid)
+        if d.start and d.goal and self.plans.result is not None:
+            self.plans.request_plan()
+        else:
+            self.plans.clear_plan()
+        self.say(what)
+
+    def on_key(self, char: str) -> bool:
+        """A digit or W picks the brush in edit mode (True if it did)."""
+        if not self.edit_mode or not self.terrain.key(char):
+            return False
+        level = self.terrain.level
+        self.say("brush_walls" if level is None else "brush_level", level=level or 0)
+        return True
+
+    def draw(self, screen: pygame.Surface) -> None:
+        """The start and goal markers, and the Shift+click goals."""
+        for which, color in (("start", C.START), ("goal", C.GOAL)):
+            cell = getattr(self.doc, which)
+            if cell:
+                self.view.mark(screen, cell, color)
+        for cell in self.extra_goals:  # Shift+click: more goals, the nearest is planned to
+            self.view.mark(screen, cell, C.GOAL)
 
 
 def _line(a: tuple[int, int], b: tuple[int, int]):

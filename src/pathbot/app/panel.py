@@ -40,8 +40,13 @@ class Panel:
     def __init__(self, manager: pygame_gui.UIManager, rect: pygame.Rect, opts: PlanOptions) -> None:
         self.m = manager
         self.rect = rect
+        self.build(opts)
+
+    def build(self, opts: PlanOptions) -> None:
+        """Every widget, showing the planner options ``opts``."""
+        rect = self.rect
         # one scrolling column: when the window is shorter than the panel, it scrolls
-        self.c = UIScrollingContainer(rect, manager, allow_scroll_x=False)
+        self.c = UIScrollingContainer(rect, self.m, allow_scroll_x=False)
         self.x = 10
         self.w = rect.w - 34  # room for the scroll bar
         self.y = 8
@@ -101,6 +106,14 @@ class Panel:
         self.y += 22
         self.content_h = self.y
         self.c.set_scrollable_area_dimensions((rect.w - 24, self.y))
+
+    def rebuild(self, opts: PlanOptions) -> None:
+        """The panel again, for other planner options; the robot and size fields keep their text."""
+        keep = [(name, getattr(self, name).get_text()) for name in ("host", "port", "key", "new_w", "new_h")]
+        self.c.kill()
+        self.build(opts)
+        for name, text in keep:
+            getattr(self, name).set_text(text)
 
     def reset_faults(self) -> None:
         """The Faults menu back at its caption, so that the same fault can be picked again."""

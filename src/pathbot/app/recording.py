@@ -147,7 +147,12 @@ class SessionControls:
         self.gif_button.set_text(ui("panel.stop_gif" if self.gif is not None else "panel.gif"))
 
     def toggle_record(self, link, doc) -> bool:
-        """Start or stop the session log; True while it records."""
+        """Start or stop the session log (the buttons say which); True while it records."""
+        on = self._toggle_record(link, doc)
+        self.show_state()
+        return on
+
+    def _toggle_record(self, link, doc) -> bool:
         if self.recording.on:
             n = self.recording.rec.lines
             path = self.recording.stop(link)
@@ -162,7 +167,12 @@ class SessionControls:
         return True
 
     def toggle_gif(self) -> bool:
-        """Start the GIF, or write it; True while it records."""
+        """Start the GIF, or write it (the buttons say which); True while it records."""
+        on = self._toggle_gif()
+        self.show_state()
+        return on
+
+    def _toggle_gif(self) -> bool:
         if self.gif is not None:
             self.write_gif()
             return False

@@ -4,17 +4,40 @@ process and shown when they are ready, the readout, and the map image's layers."
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+
+import pygame
 
 from ..planning import PlanOptions, PlanResult, body_options
 from ..planning.travel_time import model_for, path_time
+from . import colors as C
 from .lang import tr, ui
-from .plan_worker import PlanJob
+from .plan_worker import PlanJob, PlanWorker
 
 INLINE_WAIT_S = 0.004  # a re-plan done this fast is shown in the frame that asked for it
 
 
-class PlanningMixin:
-    """Planning state and actions of :class:`pathbot.app.app.App`."""
+class PlannerPanel:
+    """The planner, a component of the window: it owns the plan shown (result, waypoints,
+    inflated cells) and the planning process. Built with the panel, the document, the view,
+    the disc, the search animation and Explore mode it works with, and the window's
+    callbacks: the status line, a finished plan's recording, the Shift+click goals and
+    whether a marker is being dragged."""
+
+    def __init__(self, panel, document, view, robot, animation, explore, say: Callable[..., None],
+                 on_plan: Callable, extra_goals: Callable[[], list], dragging: Callable[[], bool]) -> None:
+        self.panel, self.document, self.view, self.robot = panel, document, view, robot
+        self.animation, self.explore = animation, explore
+        self.say, self.on_plan, self.extra_goals, self.dragging = say, on_plan, extra_goals, dragging
+        self.worker = PlanWorker()  # plans off the frame loop
+        self.result: PlanResult | None = None
+        self.waypoints: list[tuple[int, int]] = []
+        self.inflated: list[tuple[int, int]] = []
+        self.option_warning: tuple[str, dict] | None = None
+
+    @property
+    def doc(self):
+        return self.document.doc
 
     def options(self) -> PlanOptions:
         p = self.panel
@@ -77,9 +100,9 @@ class PlanningMixin:
         window's own re-plans use ``request_plan``, which never waits."""
         if not self.request_plan(preview, wait=False):
             return None
-        done = self.planner.wait(600)
+        done = self.worker.wait(600)
         if done is not None:
-            self._install(done)
+            self.install(done)
         return self.result
 
     def request_plan(self, preview: bool = False, wait: bool = True) -> bool:
@@ -89,26 +112,32 @@ class PlanningMixin:
         a plan that is done within a few milliseconds is shown in this same frame."""
         d = self.doc
         if d.start is None or d.goal is None:
-            self.set_status("need_markers", error=True)
+            self.say("need_markers", error=True)
             return False
         opts = self.options()
         if preview and opts.diagonal and opts.corner_correction:
             opts = PlanOptions(**{**opts.__dict__, "algorithm": "jps"})
         p = self.panel
-        self.planner.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
+        self.worker.submit(PlanJob(bytes(d.grid.cells), d.grid.width, d.grid.height, d.start,
                                     d.goal, opts, p.shortcut.get_state(), p.show_path.get_state(),
                                     p.show_explored.get_state(), preview,
                                     costs=bytes(d.grid.costs) if d.grid.weighted else None,
-                                    goals=tuple(g for g in self.extra_goals if d.grid.is_free(*g))))
+                                    goals=tuple(g for g in self.extra_goals() if d.grid.is_free(*g))))
         if not preview:
-            self.set_status("planning")
+            self.say("planning")
         if wait:
-            done = self.planner.wait(INLINE_WAIT_S)
+            done = self.worker.wait(INLINE_WAIT_S)
             if done is not None:
-                self._install(done)
+                self.install(done)
         return True
 
-    def _install(self, done) -> None:
+    def update(self) -> None:
+        """Each frame: show a plan the worker finished since the last one."""
+        done = self.worker.take()
+        if done is not None:
+            self.install(done)
+
+    def install(self, done) -> None:
         """Show a finished plan: result, waypoints, inflated cells, status, readout, image."""
         d, r, preview = self.doc, done.result, done.job.preview
         opts = r.options
@@ -118,40 +147,55 @@ class PlanningMixin:
         self.waypoints = done.waypoints
         if r.found:
             if not preview:
-                self.session.recording.on_plan(r, self.waypoints, d.cell_size)
+                self.on_plan(r, self.waypoints, d.cell_size)
                 notes = [r.note] if r.note else []
                 if opts.body:  # say which plan is shown: the robot's, or the grid's
                     notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
-                self.set_status("path_found", n=len(self.waypoints),
+                self.say("path_found", n=len(self.waypoints),
                                 note=f" ({'; '.join(notes)})" if notes else "")
         elif r.narrow:
             (x, y), width = r.narrow
             size = d.cell_size
-            self.set_status("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
+            self.say("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
                             need=f"{2 * opts.inflation * size:.2f}")
         else:
-            self.set_status("no_path", error=True, reason=reason_text(r.reason))
+            self.say("no_path", error=True, reason=reason_text(r.reason))
         if self.option_warning:
-            self.set_status(self.option_warning[0], error=True, **self.option_warning[1])
+            self.say(self.option_warning[0], error=True, **self.option_warning[1])
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
-        self._update_readout()
-        if self.animation.on and self.dragging is None and not preview:
+        self.update_readout()
+        if self.animation.on and not self.dragging() and not preview:
             # a drag re-plans live: no replay until it ends
             self.animation.start(self.result)
         else:
             self.animation.drop()
-            if self.explorer is None:
+            if not self.explore.on:
                 self.view.show_index(done.index, d.grid.width)
 
     def clear_plan(self) -> None:
+        """No plan: the disc back on the start."""
+        self.forget()
+        self.robot.load([self.doc.start] if self.doc.start else [])
+
+    def forget(self) -> None:
+        """The plan shown is gone (the map under it changed)."""
         self.result = None
         self.waypoints = []
         self.inflated = []
-        self.robot.load([self.doc.start] if self.doc.start else [])
-        self._update_readout()
-        self._rebuild()
+        self.update_readout()
+        self.rebuild()
 
-    def _update_readout(self) -> None:
+    def on_option_changed(self, element) -> None:
+        """A planner option changed in the panel: re-plan so the change shows at once."""
+        p = self.panel
+        if element is p.time_scale:
+            self.say("time_scale", scale=f"{p.time_scale_value():g}")
+        elif element in (p.show_path, p.show_explored):
+            self.rebuild()
+        elif self.result is not None:
+            self.request_plan()
+
+    def update_readout(self) -> None:
         r = self.result
         lines: list[tuple[str, dict]] = [("", {})] * 3
         if r is not None and r.found:
@@ -172,14 +216,25 @@ class PlanningMixin:
             lab.set_text(ui(name) if name else "",
                          text_kwargs={k: str(v) for k, v in values.items()})
 
-    def _rebuild(self) -> None:
-        if self.explorer is not None:
+    def rebuild(self) -> None:
+        """The map image again, with the plan's layers the panel asks for."""
+        if self.explore.on:
             self.explore.rebuild()
             return
         r = self.result
         explored = r.explored if r is not None and self.panel.show_explored.get_state() else []
         path = r.path if r is not None and self.panel.show_path.get_state() else []
         self.view.rebuild(self.doc.grid, self.inflated, explored, path)
+
+    def draw(self, screen: pygame.Surface) -> None:
+        """The waypoints and the line between them (Show path; not while exploring)."""
+        if len(self.waypoints) < 2 or not self.panel.show_path.get_state() or self.explore.on:
+            return
+        s = self.view.scale
+        pts = [self.view.to_screen(x + 0.5, y + 0.5) for x, y in self.waypoints]
+        pygame.draw.lines(screen, C.WAYPOINT, False, pts, max(1, int(s / 6)))
+        for p in pts:
+            pygame.draw.circle(screen, C.WAYPOINT, p, max(2, s / 5))
 
 
 def non_negative(text: str) -> float | None:

@@ -4,15 +4,21 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 
+import pygame
+
+from ..link import HeldDrive
 from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
 from ..link.stops import REASONS
 from ..planning import nearest_wall_point, to_metres
 from ..session.timeline import distance_to_polyline
 from ..sim.world import walls_of
+from . import colors as C
 from .colors import CONTACT
 from .lang import tr, ui, word
+from .panel import TURN_SPEED
 
 TURNS = ("turnLeft", "turnRight")
 LINK_TEXT = {"not connected": "link.not_connected", "connecting": "link.connecting",
@@ -22,12 +28,54 @@ ROBOT_NEWS = {"driving": ("robot_driving", False), "arrived": ("robot_arrived", 
               "blocked": ("robot_blocked", True), "fault": ("robot_fault", True)}
 
 
-class RobotLinkMixin:
-    """Robot-link actions and link events of :class:`pathbot.app.app.App`; the network work
-    itself runs on ``self.link`` (a LinkWorker thread)."""
+class RobotPanel:
+    """The robot panel, a component of the window: it owns the link's state as shown, the
+    robot's telemetry and reported trail, the path it was sent and the W/A/S/D drive. The
+    network work itself runs on ``link`` (a LinkWorker thread). Built with the panel, the
+    document, the planner, the localizer, the robot tools, the disc and the robot finder
+    it works with, the status line, and the link key from the command line."""
 
-    manual_speed: float | None = None  # the Speed slider's value once moved, sent on connect
-    world_sent: tuple | bool | None = None  # the map robot-sim has; False: not robot-sim
+    def __init__(self, link, panel, document, plans, localization, tools, robot, finder,
+                 say: Callable[..., None], key: bytes | None) -> None:
+        self.link, self.panel, self.document, self.plans = link, panel, document, plans
+        self.localization, self.tools, self.robot, self.finder = localization, tools, robot, finder
+        self.say, self.link_key = say, key  # from --key-file or $PATHBOT_KEY_FILE; the Key field overrides it
+        self.link_state = "not connected"  # or connecting, connected, lost
+        self.telemetry: dict = {}
+        self.reported_trail: list[tuple[float, float]] = []
+        self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
+        self.held = HeldDrive()
+        self.turn_speed = TURN_SPEED[0]  # rad/s of the wheels in an A/D turn
+        self.manual_speed: float | None = None  # the Speed slider's value once moved, sent on connect
+        self.world_sent: tuple | bool | None = None  # the map robot-sim has; False: not robot-sim
+        self.robot_seen: tuple[str, str] | None = None  # the robot's last mode and state
+
+    @property
+    def doc(self):
+        return self.document.doc
+
+    def forget(self) -> None:
+        """Another map: the last one's reported trail and sent path go."""
+        self.reported_trail = []
+        self.sent_path = []
+
+    def resync(self) -> None:
+        """robot-sim's walls are sent again with the next frame."""
+        self.world_sent = None
+
+    def update(self, sync: bool) -> None:
+        """Each frame: robot-sim's walls follow the map (``sync``: no stroke under way), a
+        robot search's end is told, a held W/A/S/D key is sent again, the drive buttons light."""
+        if sync:
+            self.sync_world()
+        found = self.finder.update()  # the end of a Find robots search
+        if found:
+            name, values = found
+            self.say(name, error=name in ("none_found", "search_failed"), **values)
+        again = self.held.due(time.monotonic())
+        if again:
+            self.send_drive(again)
+        self.light_drive_buttons()
 
     # -- the robot link ---------------------------------------------------------------------
     def toggle_connect(self) -> None:
@@ -38,14 +86,14 @@ class RobotLinkMixin:
         try:
             key = key_from_text(self.panel.key.get_text()) or self.link_key
         except KeyFileError as e:
-            self.set_status("bad_key", error=True, why=e)
+            self.say("bad_key", error=True, why=e)
             return
         try:
             port = int(self.panel.port.get_text())
             if not 0 < port < 65536:
                 raise ValueError
         except ValueError:
-            self.set_status("bad_port", error=True)
+            self.say("bad_port", error=True)
             return
         self.show_link("connecting", where=format_address(host, port))
         self.link.connect(host, port, key)
@@ -60,21 +108,21 @@ class RobotLinkMixin:
     def find_robots(self) -> None:
         """The Find robots button: an mDNS search off the frame loop (its end is told later)."""
         name, values = self.finder.start()
-        self.set_status(name, **values)
+        self.say(name, **values)
 
     def robot_call(self, name: str, fn) -> None:
         if not self.link.connected:
-            self.set_status("not_connected", error=True)
+            self.say("not_connected", error=True)
             return
         self.link.call(name, fn)
 
     def path_metres(self) -> list[tuple[float, float]]:
-        return to_metres(self.waypoints, self.doc.cell_size)
+        return to_metres(self.plans.waypoints, self.doc.cell_size)
 
     def send_path(self) -> None:
         """Send the robot's plan (its body and clearance kept off the walls); robot-sim gets
         the map as shown first."""
-        if not self.robot_plan():
+        if not self.plans.robot_plan():
             return
         points = self.path_metres()
         self.sync_world()
@@ -116,12 +164,12 @@ class RobotLinkMixin:
         self.held.sent(time.monotonic())
         if not self.link.connected:
             if cmd != "noMovment":
-                self.set_status("not_connected", error=True)
+                self.say("not_connected", error=True)
             return
         turn = self.turn_speed if cmd in TURNS else None
         self.link.call(cmd, lambda c: c.drive_manual(cmd, turn_speed=turn))
         if cmd != "noMovment":
-            self.set_status("robot_manual")
+            self.say("robot_manual")
 
     def on_link_event(self, ev) -> None:
         if self.tools.on_link_event(ev):
@@ -133,11 +181,11 @@ class RobotLinkMixin:
         elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] is False:
             self.world_sent = False  # a real robot: it has its own world
         elif ev.kind == "done" and ev.data["name"] == "world" and ev.data["result"] == "placed":
-            self.set_status("robot_placed")
+            self.say("robot_placed")
         elif ev.kind == "done" and ev.data["name"] == "send path":
-            self.sent_path = list(self.waypoints)
+            self.sent_path = list(self.plans.waypoints)
             self.reported_trail = []
-            self.set_status("path_sent", n=len(ev.data["result"]))
+            self.say("path_sent", n=len(ev.data["result"]))
         self._show_telemetry()
 
     def _on_connected(self, data: dict) -> None:
@@ -149,7 +197,7 @@ class RobotLinkMixin:
         self.localization.start(self.doc)
         where = format_address(data["host"], data["port"])
         self.show_link("connected", where=where)
-        self.set_status("connected", where=where)
+        self.say("connected", where=where)
 
     def _on_disconnected(self, data: dict) -> None:
         reason = data.get("reason", "")
@@ -159,12 +207,12 @@ class RobotLinkMixin:
         self.telemetry = {}
         self.held.cmd = None
         if lost:
-            self.set_status("link_lost", error=True, reason=reason)
+            self.say("link_lost", error=True, reason=reason)
         else:
-            self.set_status("disconnected")
+            self.say("disconnected")
 
     def _on_link_error(self, data: dict) -> None:
-        self.set_status("robot_error", error=True, message=data["message"])
+        self.say("robot_error", error=True, message=data["message"])
         if not self.link.connected:
             self.show_link("not connected")
 
@@ -200,7 +248,7 @@ class RobotLinkMixin:
         if seen is None or seen == (mode, state):
             return
         if state == "stopped" and status.get("reason") == "battery_cutoff":
-            self.set_status("robot_stopped_why", error=True, why=self.stop_words(status))
+            self.say("robot_stopped_why", error=True, why=self.stop_words(status))
             return
         if state not in ROBOT_NEWS:
             return
@@ -213,7 +261,7 @@ class RobotLinkMixin:
             name, values = "robot_blocked_at", {"x": f"{x:.2f}", "y": f"{y:.2f}"}
         elif name == "robot_fault":
             name, values = "robot_fault_why", {"why": self.stop_words(status) or "?"}
-        self.set_status(name, error=error, **values)
+        self.say(name, error=error, **values)
 
     def contact(self) -> tuple[tuple[float, float], tuple[float, float]] | None:
         """When the robot is blocked: robot-sim's true position and the wall point nearest to
@@ -244,23 +292,34 @@ class RobotLinkMixin:
         self.held.cmd = None
         if self.link.connected:
             self.link.call("stop", lambda c: c.stop())
-            self.set_status("estop", error=True)
+            self.say("estop", error=True)
         else:
-            self.set_status("estop_local")
+            self.say("estop_local")
+
+    def on_slider(self, slider) -> None:
+        """The Speed and Turn sliders."""
+        if slider is self.panel.speed:
+            self.set_manual_speed(self.panel.show_value(slider))
+        elif slider is self.panel.turn:
+            self.set_turn_speed(self.panel.show_value(slider))
+
+    def true_pose(self):
+        """robot-sim's true pose, for the tests' oracle drawing (None on a real robot)."""
+        return self.telemetry.get("true") if self.telemetry else None
 
     def set_manual_speed(self, rad_s: float) -> None:
         """The speed slider: the robot's manual drive speed (setWheelRadialSpeed)."""
         v = round(rad_s, 1)
         if self.link.connected:
             self.link.call("speed", lambda c: c.set_wheel_speed(v))
-        self.set_status("manual_speed" if self.link.connected else "manual_speed_later",
+        self.say("manual_speed" if self.link.connected else "manual_speed_later",
                         v=f"{v:.1f}")
         self.manual_speed = v
 
     def set_turn_speed(self, rad_s: float) -> None:
         """The turn slider: the wheel speed of A/D turns (sent with each turn as setSpeed)."""
         self.turn_speed = round(rad_s, 1)
-        self.set_status("turn_speed", v=f"{self.turn_speed:.1f}")
+        self.say("turn_speed", v=f"{self.turn_speed:.1f}")
 
     def light_drive_buttons(self) -> None:
         """The on-screen W/A/S/D buttons look pressed while their key is held."""
@@ -284,49 +343,62 @@ class RobotLinkMixin:
             return
         self.panel.host.set_text(robot.address)
         self.panel.port.set_text(str(robot.port))
-        self.set_status("picked", name=robot.name, where=format_address(robot.address, robot.port))
+        self.say("picked", name=robot.name, where=format_address(robot.address, robot.port))
 
     def link_colour(self) -> tuple[int, int, int]:
         """Green connected, amber connecting, red lost, grey not connected."""
         return {"connected": (80, 200, 90), "connecting": (230, 170, 40),
                 "lost": (220, 70, 60)}.get(self.link_state, (120, 120, 120))
 
-    def draw_contact(self) -> None:
+    def draw_pose(self, screen: pygame.Surface, view) -> None:
+        """The pose the robot reports, and the trail of it."""
+        t = self.telemetry
+        if not t or not self.pose_reported():
+            return
+        s, size = view.scale, self.doc.cell_size
+        if len(self.reported_trail) > 1:
+            pts = [view.to_screen(x, y) for x, y in self.reported_trail]
+            pygame.draw.lines(screen, C.REPORTED_TRAIL, False, pts, max(1, int(s / 8)))
+        cx, cy = view.to_screen(t["x"] / size, t["y"] / size)
+        r = max(4.0, 0.4 * s)
+        pygame.draw.circle(screen, C.REPORTED, (cx, cy), r, 2)
+        pygame.draw.line(screen, C.REPORTED, (cx, cy),
+                         (cx + r * math.cos(t["theta"]), cy + r * math.sin(t["theta"])), 2)
+
+    def draw_contact(self, screen: pygame.Surface, view) -> None:
         """A blocked robot: its true disc (robot-sim's) and a cross where it touched the wall."""
-        import pygame as pg
         hit = self.contact()
         if hit is None:
             return
         (cx, cy), (wx, wy) = hit
-        s = self.view.scale
-        centre = self.view.to_screen(cx, cy)
+        s = view.scale
+        centre = view.to_screen(cx, cy)
         r = max(3.0, self.doc.robot.radius / self.doc.cell_size * s)
-        pg.draw.circle(self.screen, CONTACT, centre, r, 2)
-        px, py = self.view.to_screen(wx, wy)
+        pygame.draw.circle(screen, CONTACT, centre, r, 2)
+        px, py = view.to_screen(wx, wy)
         k = max(4.0, s / 3)
-        pg.draw.line(self.screen, CONTACT, (px - k, py - k), (px + k, py + k), 3)
-        pg.draw.line(self.screen, CONTACT, (px - k, py + k), (px + k, py - k), 3)
+        pygame.draw.line(screen, CONTACT, (px - k, py - k), (px + k, py + k), 3)
+        pygame.draw.line(screen, CONTACT, (px - k, py + k), (px + k, py - k), 3)
 
-    def draw_robot_lights(self) -> None:
+    def draw_lights(self, screen: pygame.Surface, font) -> None:
         """The link state's colour, the robot's three status LEDs as it shows them, and its
         battery, red when low."""
-        import pygame
-        clip = self.screen.get_clip()
-        self.screen.set_clip(self.panel.c.rect)  # the panel may be scrolled
-        self._draw_lights(pygame)
-        self.screen.set_clip(clip)
+        clip = screen.get_clip()
+        screen.set_clip(self.panel.c.rect)  # the panel may be scrolled
+        self._draw_lights(screen, font)
+        screen.set_clip(clip)
 
-    def _draw_lights(self, pygame) -> None:
+    def _draw_lights(self, screen: pygame.Surface, font) -> None:
         lab = self.panel.link_state.rect
-        pygame.draw.circle(self.screen, self.link_colour(), (lab.x - 10, lab.centery), 6)
+        pygame.draw.circle(screen, self.link_colour(), (lab.x - 10, lab.centery), 6)
         rect = self.panel.leds_rect
         t = self.telemetry
         leds = t.get("leds") if t else None
         for i in range(3):
             centre = (rect.x + 10 + 24 * i, rect.centery)
             colour = _visible(leds[0][i]) if leds else (70, 70, 70)
-            pygame.draw.circle(self.screen, colour, centre, 8)
-            pygame.draw.circle(self.screen, (20, 20, 20), centre, 8, 1)
+            pygame.draw.circle(screen, colour, centre, 8)
+            pygame.draw.circle(screen, (20, 20, 20), centre, 8, 1)
         text, colour = tr("link.lights"), (150, 150, 150)
         if t:
             level = t["status"].get("battery_level", "unknown")
@@ -335,7 +407,7 @@ class RobotLinkMixin:
                     + (f"{battery[0]:.2f} V {battery[1]:.0f} %" if battery else tr("link.battery_unknown"))
                     + (f" {word('battery', level)}" if level in ("low", "cutoff") else ""))
             colour = (235, 70, 60) if level in ("low", "cutoff") else (200, 220, 200)
-        self.screen.blit(self.font.render(text, True, colour), (rect.x + 80, rect.y + 3))
+        screen.blit(font.render(text, True, colour), (rect.x + 80, rect.y + 3))
 
     def cross_track_error(self) -> float | None:
         """Largest distance (cells) of the reported trail from the path the robot was sent."""

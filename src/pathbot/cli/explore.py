@@ -63,10 +63,10 @@ def run(args: argparse.Namespace) -> int:
     if args.inflation is None and args.inflate_m is None:  # the robot's body and its clearance
         opts = PlanOptions(**{**opts.__dict__, "inflation": doc.robot.body(doc.cell_size)})
     if not args.headless and not args.robot:
-        from ..app.app import run_app
+        from .sim import run_window
         # walls painted while exploring are edits: closing asks before they are lost
-        return run_app(args.map, explore=(start, goal, sensor, opts), lang=args.lang,
-                       record=args.record, untitled=getattr(args, "untitled", False))
+        return run_window(args.map, explore=(start, goal, sensor, opts), lang=args.lang,
+                          record=args.record, untitled=getattr(args, "untitled", False))
     key = link_key(args) if args.robot else None
     rec = open_recorder(args, "explore")
     try:

@@ -1,0 +1,59 @@
+"""The frame loop's pace: full rate while something changes, a slow idle rate otherwise,
+and the frames' work times measured."""
+
+from __future__ import annotations
+
+import statistics
+import time
+
+import pygame
+
+IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
+IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
+
+
+class FramePacer:
+    """The pace of the window's frames, a component: it owns the clock, whether the last
+    frame changed anything, and the work time of every frame."""
+
+    def __init__(self, fps: int) -> None:
+        self.clock = pygame.time.Clock()
+        self.fps = fps
+        self.busy = True    # the last frame changed something: the next one runs at full rate
+        self.frame_times: list[float] = []
+        self.clock_s = 0.0  # the sum of the drawn frames' dt: a GIF's clock
+        self._scene: tuple = ()
+        self._drawn_at = 0.0
+        self._t0 = 0.0
+
+    def tick(self) -> float:
+        """Wait for the next frame; the real time since the last one, in seconds."""
+        real = self.clock.tick(self.fps if self.busy else IDLE_FPS) / 1000.0
+        self._t0 = time.perf_counter()
+        return real
+
+    def due(self, changed: bool, scene: tuple) -> bool:
+        """Draw this frame? Yes if something changed (``changed``, or the picture's ``scene``
+        key), and twice a second all the same."""
+        self.busy = changed or scene != self._scene
+        now = time.monotonic()
+        if not self.busy and now - self._drawn_at < IDLE_REDRAW_S:
+            return False
+        self._drawn_at, self._scene = now, scene
+        return True
+
+    def drawn(self, dt: float) -> float:
+        """A frame was drawn after ``dt`` seconds: the GIF clock, advanced."""
+        self.clock_s += dt
+        return self.clock_s
+
+    def done(self) -> None:
+        """The frame's work ends: its time is kept."""
+        self.frame_times.append(time.perf_counter() - self._t0)
+
+    def stats(self) -> tuple[float, float]:
+        """Median and 95th percentile of the frame work time, in ms (first frames skipped)."""
+        ts = sorted(self.frame_times[5:] or self.frame_times)
+        if not ts:
+            return 0.0, 0.0
+        return statistics.median(ts) * 1000, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000
