@@ -31,8 +31,8 @@ from pathbot.link.localizer import RobotLocalizer  # noqa: E402
 from pathbot.link.protocol import parse_status  # noqa: E402
 from pathbot.link.send import wait_for_end  # noqa: E402
 from pathbot.link.telemetry import TelemetrySampler  # noqa: E402
+from pathbot.maps.doc import RobotParams  # noqa: E402
 from pathbot.maps.loader import load_any  # noqa: E402
-from pathbot.maps.mapfile import RobotParams  # noqa: E402
 from pathbot.planning import inflate, plan_body, plan_waypoints, to_metres  # noqa: E402
 from pathbot.sim.world import walls_of  # noqa: E402
 

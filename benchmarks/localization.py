@@ -33,8 +33,8 @@ from arrival import component, queries  # noqa: E402
 
 from pathbot.link import RobotClient, RobotError  # noqa: E402
 from pathbot.link.localizer import RobotLocalizer  # noqa: E402
+from pathbot.maps.doc import RobotParams  # noqa: E402
 from pathbot.maps.loader import load_any  # noqa: E402
-from pathbot.maps.mapfile import RobotParams  # noqa: E402
 from pathbot.planning import inflate, plan_waypoints, to_metres  # noqa: E402
 from pathbot.sim.world import walls_of  # noqa: E402
 

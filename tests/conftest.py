@@ -88,8 +88,8 @@ def m02(tmp_path):
 # `make test-fast` runs what is not slow: the tests that drive the window, robot-sim or a
 # robot run are slow, and so is any test that allows itself more than a minute.
 SLOW_MODULES = {
-    "test_app", "test_app_link", "test_arrival", "test_battery_leds", "test_editor_second_pass",
-    "test_explore", "test_hostile_server", "test_languages_and_status", "test_leftovers",
+    "test_app", "test_app_link", "test_arrival", "test_battery_leds", "test_editor_window",
+    "test_explore", "test_hostile_server", "test_languages_and_status",
     "test_live_editor", "test_localization_link", "test_never_lose_work", "test_owner_slots",
     "test_recording_window", "test_relay", "test_replay", "test_terrain_window", "test_thesis_firmware",
     "test_thesis_maps", "test_tuning", "test_tuning_window", "test_window_localization", "test_movingai",
@@ -110,3 +110,23 @@ def pytest_collection_modifyitems(config, items) -> None:
         if item.module.__name__.rsplit(".", 1)[-1] in SLOW_MODULES or (
                 timeout is not None and timeout.args and timeout.args[0] > 60):
             item.add_marker(pytest.mark.slow)
+
+
+@pytest.fixture
+def window():
+    """Opens the real window: ``window(map, **App options)`` gives the App and a Driver that
+    posts events to it (the bundled m02 by default, never saved over). Every window it opened
+    is closed after the test, whatever happened in it."""
+    from gui import Driver
+
+    from pathbot.app.app import App
+    opened = []
+
+    def open_window(map_path=ROOT / "maps" / "m02.json", **options):
+        options.setdefault("save_on_close", False)
+        app = App(str(map_path), **options)
+        opened.append(app)
+        return app, Driver(app)
+    yield open_window
+    for app in opened:
+        app.close()

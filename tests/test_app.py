@@ -18,17 +18,8 @@ def m02(tmp_path) -> Path:
     return tmp_path / "m02.json"
 
 
-@pytest.fixture
-def app(m02):
-    from pathbot.app.app import App
-    a = App(str(m02), save_on_close=True)
-    yield a
-    if a.running is not None:
-        a.close()
-
-
-def test_find_path_and_every_option_changes_the_result(app):
-    d = Driver(app)
+def test_find_path_and_every_option_changes_the_result(window, m02):
+    app, d = window(str(m02), save_on_close=True)
     d.frames(2)
     d.click(app.panel.find)
     # the robot's plan by default: its body (0.07 m) and clearance (0.04 m) kept off the walls
@@ -72,9 +63,9 @@ def test_find_path_and_every_option_changes_the_result(app):
     assert app.view.image is not None
 
 
-def test_paint_erase_and_move_markers_then_reload_the_saved_map(app, m02):
+def test_paint_erase_and_move_markers_then_reload_the_saved_map(window, m02):
+    app, d = window(str(m02), save_on_close=True)
     from pathbot.maps.loader import load_any
-    d = Driver(app)
     d.frames(2)
     assert app.editor.edit_mode  # the editor starts ready to draw, as PathFinding.js
     g = app.document.doc.grid
@@ -104,8 +95,8 @@ def test_paint_erase_and_move_markers_then_reload_the_saved_map(app, m02):
     assert not doc.grid.is_free(12, 3) and doc.grid.is_free(15, 3)
 
 
-def test_simulation_reaches_the_goal_with_frame_time(app):
-    d = Driver(app)
+def test_simulation_reaches_the_goal_with_frame_time(window, m02):
+    app, d = window(str(m02), save_on_close=True)
     d.frames(2)
     d.click(app.panel.sim_start)
     assert app.robot.running and app.plans.result.found
@@ -122,8 +113,8 @@ def test_simulation_reaches_the_goal_with_frame_time(app):
     assert not app.robot.arrived and (app.robot.x, app.robot.y) == (3.5, 12.5)
 
 
-def test_zoom_pan_clear_and_new_map(app):
-    d = Driver(app)
+def test_zoom_pan_clear_and_new_map(window, m02):
+    app, d = window(str(m02), save_on_close=True)
     d.frames(2)
     scale = app.view.scale
     d.move(d.cell_pos(17, 17))
@@ -151,8 +142,8 @@ def test_zoom_pan_clear_and_new_map(app):
     assert app.plans.result.found and app.plans.result.cost == pytest.approx(19 * 2 ** 0.5 + 30)
 
 
-def test_no_path_and_bad_input_show_in_the_status_line(app):
-    d = Driver(app)
+def test_no_path_and_bad_input_show_in_the_status_line(window, m02):
+    app, d = window(str(m02), save_on_close=True)
     d.frames(2)
     for y in range(1, 34):  # wall off the goal's column
         app.document.doc.grid.set_blocked(26, y)

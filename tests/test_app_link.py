@@ -22,14 +22,6 @@ def wait_frames(d: Driver, pred, seconds: float) -> bool:
     return False
 
 
-@pytest.fixture
-def app():
-    from pathbot.app.app import App
-    a = App("maps/m02.json", save_on_close=False)
-    yield a
-    a.close()
-
-
 def connect(d: Driver, app, sim) -> None:
     d.type_into(app.panel.port, str(sim.port))
     d.click(app.panel.connect)
@@ -45,9 +37,9 @@ def sim4():
     sim.stop()
 
 
-def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
+def test_send_path_and_the_telemetry_marker_reaches_the_goal(window, sim4):
+    app, d = window("maps/m02.json", save_on_close=False)
     fast_sim = sim4
-    d = Driver(app)
     d.frames(2)
     connect(d, app, fast_sim)
     d.click(app.panel.find)
@@ -69,8 +61,8 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(app, sim4):
     assert "xte" in shown(app.panel.telemetry[1])
 
 
-def test_w_key_drives_and_release_stops(app, robot_sim):
-    d = Driver(app)
+def test_w_key_drives_and_release_stops(window, robot_sim):
+    app, d = window("maps/m02.json", save_on_close=False)
     d.frames(2)
     connect(d, app, robot_sim)
     d.click_at(d.cell_pos(20, 20))  # focus leaves the text entries
@@ -91,8 +83,8 @@ def test_w_key_drives_and_release_stops(app, robot_sim):
     watcher.close()
 
 
-def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
-    d = Driver(app)
+def test_killing_robot_sim_mid_drive_leaves_the_app_running(window, fast_sim):
+    app, d = window("maps/m02.json", save_on_close=False)
     d.frames(2)
     connect(d, app, fast_sim)
     d.click(app.panel.send_path)
@@ -110,8 +102,8 @@ def test_killing_robot_sim_mid_drive_leaves_the_app_running(app, fast_sim):
     assert wait_frames(d, lambda: "refused" in app.status, 5), app.status
 
 
-def test_refused_connect_shows_in_the_status_line(app):
-    d = Driver(app)
+def test_refused_connect_shows_in_the_status_line(window):
+    app, d = window("maps/m02.json", save_on_close=False)
     d.frames(2)
     d.type_into(app.panel.port, "1")
     d.click(app.panel.connect)
@@ -144,13 +136,13 @@ def test_drive_tool_headless(robot_sim):
         w.close()
 
 
-def test_the_key_field_unlocks_a_keyed_robot(app, tmp_path):
+def test_the_key_field_unlocks_a_keyed_robot(window, tmp_path):
+    app, d = window("maps/m02.json", save_on_close=False)
     from conftest import RobotSim
     key = tmp_path / "robot.key"
     key.write_text("gui key\n")
     sim = RobotSim(time_scale=4.0, extra=("--key-file", str(key)))
     try:
-        d = Driver(app)
         d.frames(2)
         d.type_into(app.panel.port, str(sim.port))
         d.type_into(app.panel.key, "not it")

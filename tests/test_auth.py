@@ -254,3 +254,46 @@ def test_the_documented_example_holds():
         seq, t, body = line.split(" ", 1)[1].split(" ", 2)
         d = "c" if line.startswith("->>") else "r"
         assert t == mac(sk, f"{d} {seq} {body}")[:16].hex() and int(seq) == i // 2
+
+
+def test_keygen_writes_a_private_random_key(tmp_path):
+    import os
+    import stat
+    a, b = tmp_path / "a.key", tmp_path / "b.key"
+    for path in (a, b):
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "keygen", str(path)],
+                           capture_output=True, text=True, timeout=60)
+        assert p.returncode == 0 and "128-bit" in p.stdout, p.stderr
+        assert stat.S_IMODE(os.stat(path).st_mode) == 0o600
+        key = path.read_text()
+        assert len(key) == 33 and key.endswith("\n") and int(key, 16) >= 0
+    assert a.read_text() != b.read_text()
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "keygen", str(a)], capture_output=True,
+                       text=True, timeout=60)
+    assert p.returncode == 2 and "exists already" in p.stderr  # never over a file
+
+
+def test_weak_key_files_are_warned_about(tmp_path, capsys):
+    import os
+
+    from pathbot.link.keys import read_key_file
+    key = tmp_path / "k"
+    key.write_text("short\n")
+    os.chmod(key, 0o644)
+    assert read_key_file(str(key)) == b"short"
+    err = capsys.readouterr().err
+    assert "can be read by other users: chmod 600" in err and "a key of 5 bytes can be guessed" in err
+    key.write_text("0123456789abcdef0123\n")
+    os.chmod(key, 0o600)
+    read_key_file(str(key))
+    assert capsys.readouterr().err == ""
+    exe = os.environ.get("ROBOT_SIM", str(ROOT / "build" / "host" / "robot-sim"))
+    os.chmod(key, 0o640)
+    sim = subprocess.Popen([exe, "--port", "0", "--quiet", "--key-file", str(key)],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    try:
+        assert sim.stdout.readline().startswith("LISTENING")
+    finally:
+        sim.terminate()
+        _, err = sim.communicate(timeout=10)
+    assert "can be read by other users" in err and "can be guessed" not in err

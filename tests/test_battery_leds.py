@@ -86,15 +86,11 @@ def test_the_client_reads_battery_leds_and_version(robot_sim):
         assert c.version()[1].isdigit()
 
 
-def test_the_robot_panel_shows_leds_and_a_red_battery(tmp_path):
-    from gui import Driver
+def test_the_robot_panel_shows_leds_and_a_red_battery(window):
     from test_app_link import connect, wait_frames
-
-    from pathbot.app.app import App
     sim = RobotSim(time_scale=4.0)
-    app = App("maps/m02.json", save_on_close=False)
+    app, d = window()
     try:
-        d = Driver(app)
         d.frames(2)
         connect(d, app, sim)
         assert wait_frames(d, lambda: app.robot_panel.telemetry.get("leds"), 3)
@@ -111,33 +107,27 @@ def test_the_robot_panel_shows_leds_and_a_red_battery(tmp_path):
         sim.stop()
 
 
-def test_find_lists_robots_and_picking_fills_the_address():
-    from gui import Driver
+def test_find_lists_robots_and_picking_fills_the_address(window):
     from test_app_link import wait_frames
 
-    from pathbot.app.app import App
     from pathbot.link.discovery import FoundRobot
-    app = App("maps/m02.json", save_on_close=False)
-    try:
-        app.finder.browse_fn = lambda timeout: [FoundRobot("pathbot", "10.1.2.3", 4444, "0.4.0", "3"),
-                                                FoundRobot("other", "::1", 3333, "0.4.0", "3")]
-        d = Driver(app)
-        d.frames(2)
-        d.click(app.panel.find_robots)
-        assert "searching" in app.status_line.log  # (this browse answers at once)
-        assert wait_frames(d, lambda: app.finder.list is not None, 5), app.status
-        assert app.status == "found 2 robot(s): pick one" and not app.status_error
-        item = app.finder.list.item_list[0]["button_element"]
-        d.click(item)
-        d.frames(3)
-        assert app.panel.host.get_text() == "10.1.2.3" and app.panel.port.get_text() == "4444"
-        assert "picked pathbot" in app.status and app.finder.window is None
-        app.finder.browse_fn = lambda timeout: []
-        d.click(app.panel.find_robots)
-        assert wait_frames(d, lambda: "no robots found" in app.status, 5)
-        assert app.status_error
-    finally:
-        app.close()
+    app, d = window("maps/m02.json", save_on_close=False)
+    app.finder.browse_fn = lambda timeout: [FoundRobot("pathbot", "10.1.2.3", 4444, "0.4.0", "3"),
+                                            FoundRobot("other", "::1", 3333, "0.4.0", "3")]
+    d.frames(2)
+    d.click(app.panel.find_robots)
+    assert "searching" in app.status_line.log  # (this browse answers at once)
+    assert wait_frames(d, lambda: app.finder.list is not None, 5), app.status
+    assert app.status == "found 2 robot(s): pick one" and not app.status_error
+    item = app.finder.list.item_list[0]["button_element"]
+    d.click(item)
+    d.frames(3)
+    assert app.panel.host.get_text() == "10.1.2.3" and app.panel.port.get_text() == "4444"
+    assert "picked pathbot" in app.status and app.finder.window is None
+    app.finder.browse_fn = lambda timeout: []
+    d.click(app.panel.find_robots)
+    assert wait_frames(d, lambda: "no robots found" in app.status, 5)
+    assert app.status_error
 
 
 NETNS_SCRIPT = textwrap.dedent("""

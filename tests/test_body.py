@@ -10,7 +10,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from test_planning import grids
 
-from pathbot.maps.mapfile import DEFAULT_CLEARANCE, RobotParams
+from pathbot.maps.doc import DEFAULT_CLEARANCE, RobotParams
 from pathbot.planning import (
     Grid,
     NoPath,

@@ -9,8 +9,8 @@ import pytest
 
 from pathbot.maps import MapError
 from pathbot.maps.costs import SWAMP_COST, WATER_COST
+from pathbot.maps.doc import MapDoc
 from pathbot.maps.loader import load_any, save_any
-from pathbot.maps.mapfile import MapDoc
 from pathbot.maps.rosmap import MAX_GREY_COST, pixel_cost
 from pathbot.planning import Grid, PlanOptions, plan
 

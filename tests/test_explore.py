@@ -83,32 +83,26 @@ def test_explore_says_unreachable_with_the_reason(tmp_path):
     assert p.returncode == 2 and "not a free cell" in p.stderr
 
 
-def test_explore_mode_goes_around_a_wall_painted_in_front_of_it():
-    from gui import Driver
+def test_explore_mode_goes_around_a_wall_painted_in_front_of_it(window):
 
-    from pathbot.app.app import App
-    app = App("maps/m02.json", save_on_close=False)
-    try:
-        d = Driver(app)
-        d.frames(2)
-        d.click(app.panel.explore)
-        e = app.explorer
-        assert e is not None and "exploring" in app.status
-        end = time.monotonic() + 20
-        while len(e.trail) < 8 and time.monotonic() < end:
-            d.frames(1, dt=1 / 30)
-        ahead = e.path[4] if len(e.path) > 4 else e.path[-1]
-        replans = e.report.replans
-        x, y = ahead
-        d.drag(d.cell_pos(x - 1, y), d.cell_pos(x + 1, y))  # a wall across its way
-        assert not app.document.doc.grid.is_free(x, y)
-        while not e.done and time.monotonic() < end + 30:
-            d.frames(1, dt=1 / 30)
-        assert e.report.reached and e.report.collisions == 0
-        assert e.report.replans > replans and (x, y) in e.known_walls()
-        assert "reached the goal" in app.status
-    finally:
-        app.close()
+    app, d = window("maps/m02.json", save_on_close=False)
+    d.frames(2)
+    d.click(app.panel.explore)
+    e = app.explorer
+    assert e is not None and "exploring" in app.status
+    end = time.monotonic() + 20
+    while len(e.trail) < 8 and time.monotonic() < end:
+        d.frames(1, dt=1 / 30)
+    ahead = e.path[4] if len(e.path) > 4 else e.path[-1]
+    replans = e.report.replans
+    x, y = ahead
+    d.drag(d.cell_pos(x - 1, y), d.cell_pos(x + 1, y))  # a wall across its way
+    assert not app.document.doc.grid.is_free(x, y)
+    while not e.done and time.monotonic() < end + 30:
+        d.frames(1, dt=1 / 30)
+    assert e.report.reached and e.report.collisions == 0
+    assert e.report.replans > replans and (x, y) in e.known_walls()
+    assert "reached the goal" in app.status
 
 
 @pytest.fixture
@@ -193,3 +187,27 @@ def test_a_scan_marks_the_cell_a_ray_stopped_in_and_nothing_at_a_corner(angle, r
     assert learned == ([] if wall is None else [(wall, True)])
     observed = {(i % 4, i // 4) for i, v in enumerate(e.observed) if v}
     assert observed == {(0, 0)} | ({wall} if wall else set())  # a corner's cells stay unseen
+
+
+@pytest.mark.parametrize("pose", ["garbage", "1 2", "1 inf 0", "nan 0 0", "1e999 0 0"])
+def test_explore_on_a_robot_with_a_malformed_pose_is_one_line(pose):
+    from fakeserver import line_server
+
+    def robot(conn, line):
+        if line == "simTruePose":
+            conn.sendall(pose.encode() + b"\n")
+        elif line == "getStatus":
+            conn.sendall(b"mode=auto state=idle collisions=0\n")
+        elif line.startswith("simScan"):
+            conn.sendall(b" ".join([b"1.0"] * 31) + b"\n")
+        else:
+            conn.sendall(b"ok\n")
+    s = line_server(robot)
+    try:
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "explore", "maps/m02.json",
+                            "--robot", s.address], cwd=ROOT, capture_output=True, text=True,
+                           timeout=60)
+    finally:
+        s.close()
+    assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr
+    assert "malformed reply" in p.stderr and "Traceback" not in p.stderr

@@ -13,6 +13,9 @@ import time
 import pytest
 from conftest import ROOT
 
+from pathbot.maps import MapError
+from pathbot.maps.loader import load_any, save_any
+
 LIMIT = 1024 ** 3
 
 
@@ -147,3 +150,30 @@ def test_tile_size_and_deep_json(tmp_path):
     d.write_text("[" * 100000 + "]" * 100000)
     r, _ = plan(d, "--start", "0,0", "--goal", "1,0")
     assert_clean_error(r, d, "nested too deeply")
+
+
+@pytest.mark.parametrize("yaml_line, pgm, message", [
+    ("negate: 2", "P2\n2 1\n255\n0 255\n", "negate must be 0 or 1, got 2"),
+    ("negate: 0", "P2\n2 1\n255\n0 -5\n", "pixel 1,0 is -5, not 0..255"),
+])
+def test_ros_maps_refuse_bad_negate_and_negative_pixels(tmp_path, yaml_line, pgm, message):
+    (tmp_path / "a.pgm").write_text(pgm)
+    y = tmp_path / "a.yaml"
+    y.write_text(f"image: a.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n{yaml_line}\n"
+                 "occupied_thresh: 0.65\nfree_thresh: 0.2\n")
+    with pytest.raises(MapError, match=message):
+        load_any(y)
+
+
+def test_a_corrupt_png_is_one_line(tmp_path):
+    good = tmp_path / "ok.png"
+    save_any(load_any(ROOT / "maps" / "m02.json"), good)
+    data = bytearray(good.read_bytes())
+    for name, bad in (("crc", data[:30] + bytes([data[30] ^ 0xFF]) + data[31:]),  # IHDR's CRC
+                      ("cut", data[: len(data) // 2])):
+        path = tmp_path / f"{name}.png"
+        path.write_bytes(bytes(bad))
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", str(path), "--start", "1,1",
+                            "--goal", "2,2"], capture_output=True, text=True, timeout=60)
+        assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr  # ours alone, no libpng's
+        assert "corrupt PNG" in p.stderr and "libpng" not in p.stderr

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
-from pathbot.inputs import InputError, read_input
+from pathbot.files import InputError, read_input
 
 
 def finishes(fn, seconds: float = 10.0) -> tuple[bool, str]:

@@ -81,12 +81,11 @@ def widgets(app):
     return [s for s in app.manager.get_sprite_group().sprites() if isinstance(getattr(s, "text", None), str)]
 
 
-def test_the_polish_window_through_real_events(tmp_path):
+def test_the_polish_window_through_real_events(window, tmp_path):
     for name in ("m02.json", "m02.txt"):
         (tmp_path / name).write_bytes((Path("maps") / name).read_bytes())
     m = tmp_path / "m02.json"
-    app = App(str(m), lang="pl")
-    d = Driver(app)
+    app, d = window(m, lang="pl")
     try:
         d.frames(2)
         texts = [shown(w) for w in widgets(app)]
@@ -150,52 +149,45 @@ def test_lang_flag_and_the_locale_choose_the_cli_window_language():
     assert run_sim({"LC_ALL": "C"}).startswith("status: path found")
 
 
-def make(path: str = "maps/m02.json") -> tuple[App, Driver]:
-    app = App(path, save_on_close=False, ask_on_close=False)
-    d = Driver(app)
+def make(window, path: str = "maps/m02.json") -> tuple[App, Driver]:
+    app, d = window(path, ask_on_close=False)
     d.frames(2)
     return app, d
 
 
-def test_planning_shows_before_the_result_and_no_path_says_why():
-    app, d = make()
-    try:
-        app.status_line.log.clear()
-        d.click(app.panel.find)
-        assert list(app.status_line.log)[-2:] == ["planning", "path_found"]
-        gx, gy = app.document.doc.goal
-        ring = [(gx + dx, gy + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if (dx, dy) != (0, 0)]
-        for x, y in ring:  # wall the goal in, one stroke a cell (a click on a wall erases it)
-            if app.document.doc.grid.is_free(x, y):
-                d.click_at(d.cell_pos(x, y))
-        assert app.status == "no path: goal is in another connected region" and app.status_error
-        d.click_at(d.cell_pos(gx - 1, gy), button=3)  # open it again: the message goes at once
-        assert app.status.startswith("path found") and not app.status_error
-    finally:
-        app.close()
+def test_planning_shows_before_the_result_and_no_path_says_why(window):
+    app, d = make(window)
+    app.status_line.log.clear()
+    d.click(app.panel.find)
+    assert list(app.status_line.log)[-2:] == ["planning", "path_found"]
+    gx, gy = app.document.doc.goal
+    ring = [(gx + dx, gy + dy) for dx in (-1, 0, 1) for dy in (-1, 0, 1) if (dx, dy) != (0, 0)]
+    for x, y in ring:  # wall the goal in, one stroke a cell (a click on a wall erases it)
+        if app.document.doc.grid.is_free(x, y):
+            d.click_at(d.cell_pos(x, y))
+    assert app.status == "no path: goal is in another connected region" and app.status_error
+    d.click_at(d.cell_pos(gx - 1, gy), button=3)  # open it again: the message goes at once
+    assert app.status.startswith("path found") and not app.status_error
 
 
-def test_markers_drag_in_view_mode_and_a_drop_on_a_wall_is_refused_visibly():
-    app, d = make()
-    try:
-        app.plans.find_path()
-        d.key(pygame.K_e)  # view mode: the markers still drag
-        assert not app.editor.edit_mode
-        sx, sy = app.document.doc.start
-        g = app.document.doc.grid
-        wall = next((x, sy) for x in range(sx + 1, g.width) if not g.is_free(x, sy))
-        d.drag(d.cell_pos(sx, sy), d.cell_pos(*wall), steps=3 * (wall[0] - sx))
-        assert app.document.doc.start == (wall[0] - 1, sy)  # the last free cell it passed
-        assert app.status_error
-        assert app.status == f"the start cannot be on a wall: it stays at {wall[0] - 1},{sy}"
-        assert app.plans.result is not None and app.plans.result.found  # and it re-planned from there
-        assert app.document.dirty and app.document.history.undos
-    finally:
-        app.close()
+def test_markers_drag_in_view_mode_and_a_drop_on_a_wall_is_refused_visibly(window):
+    app, d = make(window)
+    app.plans.find_path()
+    d.key(pygame.K_e)  # view mode: the markers still drag
+    assert not app.editor.edit_mode
+    sx, sy = app.document.doc.start
+    g = app.document.doc.grid
+    wall = next((x, sy) for x in range(sx + 1, g.width) if not g.is_free(x, sy))
+    d.drag(d.cell_pos(sx, sy), d.cell_pos(*wall), steps=3 * (wall[0] - sx))
+    assert app.document.doc.start == (wall[0] - 1, sy)  # the last free cell it passed
+    assert app.status_error
+    assert app.status == f"the start cannot be on a wall: it stays at {wall[0] - 1},{sy}"
+    assert app.plans.result is not None and app.plans.result.found  # and it re-planned from there
+    assert app.document.dirty and app.document.history.undos
 
 
-def test_a_and_d_turn_at_the_turn_speed_not_the_drive_speed(robot_sim):
-    app, d = make()
+def test_a_and_d_turn_at_the_turn_speed_not_the_drive_speed(window, robot_sim):
+    app, d = make(window)
     watcher = RobotClient(robot_sim.host, robot_sim.port).connect()
     try:
         connect(d, app, robot_sim)

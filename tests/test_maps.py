@@ -11,8 +11,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from pathbot.maps import MapError
+from pathbot.maps.doc import MapDoc, RobotParams
 from pathbot.maps.loader import load_any, save_any
-from pathbot.maps.mapfile import MapDoc, RobotParams, save_json_map
+from pathbot.maps.mapfile import save_json_map
 from pathbot.planning import Grid
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -4,19 +4,9 @@ question, Save as, and a failed save that keeps the window open. Real events thr
 from __future__ import annotations
 
 import pygame
-import pytest
 from gui import Driver
 
 CTRL, SHIFT = pygame.KMOD_CTRL, pygame.KMOD_SHIFT
-
-
-@pytest.fixture
-def app(m02):
-    from pathbot.app.app import App
-    a = App(str(m02))
-    yield a
-    if a.running is not None:
-        a.close()
 
 
 def stroke(d: Driver, app, a, b):
@@ -25,8 +15,8 @@ def stroke(d: Driver, app, a, b):
     d.drag(d.cell_pos(*a), d.cell_pos(*b))
 
 
-def test_the_title_marks_unsaved_edits_and_ctrl_s_saves(app, m02):
-    d = Driver(app)
+def test_the_title_marks_unsaved_edits_and_ctrl_s_saves(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     assert pygame.display.get_caption()[0] == "pathbot — m02.json"
     before = (m02.parent / "m02.txt").read_text()
@@ -38,8 +28,8 @@ def test_the_title_marks_unsaved_edits_and_ctrl_s_saves(app, m02):
     assert (m02.parent / "m02.txt").read_text() != before and "saved" in app.status
 
 
-def test_undo_and_redo_cover_strokes_markers_clear_and_new(app):
-    d = Driver(app)
+def test_undo_and_redo_cover_strokes_markers_clear_and_new(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     g0 = app.document.doc.grid.copy()
     stroke(d, app, (12, 3), (16, 3))
@@ -67,8 +57,8 @@ def test_undo_and_redo_cover_strokes_markers_clear_and_new(app):
     assert app.document.doc.start != (2, 30)
 
 
-def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(app, m02):
-    d = Driver(app)
+def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     before = m02.read_text(), (m02.parent / "m02.txt").read_text()
     d.click(app.panel.new_map)  # the one click that used to overwrite the map on close
@@ -86,8 +76,8 @@ def test_closing_with_unsaved_edits_asks_and_discard_writes_nothing(app, m02):
     assert (m02.read_text(), (m02.parent / "m02.txt").read_text()) == before
 
 
-def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(app, m02):
-    d = Driver(app)
+def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     stroke(d, app, (12, 3), (14, 3))
     blocker = m02.parent / ".m02.txt.pending" / "x"
@@ -105,8 +95,8 @@ def test_save_in_the_prompt_writes_and_a_failed_save_keeps_the_window(app, m02):
     assert not load_any(m02).grid.is_free(13, 3)
 
 
-def test_save_as_through_the_file_dialog(app, m02):
-    d = Driver(app)
+def test_save_as_through_the_file_dialog(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     stroke(d, app, (12, 3), (14, 3))
     d.click(app.panel.save_as)

@@ -6,7 +6,6 @@ import time
 from pathlib import Path
 
 import pytest
-from gui import Driver
 from test_app_link import connect, wait_frames
 
 from pathbot.session import read_log
@@ -18,16 +17,13 @@ M02 = str(ROOT / "maps" / "m02.json")
 
 
 @pytest.fixture
-def app(tmp_path, monkeypatch):
-    from pathbot.app.app import App
+def opened(window, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # the buttons name their files in the current folder
-    a = App(M02, save_on_close=False, ask_on_close=False)
-    yield a
-    a.close()
+    return window(M02, ask_on_close=False)
 
 
-def test_record_button_logs_the_map_plans_edits_and_the_disc(app, tmp_path):
-    d = Driver(app)
+def test_record_button_logs_the_map_plans_edits_and_the_disc(opened, tmp_path):
+    app, d = opened
     d.frames(2)
     d.click(app.session.record_button)
     assert app.status.startswith("recording the session to pathbot-session-"), app.status
@@ -53,11 +49,11 @@ def test_record_button_logs_the_map_plans_edits_and_the_disc(app, tmp_path):
     assert s.events[-1]["kind"] == "end"
 
 
-def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(app, tmp_path):
+def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(opened, tmp_path):
     import pygame
 
     from pathbot.session.events import map_grid
-    d = Driver(app)
+    app, d = opened
     d.frames(2)
     d.click(app.session.record_button)
     log = next(tmp_path.glob("pathbot-session-*.jsonl"))
@@ -73,11 +69,11 @@ def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(app, tmp_path):
     assert grid == app.document.doc.grid
 
 
-def test_record_button_logs_the_robot_link_and_telemetry(app, tmp_path):
+def test_record_button_logs_the_robot_link_and_telemetry(opened, tmp_path):
     from conftest import RobotSim
     sim = RobotSim(time_scale=4.0)
     try:
-        d = Driver(app)
+        app, d = opened
         d.frames(2)
         d.click(app.session.record_button)
         connect(d, app, sim)
@@ -100,9 +96,9 @@ def test_record_button_logs_the_robot_link_and_telemetry(app, tmp_path):
     assert summary["arrived"] == "yes" and summary["collisions"] == "0"
 
 
-def test_gif_button_writes_a_gif_of_the_map_view(app, tmp_path):
+def test_gif_button_writes_a_gif_of_the_map_view(opened, tmp_path):
     from PIL import Image
-    d = Driver(app)
+    app, d = opened
     d.frames(2)
     d.click(app.session.gif_button)
     assert app.status.startswith("recording a GIF of the map"), app.status

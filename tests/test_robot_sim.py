@@ -9,6 +9,8 @@ import time
 
 import pytest
 
+from pathbot.link import RobotClient, RobotError
+
 
 class Line:
     """A raw line-based connection, independent of pathbot.link."""
@@ -217,3 +219,60 @@ def test_client_that_stops_reading_is_dropped(robot_sim):
         assert wait_until(lambda: status(other)["clients"] == "1", 10)
     hog.close()
 
+
+def test_sim_stats_checks_its_arguments(robot_sim):
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        assert c.request("simStats").startswith("steps=")
+        assert c.request("simStats reset").startswith("steps=")
+        for bad in ("simStats now", "simStats reset reset"):
+            with pytest.raises(RobotError, match="simStats takes nothing or reset"):
+                c.request(bad)
+
+
+def test_a_frozen_robot_sim_stops_its_motors_as_the_task_watchdog_would(robot_sim):
+    """SIGSTOP for 3 s while driving: the ESP32's task watchdog would reset the chip after 1 s;
+    robot-sim models it: the motors stop, the robot reports a fault, and it does not drive on."""
+    import math
+    import os
+    import signal
+    import time
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        c.set_deadman(0)
+        c.set_mode("manual")
+        c.drive("forward")
+        time.sleep(1.0)
+        x0, y0, _ = c.true_pose()
+        os.kill(robot_sim.proc.pid, signal.SIGSTOP)
+        time.sleep(3.0)
+        os.kill(robot_sim.proc.pid, signal.SIGCONT)
+        time.sleep(1.0)
+        st = c.status()
+        x1, y1, _ = c.true_pose()
+    assert st["state"] == "fault" and st["reason"] == "watchdog", st
+    assert int(st["late_ms"]) >= 2500, st
+    assert math.hypot(x1 - x0, y1 - y0) < 0.05  # it stopped (it drove 0.80 m before)
+
+
+def test_pipelined_scans_do_not_stall_the_control_loop(tmp_path):
+    """70 wide scans sent at once on a 100 m map while driving: the io thread is busy for a
+    while, and simulated time waits for it (lock-step), so no control step is skipped, the
+    watchdog does not trip and the robot drives on as it would have."""
+    from conftest import RobotSim
+    world = tmp_path / "big.map"
+    world.write_text("\n".join(["." * 2000] * 2000) + "\n")
+    sim = RobotSim(extra=("--map", str(world), "--cell-size", "0.05"))
+    try:
+        with RobotClient(sim.host, sim.port, timeout=30) as c:
+            c.set_pose(50, 50, 0)
+            c.set_deadman(0)
+            c.set_mode("manual")
+            c.drive("forward")
+            c.sock.sendall(b"simScan 360 360 100\n" * 70)
+            for _ in range(70):
+                assert len(c._read_line().split()) == 360
+            status, stats = c.status(), c.request("simStats")
+        assert status["state"] == "driving" and status["reason"] == "none", status
+        assert status["late_ms"] == "0"
+        assert "skipped_steps=0" in stats and "watchdog_trips=0" in stats, stats
+    finally:
+        sim.stop()

@@ -14,14 +14,14 @@ import time
 import pytest
 from conftest import ROOT
 
+from pathbot.maps.doc import MapDoc
 from pathbot.maps.loader import load_any, save_any
-from pathbot.maps.mapfile import MapDoc
 from pathbot.planning import Grid
 
 SAVER = r"""
 import sys
 from pathbot.maps.loader import load_any, save_any
-from pathbot.maps.mapfile import MapDoc
+from pathbot.maps.doc import MapDoc
 from pathbot.planning import Grid
 
 def version(n):

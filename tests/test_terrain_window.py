@@ -5,7 +5,6 @@ colours, undo and save, and Generate."""
 from __future__ import annotations
 
 import pygame
-import pytest
 from gui import Driver, shown
 
 from pathbot.app import colors as C
@@ -13,16 +12,8 @@ from pathbot.maps.loader import load_any
 from pathbot.planning import NoPath
 
 
-@pytest.fixture
-def app(m02):
-    from pathbot.app.app import App
-    a = App(str(m02))
-    yield a
-    a.close()
-
-
-def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(app):
-    d = Driver(app)
+def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
@@ -40,8 +31,8 @@ def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(app):
         assert app.plans.result.algorithm == algorithm and app.plans.result.found
 
 
-def test_tolerance_and_limits_from_the_panel(app):
-    d = Driver(app)
+def test_tolerance_and_limits_from_the_panel(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
@@ -61,8 +52,8 @@ def test_tolerance_and_limits_from_the_panel(app):
     assert app.status_error and "not 'x'" in app.status
 
 
-def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02):
-    d = Driver(app)
+def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
@@ -95,8 +86,8 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(app, m02
     assert app.editor.terrain.level is None and "walls" in app.status
 
 
-def test_generate_makes_a_maze_of_the_panel_size(app):
-    d = Driver(app)
+def test_generate_makes_a_maze_of_the_panel_size(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     d.type_into(app.panel.new_w, "31")
     d.type_into(app.panel.new_h, "21")
@@ -112,8 +103,8 @@ def test_generate_makes_a_maze_of_the_panel_size(app):
     assert app.document.doc.grid.to_rows() != first  # a new seed each press
 
 
-def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(app):
-    d = Driver(app)
+def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(window, m02):
+    app, d = window(str(m02))
     d.frames(2)
     d.click(app.panel.find)
     d.settle()

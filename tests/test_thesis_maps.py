@@ -180,16 +180,12 @@ def test_the_six_thesis_maps_load_and_plan(tmp_path):
     assert isinstance(load_any(tmp_path / "maps" / "m06.json").grid, Grid)
 
 
-def test_the_simulator_edits_a_thesis_map_and_saves_it_as_one(tmp_path):
-    from gui import Driver
-
-    from pathbot.app.app import App
+def test_the_simulator_edits_a_thesis_map_and_saves_it_as_one(window, tmp_path):
     path = thesis_project(tmp_path, grid="3111111\n1111111\n1111114\n")
     data = json.loads(path.read_text())
     data["map"]["sizeX"] = 7
     path.write_text(json.dumps(data))
-    app = App(str(path), save_on_close=True)
-    d = Driver(app)
+    app, d = window(path, save_on_close=True)
     d.frames(2)
     d.click(app.panel.find)
     assert app.plans.result.found
@@ -198,3 +194,27 @@ def test_the_simulator_edits_a_thesis_map_and_saves_it_as_one(tmp_path):
     saved = json.loads(path.read_text())
     assert saved["notes"] == "kept" and saved["pixelsPerCm"] == 5
     assert (tmp_path / "maps/data/map09.map").read_text() == "3112111\n1112111\n1111114\n"
+
+
+def test_a_thesis_map_opened_from_its_own_folder_loads(tmp_path):
+    maps = tmp_path / "maps"
+    (maps / "data").mkdir(parents=True)
+    (maps / "data" / "map02.map").write_text("1111\n1221\n1111\n")
+    (maps / "m02.json").write_text(json.dumps({
+        "pixelsPerCm": 6, "robot": {"radius": 20, "maxSpeedX": 0.15, "maxSpeedY": 0.15},
+        "map": {"sizeX": 4, "sizeY": 3, "tileSizeX": 10, "tileSizeY": 10,
+                "txtFile": "maps/data/map02.map", "startPosX": 0, "startPosY": 0,
+                "endPosX": 3, "endPosY": 2}}))
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", "m02.json", "--start", "0,0",
+                        "--goal", "3,0"], cwd=maps,
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "map        m02.json (4x3)" in p.stdout
+
+
+def test_a_relative_thesis_map_still_saves_beside_itself(tmp_path):
+    shutil.copy(ROOT / "maps" / "m02.json", tmp_path / "m.json")
+    shutil.copy(ROOT / "maps" / "m02.txt", tmp_path / "m02.txt")
+    doc = load_any(tmp_path / "m.json")
+    save_any(doc, tmp_path / "m.json")
+    assert load_any(tmp_path / "m.json").grid == doc.grid

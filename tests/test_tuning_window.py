@@ -11,13 +11,6 @@ from test_app_link import connect, wait_frames
 from pathbot.app.app import App
 
 
-@pytest.fixture
-def app():
-    a = App("maps/m02.json", save_on_close=False)
-    yield a
-    a.close()
-
-
 def open_tuning(d: Driver, app):
     d.click(app.panel.tuning_open)
     assert wait_frames(d, lambda: app.tools.tuning is not None and app.tools.tuning.entries, 60)
@@ -32,8 +25,8 @@ def step(d: Driver, app, tuning) -> dict:
     return tuning.response.metrics()
 
 
-def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
-    d = Driver(app)
+def test_tune_see_the_step_change_save_restart_and_find_it_kept(window, tmp_path):
+    app, d = window("maps/m02.json", save_on_close=False)
     sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))
     try:
         connect(d, app, sim)
@@ -67,8 +60,8 @@ def test_tune_see_the_step_change_save_restart_and_find_it_kept(app, tmp_path):
         sim.stop()
 
 
-def test_a_value_out_of_range_is_refused_in_the_window(app, fast_sim):
-    d = Driver(app)
+def test_a_value_out_of_range_is_refused_in_the_window(window, fast_sim):
+    app, d = window("maps/m02.json", save_on_close=False)
     connect(d, app, fast_sim)
     tuning = open_tuning(d, app)
     d.type_into(tuning.entries["top_speed"], "99")
@@ -76,8 +69,8 @@ def test_a_value_out_of_range_is_refused_in_the_window(app, fast_sim):
     assert app.status_error and "top_speed takes 0.5..50" in app.status
 
 
-def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_sim):
-    d = Driver(app)
+def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(window, fast_sim):
+    app, d = window("maps/m02.json", save_on_close=False)
     connect(d, app, fast_sim)
     d.click(app.panel.plots_open)
     plots = app.tools.plots
@@ -90,8 +83,8 @@ def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(app, fast_s
     assert app.tools.plots is None and app.link.fast_interval is None
 
 
-def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robot_sim):
-    d = Driver(app)
+def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(window, robot_sim):
+    app, d = window("maps/m02.json", save_on_close=False)
     connect(d, app, robot_sim)  # real time: the held W key outpaces the deadman
     assert wait_frames(d, lambda: "robot_placed" in app.status_line.log
                        or app.robot_panel.world_sent is False, 10)
@@ -105,8 +98,8 @@ def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(app, robo
     assert "left encoder gives no pulses" in shown(app.panel.link_state)
 
 
-def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(app):
-    d = Driver(app)
+def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(window):
+    app, d = window("maps/m02.json", save_on_close=False)
     sim = RobotSim(time_scale=20.0)
     try:
         connect(d, app, sim)

@@ -18,11 +18,9 @@ M02 = "maps/m02.json"
 
 
 @pytest.fixture
-def window_sim():
-    from pathbot.app.app import App
+def window_sim(window):
     sim = RobotSim(time_scale=4.0)
-    app = App(M02, save_on_close=False)
-    d = Driver(app)
+    app, d = window(M02)
     d.frames(2)
     yield app, d, sim
     app.close()
@@ -103,12 +101,10 @@ def test_a_robot_carried_away_is_stopped_and_the_window_says_why(window_sim):
 
 
 @pytest.mark.timeout(300)
-def test_no_lidar_is_said_once_and_the_link_still_works():
-    from pathbot.app.app import App
+def test_no_lidar_is_said_once_and_the_link_still_works(window):
     sim = RobotSim(time_scale=4.0, extra=("--lidar", "none"))
-    app = App(M02, save_on_close=False)
+    app, d = window(M02)
     try:
-        d = Driver(app)
         d.frames(2)
         connect(d, app, sim)
         assert wait_frames(d, lambda: app.localization.available is False, 20), app.status

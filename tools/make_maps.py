@@ -10,7 +10,8 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
 
-from pathbot.maps.mapfile import MapDoc, RobotParams, save_json_map  # noqa: E402
+from pathbot.maps.doc import MapDoc, RobotParams  # noqa: E402
+from pathbot.maps.mapfile import save_json_map  # noqa: E402
 from pathbot.planning import Grid  # noqa: E402
 
 

@@ -72,6 +72,7 @@ class App:
         self.ask_on_close = ask_on_close    # ask Save / Discard / Cancel when edits are unsaved
         self._title = ""
         self.running = True
+        self.closed = False
         self.link = LinkWorker()
         self.robot = DiscRobot()
         self.finder = RobotFinder(self.manager)
@@ -260,6 +261,9 @@ class App:
     def close(self) -> bool:
         """Save if --autosave (never otherwise), stop the robot link and leave pygame; False
         if an autosave failed (the status and stderr say why)."""
+        if self.closed:
+            return True
+        self.closed = True
         ok = True
         d = self.document
         edited = d.dirty or self.plans.options() != d.doc.options

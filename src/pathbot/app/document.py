@@ -7,8 +7,8 @@ from collections.abc import Callable
 from pathlib import Path
 
 from ..maps import MapError
+from ..maps.doc import MapDoc
 from ..maps.loader import load_any, save_any
-from ..maps.mapfile import MapDoc
 from ..planning import Grid, PlanOptions
 from .history import History
 from .lang import tr

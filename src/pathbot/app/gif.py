@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pygame
 
-from ..maps.safe_save import atomic_write
+from ..files import atomic_write
 
 MAX_FRAMES = 600  # frames kept in memory; past it every other one goes and the rate halves
 

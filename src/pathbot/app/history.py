@@ -5,7 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from ..maps.mapfile import MapDoc
+from ..maps.doc import MapDoc
 from ..planning import Grid
 
 LIMIT = 200  # snapshots kept each way

@@ -13,7 +13,6 @@ from ..planning.result import OBJECTIVES
 MAP_HELP = "map file, any format pathbot reads (default: the bundled m02.json)"
 
 
-FORMATS_CHOICES = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")
 LANG_HELP = ("the window's language: en (English) or pl (Polish); default: from the locale "
              "(LC_ALL, LC_MESSAGES, LANG), else English")
 KEY_HELP = ("file whose one line is the robot's link key (default: $PATHBOT_KEY_FILE; "

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from .args import FORMATS_CHOICES
+from ..maps.loader import FORMATS
 
 
 def add_parser(sub) -> None:
@@ -15,7 +15,7 @@ def add_parser(sub) -> None:
                                    "map_server, with a .pgm beside it), .png/.bmp (image).")
     v.add_argument("input")
     v.add_argument("output")
-    v.add_argument("--to", choices=FORMATS_CHOICES,
+    v.add_argument("--to", choices=tuple(FORMATS),
                    help="output format; 'thesis' writes the thesis app's JSON and digit grid")
     v.add_argument("--cell-size", type=float, help="metres per cell for the output")
     v.set_defaults(func=run)

@@ -74,13 +74,18 @@ def run(args: argparse.Namespace) -> int:
             from ..session import map_event
             rec.event("map", **map_event(doc))
         if args.robot:
-            from ..link.explore import explore_on_robot
-            return explore_on_robot(doc, start, goal, opts, sensor, args.robot, key, rec)
-        explorer = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size)
-        if rec is not None:
-            from ..session.events import ExploreEvents
-            ExploreEvents(rec, doc.cell_size).attach(explorer)
-        report = explorer.run()
+            from ..link.explore import ExploreError, explore_on_robot
+            try:
+                report = explore_on_robot(doc, start, goal, opts, sensor, args.robot, key, rec)
+            except ExploreError as e:
+                print(f"error: {e}", file=sys.stderr)
+                return 2
+        else:
+            explorer = Explorer(doc.grid, start, goal, opts, sensor, doc.cell_size)
+            if rec is not None:
+                from ..session.events import ExploreEvents
+                ExploreEvents(rec, doc.cell_size).attach(explorer)
+            report = explorer.run()
         for line in report.lines(doc.cell_size):
             print(line)
         return 0 if report.reached else 1

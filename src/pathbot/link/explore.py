@@ -8,7 +8,6 @@ to graze walls (8 contacts seen in one run before the correction)."""
 
 from __future__ import annotations
 
-import sys
 import time
 
 from ..planning import Cell, Grid, PlanOptions
@@ -101,10 +100,15 @@ class RobotExplorer(Explorer):
         self.report.collisions = int(c.status().get("collisions", "0"))
 
 
+class ExploreError(Exception):
+    """Exploring on the robot failed: the robot's address and why, one line."""
+
+
 def explore_on_robot(doc, start: Cell, goal: Cell, opts: PlanOptions, sensor: SensorSpec,
-                     address: tuple[str, int], key: bytes | None, recorder=None) -> int:
-    """Run the exploration against robot-sim; print the report lines; exit status. A session
-    ``recorder`` gets every command and an ``explore`` event per step."""
+                     address: tuple[str, int], key: bytes | None, recorder=None):
+    """Run the exploration against robot-sim and return its report (``ExploreReport``);
+    ExploreError if the link fails. A session ``recorder`` gets every command and an
+    ``explore`` event per step."""
     host, port = address
     c = RobotClient(host, port, timeout=5.0, key=key)
     c.tap = recorder.command if recorder is not None else None
@@ -120,11 +124,7 @@ def explore_on_robot(doc, start: Cell, goal: Cell, opts: PlanOptions, sensor: Se
             report = e.run()
             report.collisions = int(c.status().get("collisions", "0")) - base
     except LinkError as e:
-        print(f"error: {format_address(host, port)}: {e}", file=sys.stderr)
-        return 2
+        raise ExploreError(f"{format_address(host, port)}: {e}") from None
     except (ValueError, OverflowError) as e:  # a reply that is not what robot-sim answers
-        print(f"error: {format_address(host, port)}: malformed reply: {e}", file=sys.stderr)
-        return 2
-    for line in report.lines(doc.cell_size):
-        print(line)
-    return 0 if report.reached else 1
+        raise ExploreError(f"{format_address(host, port)}: malformed reply: {e}") from None
+    return report

@@ -9,7 +9,7 @@ import os
 import secrets
 import sys
 
-from ..inputs import InputError, others_can_read, read_input
+from ..files import InputError, others_can_read, read_input
 
 KEY_ENV = "PATHBOT_KEY_FILE"
 MAX_KEY_BYTES = 4096

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..files import quote
 from ..planning.grid import MAX_COST, Grid
-from .errors import MapError, quote
+from .errors import MapError
 
 # MovingAI terrain read as costs (swamp and water are slow, not walls)
 SWAMP_COST = 3

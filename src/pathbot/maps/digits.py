@@ -5,8 +5,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from ..files import quote
 from ..planning import Grid
-from .errors import MapError, check_size, quote
+from .errors import MapError
+from .reading import check_size
 
 FREE, WALL, START, GOAL, PATH = "1", "2", "3", "4", "5"
 DIGITS = frozenset("12345")

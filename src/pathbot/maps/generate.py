@@ -17,7 +17,7 @@ import random
 from collections import deque
 
 from ..planning.grid import Grid
-from .mapfile import MapDoc
+from .doc import MapDoc
 
 KINDS = ("maze", "rooms", "random")
 MAX_SIDE = 4096

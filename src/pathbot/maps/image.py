@@ -8,7 +8,8 @@ import struct
 from pathlib import Path
 
 from ..planning import Grid
-from .errors import MapError, check_size, read_bytes
+from .errors import MapError
+from .reading import check_size, read_bytes
 
 THRESHOLD = 128  # grey level of pygame.transform.grayscale (0 black .. 255 white): darker is a
 # wall; a pixel with alpha below 128 is free

@@ -2,21 +2,21 @@
 
 from __future__ import annotations
 
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from pathlib import Path
 
+from ..files import atomic_write
 from ..planning import PlanOptions
 from .digits import format_digits, looks_like_digits, parse_digits
-from .errors import MapError, decode, parse_json, read_bytes
+from .doc import MapDoc
+from .errors import MapError
 from .image import image_bytes, image_kind, load_image
-from .mapfile import MapDoc, load_json_map, parse_grid_text, save_json_map
+from .mapfile import load_json_map, parse_grid_text, save_json_map
 from .movingai import format_map, parse_map
-from .safe_save import atomic_write
+from .reading import decode, parse_json, read_bytes
 
 SNIFF = 4096
-FORMATS = ("pathbot", "thesis", "movingai", "digits", "grid", "ros", "image")
-BY_EXTENSION = {".json": "pathbot", ".map": "movingai", ".yaml": "ros", ".yml": "ros",
-                ".png": "image", ".bmp": "image", ".txt": "digits"}
 
 
 def detect(path: Path, head: bytes) -> str:
@@ -95,6 +95,59 @@ def _load_ros(path: Path, kind: str) -> MapDoc:
     return MapDoc(grid=grid, cell_size=resolution, path=path, source="ros")
 
 
+@dataclass(frozen=True)
+class Format:
+    """A format pathbot writes: its name (``convert --to``), the file endings that choose
+    it, how a map is saved in it, and whether it keeps a map's cell costs."""
+
+    name: str
+    extensions: tuple[str, ...]
+    save: Callable[[MapDoc, Path], None]
+    keeps_costs: Callable[[set[int]], bool] = lambda used: False
+
+
+def _save_text(text: Callable[[MapDoc], str]) -> Callable[[MapDoc, Path], None]:
+    return lambda doc, path: atomic_write(path, text(doc).encode("ascii"))
+
+
+def _save_thesis(doc: MapDoc, path: Path) -> None:
+    from .thesis import save_thesis_map
+    save_thesis_map(doc, path)
+
+
+def _save_image(doc: MapDoc, path: Path) -> None:
+    ext = path.suffix.lower().lstrip(".")
+    atomic_write(path, image_bytes(doc.grid, ext if ext in ("png", "bmp") else "png"))
+
+
+def _save_ros(doc: MapDoc, path: Path) -> None:
+    from .rosmap import save_ros_map
+    save_ros_map(doc.grid, doc.cell_size, path)
+
+
+def _movingai_costs(used: set[int]) -> bool:
+    from .costs import SWAMP_COST, WATER_COST
+    return used <= {1, SWAMP_COST, WATER_COST}
+
+
+def _ros_costs(used: set[int]) -> bool:
+    from .rosmap import grey_round_trips
+    return all(grey_round_trips(c) for c in used)
+
+
+# every format pathbot writes, one record each: save_any, the extensions and the CLI read it
+FORMATS = {f.name: f for f in (
+    Format("pathbot", (".json",), save_json_map, lambda used: True),
+    Format("thesis", (), _save_thesis),
+    Format("movingai", (".map",), _save_text(lambda d: format_map(d.grid)), _movingai_costs),
+    Format("digits", (".txt",), _save_text(lambda d: format_digits(d.grid, d.start, d.goal))),
+    Format("grid", (), _save_text(lambda d: "\n".join(d.grid.to_rows()) + "\n")),
+    Format("ros", (".yaml", ".yml"), _save_ros, _ros_costs),
+    Format("image", (".png", ".bmp"), _save_image),
+)}
+BY_EXTENSION = {ext: f.name for f in FORMATS.values() for ext in f.extensions}
+
+
 def output_format(doc: MapDoc, path: Path, fmt: str | None) -> str:
     """The format a save writes: ``fmt``, else the map's own when saved over itself, else
     the one the extension names."""
@@ -114,17 +167,9 @@ def output_format(doc: MapDoc, path: Path, fmt: str | None) -> str:
 
 def keeps_costs(grid, kind: str) -> bool:
     """Whether a map of ``kind`` written and read again has the same cell costs."""
-    if kind == "pathbot":
-        return True
     used = {grid.cost(x, y) for y in range(grid.height) for x in range(grid.width)
             if grid.is_free(x, y)}
-    if kind == "movingai":
-        from .costs import SWAMP_COST, WATER_COST
-        return used <= {1, SWAMP_COST, WATER_COST}
-    if kind == "ros":
-        from .rosmap import grey_round_trips
-        return all(grey_round_trips(c) for c in used)
-    return False
+    return FORMATS[kind].keeps_costs(used)
 
 
 def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
@@ -138,20 +183,4 @@ def save_any(doc: MapDoc, path: str | Path, fmt: str | None = None) -> None:
     if doc.grid.weighted and not keeps_costs(doc.grid, kind):
         raise MapError(path, f"the {kind} format cannot hold this map's cell costs: save it as .json "
                              "(or .yaml for costs up to 99) to keep them")
-    if kind == "pathbot":
-        save_json_map(doc, path)
-    elif kind == "thesis":
-        from .thesis import save_thesis_map
-        save_thesis_map(doc, path)
-    elif kind == "movingai":
-        atomic_write(path, format_map(doc.grid).encode("ascii"))
-    elif kind == "digits":
-        atomic_write(path, format_digits(doc.grid, doc.start, doc.goal).encode("ascii"))
-    elif kind == "grid":
-        atomic_write(path, ("\n".join(doc.grid.to_rows()) + "\n").encode("ascii"))
-    elif kind == "image":
-        ext = path.suffix.lower().lstrip(".")
-        atomic_write(path, image_bytes(doc.grid, ext if ext in ("png", "bmp") else "png"))
-    else:
-        from .rosmap import save_ros_map
-        save_ros_map(doc.grid, doc.cell_size, path)
+    FORMATS[kind].save(doc, path)

@@ -4,60 +4,18 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 from typing import Any
 
+from ..files import quote, read_companion, save_with_companions, sha256
 from ..planning import Grid, PlanOptions
 from .costs import format_costs, parse_costs
-from .errors import MapError, check_size, child_path, decode, parse_json, quote, read_text, real_parent
-from .safe_save import read_companion, save_with_companions, sha256
+from .doc import DEFAULT_CLEARANCE, MapDoc, RobotParams
+from .errors import MapError
+from .reading import check_size, child_path, decode, parse_json, read_bytes, read_text, real_parent
 
 WALL, FREE = "#", "."
-
-
-# The margin (m) a robot's plan keeps between its disc and the walls, beyond its radius:
-# what the odometry drifts and the follower strays on the bundled maps (README, "Arrival").
-DEFAULT_CLEARANCE = 0.04
-
-
-@dataclass
-class RobotParams:
-    """The ``robot`` section: P gain, radius (m), arrival tolerance (cells), top speed (m/s),
-    clearance (m, kept beyond the radius by every path sent to a robot)."""
-
-    speed: float = 2.0
-    radius: float = 0.0
-    tolerance: float = 0.3
-    max_speed: float = 0.5
-    sensor_rays: int = 31          # the range sensor of `pathbot explore`: rays,
-    sensor_fov: float = 180.0      # field of view in degrees,
-    sensor_range: float = 1.0      # and reach in metres
-    clearance: float = DEFAULT_CLEARANCE
-
-    def body(self, cell_size: float) -> float:
-        """The body a robot plan keeps off the walls: radius plus clearance, in cells."""
-        return (self.radius + self.clearance) / cell_size
-
-
-@dataclass
-class MapDoc:
-    """Everything a map file holds; the path is never stored, it is computed."""
-
-    grid: Grid
-    start: tuple[int, int] | None = None
-    goal: tuple[int, int] | None = None
-    cell_size: float = 0.1
-    tile_size: int = 20
-    robot: RobotParams = field(default_factory=RobotParams)
-    options: PlanOptions = field(default_factory=PlanOptions)
-    path: Path | None = None
-    grid_name: str | None = None
-    # The format the map was read in ("pathbot", "thesis", "digits", "movingai", "ros",
-    # "image"): saving to the same file writes that format again.
-    source: str = "pathbot"
-    # A thesis map's JSON as read, so that a save keeps the keys pathbot does not use.
-    original: dict | None = None
 
 
 def _line_of(text: str, key: str) -> int | None:
@@ -155,13 +113,13 @@ def load_json_map(path: str | Path, text: str | None = None, data: object = None
     r = _Fields(path, text, "robot", data.get("robot", {}))
     grid_name = m.string("grid")
     grid_path = child_path(path, grid_name, "map.grid")
-    grid = parse_grid_text(decode(read_companion(grid_path, m.obj.get("grid_sha256")), grid_path),
+    grid = parse_grid_text(decode(read_companion(grid_path, m.obj.get("grid_sha256"), read_bytes), grid_path),
                            grid_path)
     cost_name = m.obj.get("costs")
     if cost_name is not None:
         cost_name = m.string("costs")
         cost_path = child_path(path, cost_name, "map.costs")
-        parse_costs(decode(read_companion(cost_path, m.obj.get("costs_sha256")), cost_path), grid,
+        parse_costs(decode(read_companion(cost_path, m.obj.get("costs_sha256"), read_bytes), cost_path), grid,
                     cost_path)
     doc = MapDoc(grid=grid, cell_size=m.number("cell_size", 0.1, positive=True),
                  tile_size=_tile_size(m),
@@ -246,7 +204,7 @@ def map_json(doc: MapDoc, grid_name: str, grid_sha: str | None = None,
 
 def save_json_map(doc: MapDoc, path: str | Path) -> None:
     """Write the JSON and its grid text so that a kill at any instant leaves the old map or
-    the new one (safe_save)."""
+    the new one (pathbot.files)."""
     path = Path(path)
     same = doc.path is not None and doc.source == "pathbot" and doc.path.resolve() == path.resolve()
     grid_name = doc.grid_name if same and doc.grid_name else path.with_suffix(".txt").name

@@ -5,10 +5,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from ..files import atomic_write, quote
 from ..planning.grid import Grid
 from .costs import SWAMP_COST, WATER_COST
-from .errors import MapError, check_size, quote, read_text
-from .safe_save import atomic_write
+from .errors import MapError
+from .reading import check_size, read_text
 
 FREE = set(".GS")
 BLOCKED = set("@OTW")

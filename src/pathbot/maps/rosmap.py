@@ -11,9 +11,10 @@ import math
 from functools import cache
 from pathlib import Path
 
+from ..files import quote, read_companion, save_with_companions, sha256
 from ..planning import Grid
-from .errors import MapError, check_size, child_path, quote, read_bytes, read_text
-from .safe_save import read_companion, save_with_companions, sha256
+from .errors import MapError
+from .reading import check_size, child_path, read_bytes, read_text
 
 KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
 
@@ -51,7 +52,7 @@ def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
 def read_pgm(path: Path, expected_sha: str | None = None) -> tuple[int, int, int, list[int]]:
     """(width, height, maxval, pixels row by row) of a P5 (binary) or P2 (ASCII) PGM file;
     with the checksum its YAML committed, an interrupted save is finished first."""
-    data = read_companion(path, expected_sha) if expected_sha else read_bytes(path)
+    data = read_companion(path, expected_sha, read_bytes) if expected_sha else read_bytes(path)
     tokens: list[bytes] = []
     pos = 0
     while len(tokens) < 4:
@@ -197,7 +198,7 @@ def _grey_levels() -> dict[int, int]:
 
 def save_ros_map(grid: Grid, resolution: float, path: str | Path) -> None:
     """Write ``NAME.yaml`` and ``NAME.pgm`` (P5; 0 occupied, 254 free) as one crash-safe
-    pair (``safe_save``): a kill at any instant leaves the old pair or the new one."""
+    pair (``pathbot.files``): a kill at any instant leaves the old pair or the new one."""
     path = Path(path)
     pgm = path.with_suffix(".pgm")
     header = f"P5\n# pathbot\n{grid.width} {grid.height}\n255\n".encode("ascii")

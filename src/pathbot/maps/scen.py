@@ -11,9 +11,9 @@ from __future__ import annotations
 import random
 from pathlib import Path
 
+from ..files import atomic_write
 from ..planning.distance_map import distance_map
 from ..planning.grid import Grid
-from .safe_save import atomic_write
 
 BUCKET = 4.0
 

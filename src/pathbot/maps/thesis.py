@@ -10,13 +10,15 @@ import math
 from pathlib import Path
 from typing import Any
 
+from ..files import quote, read_companion, save_with_companions, sha256
 from ..planning import PlanOptions
 from .digits import format_digits, parse_digits
-from .errors import MapError, child_path, decode, quote, real_parent
-from .mapfile import MapDoc, RobotParams, _Fields, _line_of
-from .safe_save import read_companion, save_with_companions, sha256
+from .doc import MapDoc, RobotParams
+from .errors import MapError
+from .mapfile import _Fields, _line_of
+from .reading import child_path, decode, read_bytes, real_parent
 
-CHECKSUM_KEY = "pathbotGridSha256"  # map section: the grid a pathbot save wrote (safe_save)
+CHECKSUM_KEY = "pathbotGridSha256"  # map section: the grid a pathbot save wrote (pathbot.files)
 
 THESIS_FPS = 60  # the thesis app moved its disc once a frame, at 60 frames a second
 MAX_GAIN = 120.0
@@ -93,7 +95,7 @@ def _thesis_grid(path: Path, text: str, m: _Fields):
             raise MapError(path, f"map.txtFile {quote(name)} not found (looked in "
                                  f"{', '.join(str(c.parent) for c in candidates[:2])})",
                            _line_of(text, "txtFile"))
-        data = read_companion(grid_path, m.obj.get(CHECKSUM_KEY))
+        data = read_companion(grid_path, m.obj.get(CHECKSUM_KEY), read_bytes)
         grid, start, goal = parse_digits(decode(data, grid_path), grid_path)
         return grid, start, goal, grid_path, "digits"
     if "bmpFile" in m.obj:

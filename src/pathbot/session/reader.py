@@ -57,8 +57,8 @@ class Session:
 
 
 def _open_regular(path: Path):
-    """Open without blocking on a FIFO; refuse anything but a regular file (pathbot.inputs)."""
-    from ..inputs import InputError, open_input
+    """Open without blocking on a FIFO; refuse anything but a regular file (pathbot.files)."""
+    from ..files import InputError, open_input
     try:
         f = open_input(path)
     except InputError as e:

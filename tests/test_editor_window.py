@@ -1,5 +1,6 @@
-"""The editor's second pass (issue 21), each finding driven with real events: errors you
-can see, autosave that never asks, undo that keeps the plan, New without the old name."""
+"""The editor window driven with real events: a map that cannot be read, autosave that never
+asks, undo that keeps the plan, New without the old name, the close prompt, Explore while
+walls are painted, Pause and Resume, the cursor's cell and Follow, Open, the panel resized."""
 
 from __future__ import annotations
 
@@ -19,18 +20,13 @@ def md5(*paths) -> list[str]:
     return [hashlib.md5(p.read_bytes()).hexdigest() for p in paths]
 
 
-def make_app(path, **kw):
-    from pathbot.app.app import App
-    return App(str(path), **kw)
-
-
 def stroke(d: Driver, a, b):
     d.drag(d.cell_pos(*a), d.cell_pos(*b))
 
 
 # 1 -------------------------------------------------------------------------------------
 @pytest.mark.parametrize("name, why", [("nope.json", "file not found"), ("broken.json", "bad JSON")])
-def test_a_map_that_cannot_be_read_says_so_in_the_window_and_the_terminal(tmp_path, name, why):
+def test_a_map_that_cannot_be_read_says_so_in_the_window_and_the_terminal(window, tmp_path, name, why):
     path = tmp_path / name
     if name == "broken.json":
         path.write_text('{"map": {"grid": "x.txt",,}}')
@@ -39,18 +35,14 @@ def test_a_map_that_cannot_be_read_says_so_in_the_window_and_the_terminal(tmp_pa
     assert why in p.stderr and str(path) in p.stderr, p.stderr
     assert "path found" not in p.stdout
     assert f"status: could not load map: {path}" in p.stdout
-    app = make_app(path)
-    try:
-        Driver(app).frames(10)
-        assert app.status_error and why in app.status and app.plans.result is None
-    finally:
-        app.close()
+    app, d = window(path)
+    d.frames(10)
+    assert app.status_error and why in app.status and app.plans.result is None
 
 
 # 2 -------------------------------------------------------------------------------------
-def test_autosave_saves_on_close_without_asking(m02):
-    app = make_app(m02, save_on_close=True)
-    d = Driver(app)
+def test_autosave_saves_on_close_without_asking(window, m02):
+    app, d = window(m02, save_on_close=True)
     d.frames(2)
     before = md5(m02, m02.with_suffix(".txt"))
     stroke(d, (12, 3), (14, 3))
@@ -60,9 +52,8 @@ def test_autosave_saves_on_close_without_asking(m02):
     assert md5(m02, m02.with_suffix(".txt")) != before
 
 
-def test_discard_never_saves_even_with_autosave(m02):
-    app = make_app(m02, save_on_close=False)
-    d = Driver(app)
+def test_discard_never_saves_even_with_autosave(window, m02):
+    app, d = window(m02, save_on_close=False)
     d.frames(2)
     before = md5(m02, m02.with_suffix(".txt"))
     stroke(d, (12, 3), (14, 3))
@@ -77,51 +68,42 @@ def test_discard_never_saves_even_with_autosave(m02):
 
 
 # 3 -------------------------------------------------------------------------------------
-def test_undo_and_redo_keep_the_plan_and_clear_the_mark(m02):
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.key(pygame.K_SPACE)
-        assert app.plans.result.found
-        stroke(d, (12, 3), (14, 3))
-        assert pygame.display.get_caption()[0].endswith(" *")
-        d.key(pygame.K_z, mod=CTRL)
-        plans = app.plans
-        assert plans.result is not None and plans.result.found and plans.waypoints and plans.inflated
-        assert pygame.display.get_caption()[0] == "pathbot — m02.json"  # back as saved
-        assert not app.document.unsaved()
-        d.key(pygame.K_y, mod=CTRL)
-        assert app.plans.result.found and pygame.display.get_caption()[0].endswith(" *")
-        d.key(pygame.K_z, mod=CTRL)
-        app.document.open(str(m02))  # nothing to lose: Open goes ahead
-        assert app.status.startswith("opened")
-    finally:
-        app.close()
+def test_undo_and_redo_keep_the_plan_and_clear_the_mark(window, m02):
+    app, d = window(m02)
+    d.frames(2)
+    d.key(pygame.K_SPACE)
+    assert app.plans.result.found
+    stroke(d, (12, 3), (14, 3))
+    assert pygame.display.get_caption()[0].endswith(" *")
+    d.key(pygame.K_z, mod=CTRL)
+    plans = app.plans
+    assert plans.result is not None and plans.result.found and plans.waypoints and plans.inflated
+    assert pygame.display.get_caption()[0] == "pathbot — m02.json"  # back as saved
+    assert not app.document.unsaved()
+    d.key(pygame.K_y, mod=CTRL)
+    assert app.plans.result.found and pygame.display.get_caption()[0].endswith(" *")
+    d.key(pygame.K_z, mod=CTRL)
+    app.document.open(str(m02))  # nothing to lose: Open goes ahead
+    assert app.status.startswith("opened")
 
 
 # 4 -------------------------------------------------------------------------------------
-def test_new_drops_the_file_name_and_undo_brings_it_back(m02):
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.click(app.panel.new_map)
-        assert app.document.doc.path is None
-        assert pygame.display.get_caption()[0] == "pathbot — new map *"
-        before = md5(m02, m02.with_suffix(".txt"))
-        d.key(pygame.K_s, mod=CTRL)  # Save: no file yet, so nothing is written over m02
-        assert md5(m02, m02.with_suffix(".txt")) == before
-        d.key(pygame.K_z, mod=CTRL)
-        assert app.document.doc.path == m02 and not app.document.unsaved()
-    finally:
-        app.close()
+def test_new_drops_the_file_name_and_undo_brings_it_back(window, m02):
+    app, d = window(m02)
+    d.frames(2)
+    d.click(app.panel.new_map)
+    assert app.document.doc.path is None
+    assert pygame.display.get_caption()[0] == "pathbot — new map *"
+    before = md5(m02, m02.with_suffix(".txt"))
+    d.key(pygame.K_s, mod=CTRL)  # Save: no file yet, so nothing is written over m02
+    assert md5(m02, m02.with_suffix(".txt")) == before
+    d.key(pygame.K_z, mod=CTRL)
+    assert app.document.doc.path == m02 and not app.document.unsaved()
 
 
-def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(tmp_path):
-    app = make_app(ROOT / "maps" / "m02.json")
+def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(window, tmp_path):
+    app, d = window()
     app.document.doc.path = None  # as `pathbot sim` opens the bundled map
-    d = Driver(app)
     d.frames(2)
     stroke(d, (12, 3), (14, 3))
     d.quit()
@@ -137,9 +119,8 @@ def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(tmp_path):
 
 
 # 7 -------------------------------------------------------------------------------------
-def test_explore_keeps_its_plan_and_status_while_walls_are_painted(m02):
-    app = make_app(m02)
-    d = Driver(app)
+def test_explore_keeps_its_plan_and_status_while_walls_are_painted(window, m02):
+    app, d = window(m02)
     try:
         d.frames(2)
         d.click(app.panel.explore)
@@ -181,54 +162,42 @@ def test_explore_window_asks_before_losing_painted_walls(monkeypatch, m02):
 
 
 # 9 -------------------------------------------------------------------------------------
-def test_set_start_on_a_wall_waits_for_the_next_click(m02):
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        wall = next(c for c in app.document.doc.grid.blocked_cells() if 0 < c[0] < 30 and 0 < c[1] < 30)
-        d.click(app.panel.set_start)
-        d.click_at(d.cell_pos(*wall))
-        assert "wall" in app.status and app.editor.placing == "start"
-        d.click_at(d.cell_pos(20, 5))
-        assert app.document.doc.start == (20, 5) and app.document.doc.grid.is_free(20, 5)
-        assert app.editor.placing is None
-    finally:
-        app.close()
+def test_set_start_on_a_wall_waits_for_the_next_click(window, m02):
+    app, d = window(m02)
+    d.frames(2)
+    wall = next(c for c in app.document.doc.grid.blocked_cells() if 0 < c[0] < 30 and 0 < c[1] < 30)
+    d.click(app.panel.set_start)
+    d.click_at(d.cell_pos(*wall))
+    assert "wall" in app.status and app.editor.placing == "start"
+    d.click_at(d.cell_pos(20, 5))
+    assert app.document.doc.start == (20, 5) and app.document.doc.grid.is_free(20, 5)
+    assert app.editor.placing is None
 
 
-def test_pause_becomes_resume(m02):
+def test_pause_becomes_resume(window, m02):
     from gui import shown
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.click(app.panel.sim_start)
-        d.frames(10, dt=0.05)
-        d.click(app.panel.sim_pause)
-        assert not app.robot.running and shown(app.panel.sim_pause) == "Resume"
-        d.click(app.panel.sim_pause)
-        assert app.robot.running and shown(app.panel.sim_pause) == "Pause"
-    finally:
-        app.close()
+    app, d = window(m02)
+    d.frames(2)
+    d.click(app.panel.sim_start)
+    d.frames(10, dt=0.05)
+    d.click(app.panel.sim_pause)
+    assert not app.robot.running and shown(app.panel.sim_pause) == "Resume"
+    d.click(app.panel.sim_pause)
+    assert app.robot.running and shown(app.panel.sim_pause) == "Pause"
 
 
-def test_gain_k_replans_as_it_is_typed(m02):
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.key(pygame.K_SPACE)
-        assert app.plans.result.options.weight == 1
-        d.click(app.panel.gain)
-        d.key(pygame.K_END)
-        for _ in range(4):
-            d.key(pygame.K_BACKSPACE)
-        pygame.event.post(pygame.event.Event(pygame.TEXTINPUT, text="3"))
-        d.frames(3)  # no Enter
-        assert app.plans.result.options.weight == 3 and not app.plans.result.admissible
-    finally:
-        app.close()
+def test_gain_k_replans_as_it_is_typed(window, m02):
+    app, d = window(m02)
+    d.frames(2)
+    d.key(pygame.K_SPACE)
+    assert app.plans.result.options.weight == 1
+    d.click(app.panel.gain)
+    d.key(pygame.K_END)
+    for _ in range(4):
+        d.key(pygame.K_BACKSPACE)
+    pygame.event.post(pygame.event.Event(pygame.TEXTINPUT, text="3"))
+    d.frames(3)  # no Enter
+    assert app.plans.result.options.weight == 3 and not app.plans.result.admissible
 
 
 def test_the_reported_trail_is_not_the_waypoints_colour():
@@ -237,87 +206,71 @@ def test_the_reported_trail_is_not_the_waypoints_colour():
         assert sum(abs(a - b) for a, b in zip(reported, C.WAYPOINT)) > 150
 
 
-def test_the_cell_under_the_cursor_and_follow_the_robot(m02):
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.move(d.cell_pos(7, 9))
-        assert app.cursor_text() == "cell 7,9 = 0.75, 0.95 m"
-        d.move((app.view.area.right + 20, 10))
-        assert app.cursor_text() == ""
-        app.view.zoom(3.0, app.view.area.center)
-        d.key(pygame.K_c)
-        assert app.follow.on and "follows the robot" in app.status
-        d.click(app.panel.sim_start)
-        for _ in range(20):
-            d.frames(1, dt=0.1)
-            cx, cy = app.view.to_screen(app.robot.x, app.robot.y)
-            assert abs(cx - app.view.area.centerx) < 1 and abs(cy - app.view.area.centery) < 1
-        d.key(pygame.K_c)
-        assert not app.follow.on
-    finally:
-        app.close()
+def test_the_cell_under_the_cursor_and_follow_the_robot(window, m02):
+    app, d = window(m02)
+    d.frames(2)
+    d.move(d.cell_pos(7, 9))
+    assert app.cursor_text() == "cell 7,9 = 0.75, 0.95 m"
+    d.move((app.view.area.right + 20, 10))
+    assert app.cursor_text() == ""
+    app.view.zoom(3.0, app.view.area.center)
+    d.key(pygame.K_c)
+    assert app.follow.on and "follows the robot" in app.status
+    d.click(app.panel.sim_start)
+    for _ in range(20):
+        d.frames(1, dt=0.1)
+        cx, cy = app.view.to_screen(app.robot.x, app.robot.y)
+        assert abs(cx - app.view.area.centerx) < 1 and abs(cy - app.view.area.centery) < 1
+    d.key(pygame.K_c)
+    assert not app.follow.on
 
 
-def test_open_takes_the_maps_planner_options_and_drops_the_old_trail(m02, tmp_path):
+def test_open_takes_the_maps_planner_options_and_drops_the_old_trail(window, m02, tmp_path):
     import json
     data = json.loads(m02.read_text())
     data["planner"]["heuristic"] = "manhattan"
     data["planner"]["diagonal"] = False
     other = tmp_path / "other.json"
     other.write_text(json.dumps(data))
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        app.robot_panel.reported_trail = [(1.0, 1.0), (2.0, 2.0)]
-        app.document.open(str(other))
-        assert app.panel.heuristic_name() == "manhattan" and not app.panel.diagonal.get_state()
-        assert app.plans.result.options.heuristic == "manhattan" and app.robot_panel.reported_trail == []
-    finally:
-        app.close()
+    app, d = window(m02)
+    d.frames(2)
+    app.robot_panel.reported_trail = [(1.0, 1.0), (2.0, 2.0)]
+    app.document.open(str(other))
+    assert app.panel.heuristic_name() == "manhattan" and not app.panel.diagonal.get_state()
+    assert app.plans.result.options.heuristic == "manhattan" and app.robot_panel.reported_trail == []
 
 
-def test_the_link_dot_sits_left_of_the_link_text():
-    app = make_app(ROOT / "maps" / "m02.json", lang="pl")
-    try:
-        d = Driver(app)
-        d.frames(2)
-        app.robot_panel.show_link("connecting", where="[fd00:1234:5678:9abc::17]:3333")  # a long line
-        d.frames(1)
-        lab = app.panel.link_state.rect
-        text = app.screen.subsurface(lab).copy()  # where the label drew its letters
-        bg = text.get_at((0, 0))
-        xs = [x for x in range(lab.w) for y in range(lab.h) if text.get_at((x, y)) != bg]
-        dot_right = max(x for x in range(lab.x - 30, lab.x + 30)
-                        if app.screen.get_at((x, lab.centery)) == app.robot_panel.link_colour())
-        assert xs and dot_right < lab.x + min(xs)  # the dot ends before the first letter
-    finally:
-        app.close()
+def test_the_link_dot_sits_left_of_the_link_text(window):
+    app, d = window(ROOT / "maps" / "m02.json", lang="pl")
+    d.frames(2)
+    app.robot_panel.show_link("connecting", where="[fd00:1234:5678:9abc::17]:3333")  # a long line
+    d.frames(1)
+    lab = app.panel.link_state.rect
+    text = app.screen.subsurface(lab).copy()  # where the label drew its letters
+    bg = text.get_at((0, 0))
+    xs = [x for x in range(lab.w) for y in range(lab.h) if text.get_at((x, y)) != bg]
+    dot_right = max(x for x in range(lab.x - 30, lab.x + 30)
+                    if app.screen.get_at((x, lab.centery)) == app.robot_panel.link_colour())
+    assert xs and dot_right < lab.x + min(xs)  # the dot ends before the first letter
 
 
-def test_animation_speed_keys_work_before_it_plays_and_the_readout_waits(m02):
+def test_animation_speed_keys_work_before_it_plays_and_the_readout_waits(window, m02):
     from pathbot.app.animation import SPEEDS
-    app = make_app(m02)
-    d = Driver(app)
-    try:
-        d.frames(2)
-        d.click(app.panel.animate)
-        assert "[ ]" in app.status  # the keys are shown
-        speed = app.animation.speed
-        pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_RIGHTBRACKET, mod=0,
-                                             unicode="]", scancode=0))
-        d.frames(2)
-        assert app.animation.speed == speed + 1 and str(SPEEDS[speed + 1]) in app.status
-        d.key(pygame.K_SPACE)
-        d.frames(2)
-        assert app.animation.playing and all(lab.text == "" for lab in app.panel.readout)
-        while app.animation.playing:
-            d.frames(1, dt=0.1)
-        assert app.panel.readout[0].text != ""
-    finally:
-        app.close()
+    app, d = window(m02)
+    d.frames(2)
+    d.click(app.panel.animate)
+    assert "[ ]" in app.status  # the keys are shown
+    speed = app.animation.speed
+    pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=pygame.K_RIGHTBRACKET, mod=0,
+                                         unicode="]", scancode=0))
+    d.frames(2)
+    assert app.animation.speed == speed + 1 and str(SPEEDS[speed + 1]) in app.status
+    d.key(pygame.K_SPACE)
+    d.frames(2)
+    assert app.animation.playing and all(lab.text == "" for lab in app.panel.readout)
+    while app.animation.playing:
+        d.frames(1, dt=0.1)
+    assert app.panel.readout[0].text != ""
 
 
 def test_drive_tool_turns_at_the_turn_speed_and_esc_stops(robot_sim):
@@ -379,9 +332,8 @@ def test_a_thesis_digit_grid_plans_as_its_json_does(tmp_path):
 
 
 # 8 -------------------------------------------------------------------------------------
-def test_the_panel_survives_shrinking_and_growing(m02):
-    app = make_app(m02)
-    d = Driver(app)
+def test_the_panel_survives_shrinking_and_growing(window, m02):
+    app, d = window(m02)
 
     def resize(w, h):
         pygame.event.post(pygame.event.Event(pygame.VIDEORESIZE, w=w, h=h, size=(w, h)))
