@@ -41,23 +41,26 @@ def test_a_map_that_cannot_be_read_says_so_in_the_window_and_the_terminal(window
 
 
 # 2 -------------------------------------------------------------------------------------
-def test_autosave_saves_on_close_without_asking(window, m02):
-    app, d = window(m02, save_on_close=True)
+def edited_and_closed(window, m02, save_on_close: bool):
+    """The window on ``m02``, one wall stroke painted, then its close button: the app, its
+    driver, and the map's checksums as they were before the stroke."""
+    app, d = window(m02, save_on_close=save_on_close)
     d.frames(2)
     before = md5(m02, m02.with_suffix(".txt"))
     stroke(d, (12, 3), (14, 3))
     d.quit()
+    return app, d, before
+
+
+def test_autosave_saves_on_close_without_asking(window, m02):
+    app, d, before = edited_and_closed(window, m02, save_on_close=True)
     assert app.files.prompt is None and not app.running  # no question: it closes
     assert app.close()
     assert md5(m02, m02.with_suffix(".txt")) != before
 
 
 def test_discard_never_saves_even_with_autosave(window, m02):
-    app, d = window(m02, save_on_close=False)
-    d.frames(2)
-    before = md5(m02, m02.with_suffix(".txt"))
-    stroke(d, (12, 3), (14, 3))
-    d.quit()
+    app, d, before = edited_and_closed(window, m02, save_on_close=False)
     assert app.files.prompt is not None
     app.save_on_close = True  # had --autosave been on as well, Discard must still win
     discard = next(b for b, c in app.files.prompt_buttons.items() if c == "Discard")

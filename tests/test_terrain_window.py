@@ -12,11 +12,17 @@ from pathbot.maps.loader import load_any
 from pathbot.planning import NoPath
 
 
-def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(window, m02):
-    app, d = window(str(m02))
+def planned(window, m02):
+    """The window on ``m02`` with its path found by a click on Find path."""
+    app, d = window(m02)
     d.frames(2)
     d.click(app.panel.find)
     d.settle()
+    return app, d
+
+
+def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(window, m02):
+    app, d = planned(window, m02)
     shortest = app.plans.result
     assert shortest.options.objective == "length" and "drive" in shown(app.panel.readout[2])
     d.choose(app.panel.objective, "Fastest")
@@ -32,10 +38,7 @@ def test_the_fastest_objective_and_every_algorithm_are_in_the_panel(window, m02)
 
 
 def test_tolerance_and_limits_from_the_panel(window, m02):
-    app, d = window(str(m02))
-    d.frames(2)
-    d.click(app.panel.find)
-    d.settle()
+    app, d = planned(window, m02)
     d.type_into(app.panel.tolerance, "4")
     d.settle()
     r = app.plans.result
@@ -53,10 +56,7 @@ def test_tolerance_and_limits_from_the_panel(window, m02):
 
 
 def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(window, m02):
-    app, d = window(str(m02))
-    d.frames(2)
-    d.click(app.panel.find)
-    d.settle()
+    app, d = planned(window, m02)
     before = app.plans.result.cost
     path = list(app.plans.result.path)
     d.key(pygame.K_9, char="9")
@@ -87,7 +87,7 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(window, 
 
 
 def test_generate_makes_a_maze_of_the_panel_size(window, m02):
-    app, d = window(str(m02))
+    app, d = window(m02)
     d.frames(2)
     d.type_into(app.panel.new_w, "31")
     d.type_into(app.panel.new_h, "21")
@@ -104,10 +104,7 @@ def test_generate_makes_a_maze_of_the_panel_size(window, m02):
 
 
 def test_shift_click_adds_goals_and_the_plan_goes_to_the_nearest(window, m02):
-    app, d = window(str(m02))
-    d.frames(2)
-    d.click(app.panel.find)
-    d.settle()
+    app, d = planned(window, m02)
     far = app.plans.result.cost
     near = app.plans.result.path[8]  # on the way: free for the body, and nearer than the goal
     shift_click(d, near)

@@ -1,7 +1,11 @@
 // A robot on simulated hardware with a fake clock that the test advances.
 #pragma once
 
+#include <initializer_list>
 #include <string>
+#include <utility>
+
+#include <gtest/gtest.h>
 
 #include "robot_core/robot.hpp"
 #include "sim_hal.hpp"
@@ -18,6 +22,10 @@ struct SimRobot {
         bot.set_pose_hook([this](const robot::Pose& p) { world.set_true_pose(p); });
     }
     std::string cmd(const std::string& line, int client = 1) { return bot.handle(client, line).text; }
+    // A script of requests, each with the reply it must get, in order.
+    void expect(std::initializer_list<std::pair<const char*, std::string>> script) {
+        for (const auto& [line, reply] : script) EXPECT_EQ(cmd(line), reply) << line;
+    }
     // Run the control loop for the given simulated time.
     void run_ms(int ms) {
         for (int t = 0; t < ms; t += static_cast<int>(cfg.period_ms)) {

@@ -24,14 +24,16 @@ TEST(Commands, SeedCommands) {
 
 TEST(Commands, AddedCommands) {
     SimRobot r;
-    EXPECT_EQ(r.cmd("setPose 1.5 -2 0.25"), "ok");
-    EXPECT_EQ(r.cmd("getPose"), "1.500000 -2.000000 0.250000");
-    EXPECT_EQ(r.cmd("setSpeed 1 -1"), "ok");
-    EXPECT_EQ(r.cmd("setDeadman 0"), "ok");
-    EXPECT_EQ(r.cmd("path clear"), "ok");
-    EXPECT_EQ(r.cmd("path add 0.5 0.5"), "ok");
-    EXPECT_EQ(r.cmd("setMode auto"), "ok");
-    EXPECT_EQ(r.cmd("path start"), "ok");
+    r.expect({
+        {"setPose 1.5 -2 0.25", "ok"},
+        {"getPose", "1.500000 -2.000000 0.250000"},
+        {"setSpeed 1 -1", "ok"},
+        {"setDeadman 0", "ok"},
+        {"path clear", "ok"},
+        {"path add 0.5 0.5", "ok"},
+        {"setMode auto", "ok"},
+        {"path start", "ok"},
+    });
     const std::string st = r.cmd("getStatus");
     for (const char* key : {"mode=auto", "state=driving", "wp=0", "wps=1", "deadman=0"})
         EXPECT_NE(st.find(key), std::string::npos) << key << " in " << st;
@@ -40,28 +42,30 @@ TEST(Commands, AddedCommands) {
 
 TEST(Commands, EveryErrorClass) {
     SimRobot r;
-    EXPECT_EQ(r.cmd("fly"), "error unknown command: fly");
-    EXPECT_EQ(r.cmd(""), "error empty line");
-    EXPECT_EQ(r.cmd("   "), "error empty line");
-    EXPECT_EQ(r.cmd("ping now"), "error wrong number of arguments: ping takes 0");
-    EXPECT_EQ(r.cmd("setSpeed 1"), "error wrong number of arguments: setSpeed takes 2");
-    EXPECT_EQ(r.cmd("path add 1"), "error wrong number of arguments: path add takes 2");
-    EXPECT_EQ(r.cmd("setSpeed 1 abc"), "error bad number: abc");
-    EXPECT_EQ(r.cmd("setSpeed 1 2x"), "error bad number: 2x");
-    EXPECT_EQ(r.cmd("setSpeed nan 1"), "error bad number: nan");
-    EXPECT_EQ(r.cmd("setSpeed inf 1"), "error bad number: inf");
-    EXPECT_EQ(r.cmd("setSpeed 1e999 1"), "error bad number: 1e999");
-    EXPECT_EQ(r.cmd("setSpeed 0x10 1"), "error bad number: 0x10");
-    EXPECT_EQ(r.cmd("setWheelRadialSpeed -1").rfind("error out of range", 0), 0u);
-    EXPECT_EQ(r.cmd("setDeadman 1.5").rfind("error out of range", 0), 0u);
-    EXPECT_EQ(r.cmd("setDeadman -1").rfind("error out of range", 0), 0u);
-    EXPECT_EQ(r.cmd("setMode fast").rfind("error out of range", 0), 0u);
-    EXPECT_EQ(r.cmd("setPose 1e9 0 0").rfind("error out of range", 0), 0u);
-    EXPECT_EQ(r.cmd("path start"), "error wrong mode: path start needs setMode auto");
-    EXPECT_EQ(r.cmd("setMode auto"), "ok");
-    EXPECT_EQ(r.cmd("path start"), "error empty path: add waypoints first");
-    EXPECT_EQ(r.cmd("forward"), "error wrong mode: manual drive needs setMode manual");
-    EXPECT_EQ(r.cmd("setSpeed 1 1"), "error wrong mode: manual drive needs setMode manual");
+    r.expect({
+        {"fly", "error unknown command: fly"},
+        {"", "error empty line"},
+        {"   ", "error empty line"},
+        {"ping now", "error wrong number of arguments: ping takes 0"},
+        {"setSpeed 1", "error wrong number of arguments: setSpeed takes 2"},
+        {"path add 1", "error wrong number of arguments: path add takes 2"},
+        {"setSpeed 1 abc", "error bad number: abc"},
+        {"setSpeed 1 2x", "error bad number: 2x"},
+        {"setSpeed nan 1", "error bad number: nan"},
+        {"setSpeed inf 1", "error bad number: inf"},
+        {"setSpeed 1e999 1", "error bad number: 1e999"},
+        {"setSpeed 0x10 1", "error bad number: 0x10"},
+    });
+    for (const char* line : {"setWheelRadialSpeed -1", "setDeadman 1.5", "setDeadman -1", "setMode fast",
+                             "setPose 1e9 0 0"})
+        EXPECT_EQ(r.cmd(line).rfind("error out of range", 0), 0u) << line;
+    r.expect({
+        {"path start", "error wrong mode: path start needs setMode auto"},
+        {"setMode auto", "ok"},
+        {"path start", "error empty path: add waypoints first"},
+        {"forward", "error wrong mode: manual drive needs setMode manual"},
+        {"setSpeed 1 1", "error wrong mode: manual drive needs setMode manual"},
+    });
 }
 
 TEST(Commands, SpeedsAreClamped) {

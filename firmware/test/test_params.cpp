@@ -134,13 +134,15 @@ TEST(ParamCommands, SetTakesEffectAtOnceSaveKeepsItResetForgetsIt) {
 
 TEST(ParamCommands, ErrorsNameTheProblemAndChangeNothing) {
     SimRobot r;
-    EXPECT_EQ(r.cmd("setParam pid_kp -1"), "error out of range: pid_kp takes 0..1000 %/(rad/s)");
-    EXPECT_EQ(r.cmd("setParam pid_kp nan"), "error bad number: nan");
-    EXPECT_EQ(r.cmd("setParam gain 1"), "error unknown parameter: gain");
-    EXPECT_EQ(r.cmd("getParam gain"), "error unknown parameter: gain");
-    EXPECT_EQ(r.cmd("setParam pid_kp"), "error wrong number of arguments: setParam takes 2");
-    EXPECT_EQ(r.cmd("setParam battery_cutoff 14"), "error out of range: battery_cutoff must be below battery_low");
-    EXPECT_EQ(r.cmd("saveParams"), "error no parameter storage");
+    r.expect({
+        {"setParam pid_kp -1", "error out of range: pid_kp takes 0..1000 %/(rad/s)"},
+        {"setParam pid_kp nan", "error bad number: nan"},
+        {"setParam gain 1", "error unknown parameter: gain"},
+        {"getParam gain", "error unknown parameter: gain"},
+        {"setParam pid_kp", "error wrong number of arguments: setParam takes 2"},
+        {"setParam battery_cutoff 14", "error out of range: battery_cutoff must be below battery_low"},
+        {"saveParams", "error no parameter storage"},
+    });
     EXPECT_EQ(r.cmd("getParam pid_kp"), robot::fmt(RobotConfig{}.pid.kp));
     const std::string list = r.cmd("params");
     for (const auto& p : robot::param_table())

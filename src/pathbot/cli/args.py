@@ -19,6 +19,18 @@ KEY_HELP = ("file whose one line is the robot's link key (default: $PATHBOT_KEY_
             "docs/SECURITY.md)")
 
 
+def command(sub, name: str, summary: str, doc: str) -> argparse.ArgumentParser:
+    """The parser of command ``name``: ``summary`` in ``pathbot --help``, and its module's
+    docstring ``doc`` after the first paragraph as the description of its own help."""
+    _, _, rest = doc.partition("\n\n")
+    return sub.add_parser(name, help=summary, description=" ".join(rest.split()) or None)
+
+
+def add_robot_option(p: argparse.ArgumentParser) -> None:
+    """``--robot HOST:PORT``, the robot-sim a local `make run` starts by default."""
+    p.add_argument("--robot", default="127.0.0.1:3333", help="HOST:PORT (default 127.0.0.1:3333)")
+
+
 def cell(text: str) -> tuple[int, int]:
     try:
         x, y = (int(v) for v in text.split(","))

@@ -1,19 +1,22 @@
 """``pathbot calibrate``: the UMBmark odometry calibration (docs/CALIBRATION.md) as a guided
-run. On robot-sim the robot's true pose is where it stopped; on a real robot you measure it."""
+run. On robot-sim the robot's true pose is where it stopped; on a real robot you measure it.
+
+Drive a square clockwise and counter-clockwise on odometry alone, measure where the robot
+stopped, and correct the wheel-radius ratio and the track width (Borenstein & Feng 1996).
+Needs open floor a little larger than the square.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 
+from .args import add_robot_option, command
+
 
 def add_parser(sub) -> None:
-    c = sub.add_parser("calibrate", help="calibrate the wheel radii and track width (UMBmark)",
-                       description="Drive a square clockwise and counter-clockwise on odometry "
-                                   "alone, measure where the robot stopped, and correct the "
-                                   "wheel-radius ratio and the track width (Borenstein & Feng "
-                                   "1996). Needs open floor a little larger than the square.")
-    c.add_argument("--robot", default="127.0.0.1:3333", help="HOST:PORT (default 127.0.0.1:3333)")
+    c = command(sub, "calibrate", "calibrate the wheel radii and track width (UMBmark)", __doc__)
+    add_robot_option(c)
     c.add_argument("--side", type=float, default=1.0, help="the square's side, metres (default 1)")
     c.add_argument("--runs", type=int, default=1, help="squares each way per round (default 1)")
     c.add_argument("--rounds", type=int, default=3, help="rounds at most (default 3)")

@@ -1,18 +1,20 @@
-"""``pathbot convert``: maps between every format pathbot reads."""
+"""``pathbot convert``: maps between every format pathbot reads.
+
+The input's format is read from its content. The output's comes from --to, else its
+extension: .json (pathbot), .map (MovingAI), .txt (thesis digit grid), .yaml (ROS
+map_server, with a .pgm beside it), .png/.bmp (image).
+"""
 
 from __future__ import annotations
 
 import argparse
 
 from ..maps.loader import FORMATS
+from .args import command
 
 
 def add_parser(sub) -> None:
-    v = sub.add_parser("convert", help="convert maps between every format pathbot reads",
-                       description="The input's format is read from its content. The output's "
-                                   "comes from --to, else its extension: .json (pathbot), "
-                                   ".map (MovingAI), .txt (thesis digit grid), .yaml (ROS "
-                                   "map_server, with a .pgm beside it), .png/.bmp (image).")
+    v = command(sub, "convert", "convert maps between every format pathbot reads", __doc__)
     v.add_argument("input")
     v.add_argument("output")
     v.add_argument("--to", choices=tuple(FORMATS),

@@ -1,5 +1,10 @@
 """``pathbot explore``: drive into a map the robot does not know (D* Lite): in the window,
-headless, or on robot-sim."""
+headless, or on robot-sim.
+
+The robot knows only its start and goal, treats unknown cells as free, senses with its range
+sensor as it drives and re-plans with D* Lite. Prints reached, distance, replans,
+median_replan_ms and collisions, one per line.
+"""
 
 from __future__ import annotations
 
@@ -15,6 +20,7 @@ from .args import (
     add_planner_options,
     address,
     cell,
+    command,
     link_key,
     map_query,
     options_from_args,
@@ -23,11 +29,7 @@ from .record import add_record_option, open_recorder
 
 
 def add_parser(sub) -> None:
-    x = sub.add_parser("explore", help="drive into a map the robot does not know (D* Lite)",
-                       description="The robot knows only its start and goal, treats unknown "
-                                   "cells as free, senses with its range sensor as it drives and "
-                                   "re-plans with D* Lite. Prints reached, distance, replans, "
-                                   "median_replan_ms and collisions, one per line.")
+    x = command(sub, "explore", "drive into a map the robot does not know (D* Lite)", __doc__)
     x.add_argument("map", nargs="?", help=MAP_HELP)
     x.add_argument("--start", type=cell, help="start cell X,Y (default: the map's)")
     x.add_argument("--goal", type=cell, help="goal cell X,Y (default: the map's)")

@@ -1,5 +1,10 @@
 """``pathbot localize``: Monte Carlo localization of a live robot on a known map, from its
-lidar scans; prints the estimate and its spread (and, on robot-sim, the error in truth)."""
+lidar scans; prints the estimate and its spread (and, on robot-sim, the error in truth).
+
+Read the robot's lidar turns, match them to MAP with a particle filter (AMCL's models) and
+send each estimate back as a pose correction. Starts from the pose the robot believes, or,
+with --global, from anywhere on the map.
+"""
 
 from __future__ import annotations
 
@@ -8,15 +13,14 @@ import math
 import sys
 import time
 
+from .args import add_robot_option, command
+
 
 def add_parser(sub) -> None:
-    c = sub.add_parser("localize", help="find the robot on the map from its lidar (Monte Carlo localization)",
-                       description="Read the robot's lidar turns, match them to MAP with a particle "
-                                   "filter (AMCL's models) and send each estimate back as a pose "
-                                   "correction. Starts from the pose the robot believes, or, with "
-                                   "--global, from anywhere on the map.")
+    c = command(sub, "localize", "find the robot on the map from its lidar (Monte Carlo localization)",
+                 __doc__)
     c.add_argument("map", nargs="?", help="map file, any format pathbot reads (default: m02.json)")
-    c.add_argument("--robot", default="127.0.0.1:3333", help="HOST:PORT (default 127.0.0.1:3333)")
+    add_robot_option(c)
     c.add_argument("--global", dest="global_", action="store_true",
                    help="global localization: the start is unknown")
     c.add_argument("--seconds", type=float, default=10.0,

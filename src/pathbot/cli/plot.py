@@ -1,15 +1,18 @@
-"""``pathbot plot FILE -o OUT.png``: a session log's wheels, trail, cross-track and battery."""
+"""``pathbot plot FILE -o OUT.png``: a session log's wheels, trail, cross-track and battery.
+
+Draw a session log with matplotlib: the wheel speeds against their setpoints, the trail
+against the path on the map, the cross-track error and the battery over time.
+"""
 
 from __future__ import annotations
 
 import argparse
 
+from .args import command
+
 
 def add_parser(sub) -> None:
-    p = sub.add_parser("plot", help="plot a session log to a PNG (needs the plot extra)",
-                       description="Draw a session log with matplotlib: the wheel speeds "
-                                   "against their setpoints, the trail against the path on the "
-                                   "map, the cross-track error and the battery over time.")
+    p = command(sub, "plot", "plot a session log to a PNG (needs the plot extra)", __doc__)
     p.add_argument("log", help="session log written with --record")
     p.add_argument("-o", "--out", required=True, help="PNG to write")
     p.set_defaults(func=run)

@@ -1,16 +1,19 @@
-"""``pathbot replay FILE``: a session log in the window, as a summary, or as a GIF."""
+"""``pathbot replay FILE``: a session log in the window, as a summary, or as a GIF.
+
+Open the window on a session log: a timeline slider, play/pause, speed and step. --headless
+prints a summary, one 'key value' a line; --gif renders the log to a GIF.
+"""
 
 from __future__ import annotations
 
 import argparse
 import sys
 
+from .args import command
+
 
 def add_parser(sub) -> None:
-    r = sub.add_parser("replay", help="replay a session log (pathbot sim/send/explore --record)",
-                       description="Open the window on a session log: a timeline slider, "
-                                   "play/pause, speed and step. --headless prints a summary, "
-                                   "one 'key value' a line; --gif renders the log to a GIF.")
+    r = command(sub, "replay", "replay a session log (pathbot sim/send/explore --record)", __doc__)
     r.add_argument("log", help="session log written with --record")
     r.add_argument("--headless", action="store_true",
                    help="no window: print duration, distance, arrived, collisions, "
