@@ -62,7 +62,7 @@ def test_a_cost_stroke_is_logged_with_the_costs_and_replays_them(opened, tmp_pat
     d.frames(2)
     d.click(app.session.record_button)
     maps = read_log(log).of("map")
-    assert len(maps) == 2 and "costs" not in maps[0]
+    assert len(maps) == 2 and maps[0]["costs"] is None  # a uniform map has no cost layer
     assert maps[0]["rows"] == maps[1]["rows"]  # no wall: only the costs changed
     grid = map_grid(maps[1])
     assert [grid.cost(x, 5) for x in range(19, 26)] == [1, 7, 7, 7, 7, 7, 1]

@@ -206,10 +206,14 @@ def test_the_replay_window_draws_a_weighted_maps_costs(tmp_path):
 def test_the_plots_trail_panel_shades_costlier_cells_greyer():
     from pathbot.session.plot import _shades
     m = {"rows": ["..#.", "...."], "costs": ["1 2 1 9", "5 9 200 1"]}
-    (a, b, wall, c), (d, e, f, g) = _shades(m)
-    assert a == g == 0.0 and wall == 1.0
+    shades, k = _shades(m)
+    (a, b, wall, c), (d, e, f, g) = shades.tolist()
+    assert k == 1 and a == g == 0.0 and wall == 1.0
     assert 0 < b < d < e == f == c < wall
-    assert _shades({"rows": [".#"]}) == [[0.0, 1.0]]
+    assert _shades({"rows": [".#"]})[0].tolist() == [[0.0, 1.0]]
+    # a map wider than the image: a pixel for a block of cells, its darkest (a wall stays seen)
+    big, k = _shades({"rows": ["." * 2500, "." * 1234 + "#" + "." * 1265]})
+    assert k == 3 and big.shape == (1, 834) and big[0, 1234 // 3] == 1.0 and big.sum() == 1.0
 
 
 def test_a_recorded_send_keeps_its_scans_and_estimates_and_replay_draws_them(sent_log):

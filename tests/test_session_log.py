@@ -80,8 +80,8 @@ def test_a_log_cut_at_every_byte_of_its_last_line_replays_what_it_holds(tmp_path
 @pytest.mark.parametrize("bad, message", [
     (b'{"t": 1, "kind": "status"\n', "bad JSON"),
     (b'[1, 2]\n', "an event is a JSON object"),
-    (b'{"t": -1, "kind": "status"}\n', "'t' must be seconds >= 0"),
-    (b'{"t": "soon", "kind": "status"}\n', "'t' must be seconds >= 0"),
+    (b'{"t": -1, "kind": "status"}\n', "'t' must be seconds 0..1e+09"),
+    (b'{"t": "soon", "kind": "status"}\n', "'t' must be seconds 0..1e+09"),
     (b'{"t": 1, "kind": 7}\n', "'kind' must be a string"),
     (b'{"t": 100, "kind": "command"}\n', "command event: 'line' missing"),
     (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": ["..", ".."]}\n',
@@ -91,7 +91,7 @@ def test_a_log_cut_at_every_byte_of_its_last_line_replays_what_it_holds(tmp_path
     (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": [".."], '
      b'"costs": ["1 300"]}\n', "map event: costs row 1: cost '300' at column 2"),
     (b'{"t": 100, "kind": "map", "width": 2, "height": 1, "cell_size": 0.1, "rows": [".."], '
-     b'"costs": [3]}\n', "map event: costs must be rows of numbers"),
+     b'"costs": [3]}\n', "map event: 'costs' must be a list of rows of text"),
     (b'{"t": 0.0, "kind": "status"}\n', "time goes back"),
     (b'\xff\xfe\n', "not UTF-8"),
 ])

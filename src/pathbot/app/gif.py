@@ -13,6 +13,7 @@ import pygame
 from ..files import atomic_write
 
 MAX_FRAMES = 600  # frames kept in memory; past it every other one goes and the rate halves
+MAX_FRAME_MS = 10_000  # a frame is shown at most this long (the format holds 65.5 s)
 
 
 @dataclass(frozen=True)
@@ -60,6 +61,16 @@ class GifRecorder:
         self.frames: list = []
         self.notes: list[str] = []
         self._next: float | None = None
+
+    def plan(self, duration: float) -> None:
+        """A play of ``duration`` seconds is coming: a frame rate at which it fits MAX_FRAMES,
+        so that a long log is not drawn frame by frame only to be thinned."""
+        if duration / self.interval > MAX_FRAMES:
+            self.interval = duration / (MAX_FRAMES - 1)
+            self.notes.append(f"{duration:g} s played in {MAX_FRAMES} frames, "
+                              f"{1 / self.interval:.3g} frames/s")
+        if self.interval * 1000 > MAX_FRAME_MS:
+            self.notes.append(f"each frame shown {MAX_FRAME_MS / 1000:g} s, faster than it was")
 
     def capture(self, surface: pygame.Surface, t: float) -> bool:
         """Keep a frame of ``surface`` if one is due at time ``t`` (seconds); True if kept."""
@@ -125,7 +136,7 @@ def _encode(frames: list, interval: float) -> bytes:
     frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
     buf = io.BytesIO()
     frames[0].save(buf, format="GIF", save_all=True, append_images=frames[1:],
-                   duration=max(20, round(interval * 1000)), loop=0, optimize=False)
+                   duration=min(MAX_FRAME_MS, max(20, round(interval * 1000))), loop=0, optimize=False)
     return buf.getvalue()
 
 

@@ -144,13 +144,13 @@ class Replay:
             self.view.fit(self._grid)
         self._shown = key
         if m.explore is not None:
-            known = [tuple(c) for e in self.tl.kind("explore") if e["t"] <= m.t for c in e["walls"]]
-            path = [tuple(c) for c in m.explore.get("path", [])]
+            known = [tuple(c) for e in self.tl.kind("explore") if e["t"] <= m.t for c in e["walls"] or []]
+            path = [tuple(c) for c in m.explore.get("path") or []]
             self.view.rebuild_layers(self._grid, known, [], path)
             return
         plan = m.plan or {}
-        self.view.rebuild(self._grid, [], [tuple(c) for c in plan.get("explored", [])],
-                          [tuple(c) for c in plan.get("path", [])])
+        self.view.rebuild(self._grid, [], [tuple(c) for c in plan.get("explored") or []],
+                          [tuple(c) for c in plan.get("path") or []])
 
     def draw(self) -> None:
         m = self.tl.at(self.t)
@@ -175,7 +175,7 @@ class Replay:
     def _disc(self, m: Moment, x: float, y: float, theta: float | None, colour,
               ring: bool = False) -> None:
         size, s = m.map["cell_size"], self.view.scale
-        radius = max(4.0, ((m.map["robot"].get("radius") or 0.04) / size) * s)
+        radius = max(4.0, (((m.map["robot"] or {}).get("radius") or 0.04) / size) * s)
         c = self.view.to_screen(x / size, y / size)
         pygame.draw.circle(self.screen, colour, c, radius, 2 if ring else 0)
         if not ring:
@@ -188,7 +188,7 @@ class Replay:
         """The path sent (else the plan), markers, trails and poses; only with a map."""
         clip = self.screen.get_clip()
         self.screen.set_clip(self.view.area)
-        line = m.sent["metres"] if m.sent else (m.plan or {}).get("metres", [])
+        line = m.sent["metres"] if m.sent else (m.plan or {}).get("metres") or []
         self._line(m, [tuple(p) for p in line], C.WAYPOINT, 2)
         for which, colour in (("start", C.START), ("goal", C.GOAL)):
             if m.map.get(which):
@@ -205,7 +205,7 @@ class Replay:
         if tele and tele.get("true"):
             x, y, th = tele["true"][:3]
             self._disc(m, x, y, th, C.ROBOT)
-        if tele and tele.get("x") is not None:
+        if tele and tele.get("x") is not None and tele.get("y") is not None:
             self._disc(m, tele["x"], tele["y"], tele.get("theta"), C.REPORTED, ring=True)
         self._draw_estimate(m)
         self.screen.set_clip(clip)
@@ -274,15 +274,17 @@ def render_gif(replay: Replay, path: str, settings) -> str:
     """Play the whole log at the replay's speed into a GIF, headless; its result line."""
     from .gif import GifRecorder
     gif = GifRecorder(settings)
-    dt = 1.0 / settings.fps
+    end = replay.tl.duration / replay.speed
+    gif.plan(end)
     replay.seek(0.0)
     replay.playing = True
-    n = math.floor(replay.tl.duration / replay.speed / dt + 1e-9) + 1
-    for i in range(n):
+    t = 0.0
+    while t <= end + 1e-9:  # a frame each GIF interval, which grows as a long log's frames halve
         replay.draw()
         area = replay.screen if settings.view == "window" else replay.screen.subsurface(replay.view.area)
-        gif.capture(area, i * dt)
-        replay.seek(replay.t + dt * replay.speed)
+        gif.capture(area, t)
+        t += gif.interval
+        replay.seek(t * replay.speed)
     return gif.write(path).line()
 
 

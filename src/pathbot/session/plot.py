@@ -7,6 +7,8 @@ from matplotlib.figure import Figure
 from .summary import xtrack_series
 from .timeline import Timeline
 
+MAX_SIDE = 1000  # pixels a side of the map's image in the trail panel
+
 
 def _series(events, key):
     pts = [(e["t"], e[key]) for e in events if isinstance(e.get(key), (int, float))]
@@ -38,28 +40,36 @@ def plot_session(tl: Timeline) -> Figure:
     return fig
 
 
-def _shades(m: dict) -> list[list[float]]:
+def _shades(m: dict):
     """Walls dark, free cells white, costlier cells greyer by level (2..9 and up), as the
-    window's ramp runs from light to dark."""
-    costs = [row.split() for row in m["costs"]] if m.get("costs") else None
-    out = []
-    for y, row in enumerate(m["rows"]):
-        line = []
-        for x, c in enumerate(row):
-            level = min(int(costs[y][x]), 9) if costs else 1
-            line.append(1.0 if c == "#" else 0.1 + 0.5 * (level - 2) / 7 if level > 1 else 0.0)
-        out.append(line)
-    return out
+    window's ramp runs from light to dark; a map over MAX_SIDE cells a side is drawn with one
+    pixel for a block of cells (its darkest), so a plot's memory and time stay bounded."""
+    import numpy as np
+    walls = np.frombuffer("".join(m["rows"]).encode("ascii", "replace"), dtype=np.uint8) == ord("#")
+    shade = np.zeros(walls.size, dtype=np.float32)
+    if m.get("costs"):
+        levels = np.minimum(np.array(" ".join(m["costs"]).split(), dtype=np.int32), 9)
+        if levels.size == walls.size:
+            shade = np.where(levels > 1, 0.1 + 0.5 * (levels - 2) / 7, 0.0).astype(np.float32)
+    shade[walls] = 1.0
+    grid = shade.reshape(len(m["rows"]), len(m["rows"][0]))
+    k = max(1, -(-max(grid.shape) // MAX_SIDE))  # cells per pixel, rounded up
+    if k > 1:
+        h, w = -(-grid.shape[0] // k) * k, -(-grid.shape[1] // k) * k
+        padded = np.zeros((h, w), dtype=np.float32)
+        padded[:grid.shape[0], :grid.shape[1]] = grid
+        grid = padded.reshape(h // k, k, w // k, k).max(axis=(1, 3))
+    return grid, k
 
 
 def _trail_panel(ax, tl: Timeline) -> None:
     end = tl.at(tl.duration)
     m = end.map
     if m is not None:
-        walls = _shades(m)
-        size = m["cell_size"]
+        walls, k = _shades(m)
+        size = m["cell_size"] * k  # metres a pixel
         ax.imshow(walls, cmap="Greys", vmin=0, vmax=1.4, interpolation="nearest",
-                  extent=(0, m["width"] * size, m["height"] * size, 0))
+                  extent=(0, walls.shape[1] * size, walls.shape[0] * size, 0))
     sent = tl.kind("sent")
     path = sent[-1]["metres"] if sent else end.plan["metres"] if end.plan else []
     for pts, style, label in ((path, "o-", "path"), (end.reported, "-", "reported pose"),

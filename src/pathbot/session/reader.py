@@ -1,6 +1,8 @@
 """Reads a session log back, with one clear error (file and line) for anything malformed.
 
-A log cut mid-line (a crash, a kill) reads up to its last whole line."""
+It reads line by line, each line and the whole log with a bound, and checks every event
+against the schema (``schema.py``) as it goes. A log cut mid-line (a crash, a kill) reads up
+to its last whole line."""
 
 from __future__ import annotations
 
@@ -14,21 +16,11 @@ from typing import Any
 from ..maps.errors import MapError
 from .events import map_grid
 from .recorder import FORMAT, VERSION
+from .schema import problem
 
-MAX_LOG_BYTES = 1024 * 1024 * 1024  # a log is read in full; past this it is refused
+MAX_LOG_BYTES = 1024 * 1024 * 1024  # past this a log is refused
 MAX_LINE_BYTES = 64 * 1024 * 1024   # one event (a 5000x5000 map is 25 MB)
-
-# The fields each kind needs, and their types; other fields are optional.
-REQUIRED: dict[str, dict[str, tuple[type, ...]]] = {
-    "map": {"width": (int,), "height": (int,), "cell_size": (int, float), "rows": (list,)},
-    "plan": {"found": (bool,), "waypoints": (list,), "metres": (list,)},
-    "command": {"line": (str,)},
-    "telemetry": {},
-    "disc": {"x": (int, float), "y": (int, float)},
-    "explore": {"x": (int, float), "y": (int, float)},
-    "scan": {"stamp_us": (int,), "ranges_mm": (list,)},
-    "estimate": {"x": (int, float), "y": (int, float), "theta": (int, float), "status": (str,)},
-}
+MAX_T = 1e9                         # seconds: 31 years of recording
 
 
 class LogError(Exception):
@@ -76,22 +68,22 @@ def _parse(path: Path, number: int, raw: bytes) -> dict[str, Any]:
         raise LogError(path, "not UTF-8 text", number) from None
     except (json.JSONDecodeError, RecursionError) as e:
         raise LogError(path, f"bad JSON: {getattr(e, 'msg', 'nested too deeply')}", number) from None
+    except ValueError:  # a number of more digits than Python converts
+        raise LogError(path, "bad JSON: a number too long", number) from None
     if not isinstance(event, dict):
         raise LogError(path, "an event is a JSON object", number)
     t, kind = event.get("t"), event.get("kind")
-    if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t) or t < 0:
-        raise LogError(path, "'t' must be seconds >= 0", number)
+    if not isinstance(t, (int, float)) or isinstance(t, bool) or not math.isfinite(t) or not 0 <= t <= MAX_T:
+        raise LogError(path, f"'t' must be seconds 0..{MAX_T:g}", number)
     if not isinstance(kind, str):
         raise LogError(path, "'kind' must be a string", number)
     return event
 
 
 def _check_fields(path: Path, number: int, event: dict[str, Any]) -> None:
-    kind = event["kind"]
-    for name, types in REQUIRED.get(kind, {}).items():
-        value = event.get(name)
-        if not isinstance(value, types) or (isinstance(value, bool) and bool not in types):
-            raise LogError(path, f"{kind} event: '{name}' missing or of the wrong type", number)
+    why = problem(event)
+    if why is not None:
+        raise LogError(path, why, number)
 
 
 def _check_header(path: Path, event: dict[str, Any]) -> None:
@@ -126,27 +118,25 @@ def _check_map(path: Path, number: int, e: dict[str, Any]) -> None:
 def read_log(path: str | Path) -> Session:
     """Every event of a session log; LogError for a malformed one (its line number)."""
     path = Path(path)
-    with _open_regular(path) as f:
-        data = f.read(MAX_LOG_BYTES + 1)
-    lines = data.split(b"\n")
-    cut = lines.pop()  # what follows the last newline: empty, or a line cut short
     session: Session | None = None
-    last_t = 0.0
-    for number, raw in enumerate(lines, 1):
-        if len(raw) > MAX_LINE_BYTES:
-            raise LogError(path, "line too long", number)
-        if not raw.strip():
-            continue
-        event = _parse(path, number, raw)
-        session, last_t = _take(path, number, event, session, last_t)
-    if cut.strip():
-        try:
-            session, last_t = _take(path, len(lines) + 1, _parse(path, len(lines) + 1, cut),
-                                    session, last_t)
-        except LogError:
-            if session is None:
-                raise
-            session.truncated = True  # the line being written when it was cut: dropped
+    last_t, total, number = 0.0, 0, 0
+    with _open_regular(path) as f:
+        while raw := f.readline(MAX_LINE_BYTES + 1):
+            number += 1
+            total += len(raw)
+            if total > MAX_LOG_BYTES:
+                raise LogError(path, f"larger than {MAX_LOG_BYTES >> 20} MiB")
+            whole = raw.endswith(b"\n")
+            if not whole and len(raw) > MAX_LINE_BYTES:
+                raise LogError(path, f"line longer than {MAX_LINE_BYTES >> 20} MiB", number)
+            if not raw.strip():
+                continue
+            try:
+                session, last_t = _take(path, number, _parse(path, number, raw), session, last_t)
+            except LogError:
+                if whole or session is None:
+                    raise
+                session.truncated = True  # the line being written when it was cut: dropped
     if session is None:
         raise LogError(path, "empty: not a pathbot session log")
     return session

@@ -7,6 +7,11 @@ import math
 from .timeline import Timeline, distance_to_polyline
 
 
+def _pose_word(v: float | None, sign: str) -> str:
+    """One number of a pose as the summary prints it; a missing one is ``nan``."""
+    return "nan" if v is None else f"{v:{sign}.3f}"
+
+
 def _driven(points: list[tuple[float, float]]) -> float:
     return sum(math.dist(a, b) for a, b in zip(points, points[1:]))
 
@@ -17,7 +22,7 @@ def xtrack_series(tl: Timeline) -> list[tuple[float, float]]:
     out = []
     for e in tl.kind("telemetry"):
         line = tl.last("sent", e["t"])
-        pose = e.get("true") or ([e["x"], e["y"]] if e.get("x") is not None else None)
+        pose = e.get("true") or ([e["x"], e["y"]] if None not in (e.get("x"), e.get("y")) else None)
         if line is None or pose is None or e.get("mode") != "auto" or e.get("state") not in (
                 "driving", "arrived"):
             continue
@@ -63,7 +68,8 @@ def summarize(tl: Timeline) -> list[tuple[str, str]]:
            ("command_errors", str(sum(1 for e in tl.kind("command")
                                      if e.get("error") or str(e.get("reply")).startswith("error"))))]
     if last is not None and last.get("x") is not None:
-        out.append(("final_pose", f"{last['x']:.3f} {last['y']:.3f} {last['theta']:+.3f}"))
+        out.append(("final_pose", " ".join(_pose_word(last[k], sign) for k, sign in
+                                           (("x", ""), ("y", ""), ("theta", "+")))))
     if last is not None and last.get("true"):
         x, y, th = last["true"][:3]
         out.append(("true_pose", f"{x:.3f} {y:.3f} {th:+.3f}"))

@@ -73,7 +73,7 @@ class Timeline:
             scan=self.last("scan", t), estimate=self.last("estimate", t),
             commands=self.kind("command")[max(0, self._count("command", t) - 6):
                                           self._count("command", t)],
-            status=status.get("text", "") if status else "")
+            status=(status.get("text") or "") if status else "")
 
     def events_times(self) -> list[float]:
         """Every event's time, for stepping from one to the next."""
