@@ -177,3 +177,78 @@ def test_a_corrupt_png_is_one_line(tmp_path):
                             "--goal", "2,2"], capture_output=True, text=True, timeout=60)
         assert p.returncode == 2 and p.stderr.count("\n") == 1, p.stderr  # ours alone, no libpng's
         assert "corrupt PNG" in p.stderr and "libpng" not in p.stderr
+
+
+def png(w: int, h: int, raw: bytes) -> bytes:
+    """A grey 8-bit PNG of ``w`` x ``h`` whose image data inflates to ``raw``."""
+    import zlib
+
+    def chunk(kind: bytes, body: bytes) -> bytes:
+        return struct.pack(">I", len(body)) + kind + body + struct.pack(">I", zlib.crc32(kind + body))
+    ihdr = struct.pack(">IIBBBBB", w, h, 8, 0, 0, 0, 0)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(raw, 9))
+            + chunk(b"IEND", b""))
+
+
+def test_a_png_zlib_bomb_is_our_one_line_and_no_libpng_line(tmp_path):
+    """4x4 pixels whose data inflates to 64 MB: refused by its size, before libpng sees it."""
+    path = tmp_path / "bomb.png"
+    path.write_bytes(png(4, 4, bytes(64 << 20)))
+    assert path.stat().st_size < 200_000
+    p, _ = plan(path, "--start", "1,1", "--goal", "2,2")
+    assert_clean_error(p, path, "inflates to more than its size holds")
+    ok = tmp_path / "ok.png"
+    ok.write_bytes(png(4, 4, b"".join(b"\0" + b"\xff" * 4 for _ in range(4))))
+    assert load_any(ok).grid.width == 4  # a PNG of the size it says still loads
+
+
+@pytest.mark.parametrize("name, text, reason", [
+    ("nested.yaml", "image: m.pgm\nresolution: 0.1\norigin: " + "[" * 5000 + "]" * 5000 + "\n",
+     "origin: expected a number, a text or a flat list, got a list inside a list"),
+    ("digits.yaml", "image: m.pgm\nresolution: 0." + "1" * 5000 + "\norigin: [0, 0, 0]\n",
+     "resolution: expected a number, a text or a flat list, got a number of 5002 digits"),
+])
+def test_ros_yaml_nesting_and_long_numbers_are_one_line(tmp_path, name, text, reason):
+    path = tmp_path / name
+    path.write_text(text)
+    p, _ = plan(path, "--start", "1,1", "--goal", "2,2")
+    assert_clean_error(p, path, reason)
+    assert f"{path}:" in p.stderr.decode()  # with its line
+
+
+@pytest.mark.parametrize("tile, reason", [
+    ("9" * 5000, "bad JSON: a number with too many digits"),
+    ("9" * 400, "map.tile_size: expected a number"),
+])
+def test_huge_numbers_in_a_map_are_one_line(tmp_path, tile, reason):
+    (tmp_path / "g.txt").write_text("...\n...\n")
+    path = tmp_path / "m.json"
+    path.write_text('{"map": {"grid": "g.txt", "cell_size": 0.1, "tile_size": ' + tile + '}, "robot": {}}')
+    p, _ = plan(path, "--start", "0,0", "--goal", "2,1")
+    assert_clean_error(p, path, reason)
+
+
+@pytest.mark.parametrize("cost", ["9" * 5000, "²", "٣"])
+def test_a_cost_that_is_not_an_ascii_number_is_one_line(tmp_path, cost):
+    path = pathbot_map(tmp_path, "...\n", costs="g.costs.txt")
+    (tmp_path / "g.costs.txt").write_text(f"1 {cost} 1\n")
+    with pytest.raises(MapError) as e:
+        load_any(path)
+    assert "at column 2: whole numbers 1..255" in str(e.value) and ":1:" in str(e.value)
+
+
+def test_a_map_that_is_the_key_file_is_refused_and_a_key_never_quoted(tmp_path, monkeypatch):
+    key = tmp_path / "robot.key"
+    subprocess.run([sys.executable, "-m", "pathbot.cli", "keygen", str(key)], check=True,
+                   capture_output=True, timeout=60)
+    secret = key.read_text().strip()
+    link = tmp_path / "m.map"
+    link.symlink_to(key)
+    p, _ = plan(link, "--start", "1,1", "--goal", "2,2")  # a key file like any other (mode 0600)
+    err = p.stderr.decode()
+    assert p.returncode == 2 and secret[:4] not in err and "Traceback" not in err, err
+    monkeypatch.setenv("PATHBOT_KEY_FILE", str(key))
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "plan", str(link), "--start", "1,1",
+                        "--goal", "2,2"], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2 and "is the link key file, not a map" in p.stderr, p.stderr
+    assert secret[:4] not in p.stderr

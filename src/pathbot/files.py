@@ -81,6 +81,37 @@ def others_can_read(path: str | Path) -> bool:
         return False
 
 
+# -- secrets: key files are never quoted, nor read as something else ---------------------------
+_SECRETS: set[str] = set()
+SECRET_ENV = "PATHBOT_KEY_FILE"
+
+
+def mark_secret(path: str | Path) -> None:
+    """``path`` holds a secret (a link key): no error ever quotes it."""
+    _SECRETS.add(os.path.realpath(path))
+
+
+def is_key_file(path: str | Path) -> bool:
+    """``path`` is (a link to) a key file this process read or $PATHBOT_KEY_FILE names."""
+    real = os.path.realpath(path)
+    env = os.environ.get(SECRET_ENV)
+    return real in _SECRETS or (bool(env) and real == os.path.realpath(env))
+
+
+def may_be_secret(path: str | Path) -> bool:
+    """A key file, or a file like one: private (no one else may read it) and one short line."""
+    if is_key_file(path):
+        return True
+    try:
+        st = os.stat(path)
+        if not stat.S_ISREG(st.st_mode) or st.st_mode & 0o077 or st.st_size > 4098:
+            return False
+        with open(path, "rb") as f:
+            return f.read(4099).rstrip(b"\r\n").count(b"\n") == 0
+    except OSError:
+        return False
+
+
 # -- quoting what was read ---------------------------------------------------------------------
 def printable(text: str, limit: int = 200) -> str:
     """``text`` with every non-printable character escaped, cut to ``limit`` characters."""
@@ -90,8 +121,9 @@ def printable(text: str, limit: int = 200) -> str:
     return "".join(out) + ("…" if len(text) > limit else "")
 
 
-def quote(value: object, limit: int = 40) -> str:
-    """A short, escaped quotation of something read from a file, for error messages."""
+def quote(value: object, limit: int = 16) -> str:
+    """A short, escaped quotation of something read from a file, for error messages (its
+    first ``limit`` characters)."""
     text = value if isinstance(value, str) else repr(value)
     return "'" + printable(text, limit) + "'"
 

@@ -9,9 +9,9 @@ import os
 import secrets
 import sys
 
-from ..files import InputError, others_can_read, read_input
+from ..files import SECRET_ENV, InputError, mark_secret, others_can_read, read_input
 
-KEY_ENV = "PATHBOT_KEY_FILE"
+KEY_ENV = SECRET_ENV  # the key file the tools read when none is given
 MAX_KEY_BYTES = 4096
 
 
@@ -21,6 +21,7 @@ class KeyFileError(ValueError):
 
 def read_key_file(path: str) -> bytes:
     """The key in ``path``: its one line's bytes without the line end."""
+    mark_secret(path)
     try:
         data = read_input(path, MAX_KEY_BYTES + 2)
     except InputError as e:

@@ -28,7 +28,7 @@ def parse_costs(text: str, grid: Grid, path: str | Path) -> None:
             raise MapError(path, f"{len(values)} costs in the row, expected {grid.width}", y + 1)
         base = (y + 1) * grid.stride + 1
         for x, v in enumerate(values):
-            if not v.isdigit() or not 1 <= int(v) <= MAX_COST:
+            if not (v.isascii() and v.isdigit() and len(v) <= 3) or not 1 <= int(v) <= MAX_COST:
                 raise MapError(path, f"cost {quote(v)} at column {x + 1}: whole numbers 1..{MAX_COST}",
                                y + 1)
             layer[base + x] = int(v)

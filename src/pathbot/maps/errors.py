@@ -2,9 +2,10 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
-from ..files import printable
+from ..files import may_be_secret, printable
 
 
 class MapError(Exception):
@@ -15,6 +16,8 @@ class MapError(Exception):
     def __init__(self, path: str | Path, message: str, line: int | None = None) -> None:
         self.path = str(path)
         self.line = line
+        if may_be_secret(path):  # what a key file holds is never shown
+            message = re.sub(r"'[^']*'", "'…'", message)
         self.message = printable(message, 400)
         shown = printable(self.path, 300)
         where = f"{shown}:{line}" if line is not None else shown

@@ -45,6 +45,7 @@ def check_png(path: Path, data: bytes) -> None:
     MapError and never reaches libpng (which would print a line of its own)."""
     import zlib
     pos, idat = len(PNG_MAGIC), zlib.decompressobj()
+    out, most = 0, _png_bytes(data)
     while True:
         if pos + 12 > len(data):
             raise MapError(path, "corrupt PNG: it ends before its IEND chunk")
@@ -58,13 +59,25 @@ def check_png(path: Path, data: bytes) -> None:
         if kind == b"IDAT":
             try:
                 while body:  # bounded: at most a chunk's worth of output at a time
-                    idat.decompress(body, 1 << 20)
+                    out += len(idat.decompress(body, 1 << 20))
                     body = idat.unconsumed_tail
+                    if out > most:
+                        raise MapError(path, "corrupt PNG: its image data inflates to more than "
+                                             "its size holds")
             except zlib.error:
                 raise MapError(path, "corrupt PNG: its image data does not decompress") from None
         if kind == b"IEND":
             return
         pos += 12 + length
+
+
+def _png_bytes(data: bytes) -> int:
+    """The most bytes a PNG's image data may inflate to, from its IHDR: a filter byte and
+    the pixels of each row (of each interlace pass: at most 7 more bytes a row)."""
+    w, h, depth, colour = struct.unpack(">IIBB", data[16:26])
+    channels = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}.get(colour, 4)
+    row = (w * channels * max(depth, 1) + 7) // 8
+    return h * (row + 8) + 64
 
 
 def load_image(path: str | Path) -> Grid:

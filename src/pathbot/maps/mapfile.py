@@ -18,6 +18,14 @@ from .reading import check_size, child_path, decode, parse_json, read_bytes, rea
 WALL, FREE = "#", "."
 
 
+def _finite(v: float) -> bool:
+    """A finite number that a float holds (a 400-digit integer does not)."""
+    try:
+        return math.isfinite(v) and abs(v) < 1e300
+    except OverflowError:
+        return False
+
+
 def _line_of(text: str, key: str) -> int | None:
     """First line (1-based) on which ``"key"`` appears, for error messages."""
     needle = f'"{key}"'
@@ -46,7 +54,7 @@ class _Fields:
                                _line_of(self.text, self.section))
             return default
         v = self.obj[key]
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not _finite(v):
             raise self.err(key, f"expected a number, got {quote(json.dumps(v))}")
         if v < 0 or (positive and v == 0):
             raise self.err(key, f"must be {'positive' if positive else '>= 0'}, got {v}")

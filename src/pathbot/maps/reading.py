@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ..files import InputError, read_input
+from ..files import InputError, is_key_file, read_input
 from .errors import MapError
 
 # Limits that keep a hostile file from eating memory: no map file is read past
@@ -18,6 +18,8 @@ MAX_CELLS = 25_000_000  # 5000 x 5000
 def read_bytes(path: str | Path, limit: int = MAX_FILE_BYTES) -> bytes:
     """The bytes of a map file, at most ``limit``; any failure is a MapError (a FIFO, a
     device or a folder too, at once: ``pathbot.files``)."""
+    if is_key_file(path):
+        raise MapError(path, "is the link key file, not a map")
     try:
         return read_input(path, limit)
     except InputError as e:
@@ -51,6 +53,8 @@ def parse_json(path: str | Path, text: str):
         raise MapError(path, f"bad JSON: {e.msg}", e.lineno) from None
     except RecursionError:
         raise MapError(path, "bad JSON: nested too deeply") from None
+    except ValueError:  # a number of more digits than Python converts (4300)
+        raise MapError(path, "bad JSON: a number with too many digits") from None
 
 
 def check_size(path: str | Path, width: int, height: int, line: int | None = None) -> None:

@@ -19,10 +19,16 @@ from .reading import check_size, child_path, read_bytes, read_text
 KEYS = ("image", "resolution", "origin", "occupied_thresh", "free_thresh", "negate", "mode")
 
 
-def _value(text: str):
+def _value(text: str, nested: bool = False):
+    """A YAML scalar, or a flat list of them (``origin: [x, y, yaw]``); ValueError for a list
+    inside a list or a number of more than 100 digits."""
     text = text.strip()
     if text.startswith("[") and text.endswith("]"):
-        return [_value(v) for v in text[1:-1].split(",") if v.strip()]
+        if nested:
+            raise ValueError("a list inside a list")
+        return [_value(v, True) for v in text[1:-1].split(",") if v.strip()]
+    if len(text) > 100 and text.lstrip("+-").replace(".", "", 1).isdigit():
+        raise ValueError(f"a number of {len(text)} digits")
     if len(text) >= 2 and text[0] == text[-1] and text[0] in "'\"":
         return text[1:-1]
     try:
@@ -45,7 +51,11 @@ def parse_yaml(text: str, path: str | Path) -> dict[str, tuple[object, int]]:
         if ":" not in line:
             raise MapError(path, f"expected 'key: value', got {quote(raw.strip())}", n)
         key, val = line.split(":", 1)
-        out[key.strip()] = (_value(val), n)
+        try:
+            out[key.strip()] = (_value(val), n)
+        except ValueError as e:
+            raise MapError(path, f"{key.strip()}: expected a number, a text or a flat list, got {e}",
+                           n) from None
     return out
 
 
