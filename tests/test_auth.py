@@ -297,3 +297,27 @@ def test_weak_key_files_are_warned_about(tmp_path, capsys):
         sim.terminate()
         _, err = sim.communicate(timeout=10)
     assert "can be read by other users" in err and "can be guessed" not in err
+
+
+@pytest.mark.parametrize("nonce", ["ąę€", "zz", "0123", "ab" * 100])
+def test_a_fake_robots_malformed_nonce_is_one_line_in_every_client(key_file, nonce):
+    """A non-hex nonce used to crash tools/console.py with a traceback (UnicodeEncodeError)."""
+    from fakeserver import line_server
+
+    from pathbot.link import LinkError
+
+    def robot(conn, line):
+        conn.sendall(f"nonce {nonce}\n".encode() if line == "hello" else b"error no\n")
+    fake = line_server(robot)
+    try:
+        with pytest.raises(LinkError, match="hello: expected a nonce of hex digits"):
+            RobotClient(fake.host, fake.port, timeout=2.0, key=read_key_file(str(key_file))).connect()
+        for cmd in (["tools/console.py", fake.address, "--key-file", str(key_file), "-c", "ping"],
+                    ["-m", "pathbot.cli", "send", "maps/m02.json", "--robot", fake.address,
+                     "--key-file", str(key_file)]):
+            p = run(cmd)
+            assert p.returncode != 0 and "Traceback" not in p.stderr, p.stderr
+            said = [line for line in p.stderr.splitlines() if not line.startswith("warning:")]
+            assert len(said) == 1 and "expected a nonce of hex digits" in said[0], p.stderr
+    finally:
+        fake.close()

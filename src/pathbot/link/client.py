@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import hmac
+import re
 import secrets
 import socket
 import time
@@ -11,6 +12,8 @@ from collections.abc import Callable
 from . import protocol as P
 from .keys import handshake
 from .sealed import SealedChannel
+
+NONCE = re.compile(r"[0-9a-f]{16,128}")  # the robot's nonce, as robot_core's auth writes it
 
 
 class LinkError(Exception):
@@ -116,9 +119,9 @@ class RobotClient:
             raise AuthFailed(f"{self.where} has no key (its link is open) but a key was given: "
                              "refusing (drop --key-file / PATHBOT_KEY_FILE for an open robot)")
         word, _, robot_nonce = reply.partition(" ")
-        if word != "nonce" or not robot_nonce:
+        if word != "nonce" or not NONCE.fullmatch(robot_nonce):
             self.close()
-            raise LinkError(f"hello: expected a nonce, got {P.safe_text(reply)[:80]!r}")
+            raise LinkError(f"hello: expected a nonce of hex digits, got {P.safe_text(reply)[:80]!r}")
         client_nonce = secrets.token_hex(16)
         tag = handshake(key, "client", robot_nonce, client_nonce).hex()
         try:
