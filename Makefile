@@ -8,6 +8,7 @@ ROBOT_SIM := $(BUILD)/robot-sim
 MAP ?= maps/m02.json
 APT_PKGS := cmake g++ make libgtest-dev libasio-dev libmbedtls-dev xvfb xauth
 FUZZ_SECONDS ?= 60
+FUZZ_EXAMPLES ?= 20000
 
 .PHONY: all setup sysdeps venv firmware firmware-check run test test-fast pytest ctest lint bench fuzz clean
 
@@ -73,7 +74,7 @@ bench: setup
 	$(PY) -m pip install -q -e '.[dev,plot,bench]'
 	$(PY) benchmarks/run_all.py --build $(BUILD)
 
-fuzz: sysdeps
+fuzz: setup
 	@command -v clang++ >/dev/null || (apt-get update -qq && apt-get install -y -qq clang)
 	mkdir -p build/fuzz/corpus
 	cmake -S firmware/host -B build/fuzz -DCMAKE_CXX_COMPILER=clang++ -DROBOT_FUZZ=ON >/dev/null
@@ -81,6 +82,8 @@ fuzz: sysdeps
 	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus firmware/test/fuzz/seeds
 	mkdir -p build/fuzz/corpus_lidar
 	build/fuzz/fuzz_lidar -max_total_time=$(FUZZ_SECONDS) -max_len=8192 build/fuzz/corpus_lidar firmware/test/fuzz/seeds_lidar
+	PATHBOT_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(PY) -m pytest -q -p no:cacheprovider --timeout=0 \
+		tests/test_hostile_logs.py -k any_event  # the session-log reader, hypothesis run long
 
 clean:
 	rm -rf build $(VENV) .pytest_cache .hypothesis

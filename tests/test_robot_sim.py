@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import os
 import socket
 import threading
 import time
@@ -276,3 +277,51 @@ def test_pipelined_scans_do_not_stall_the_control_loop(tmp_path):
         assert "skipped_steps=0" in stats and "watchdog_trips=0" in stats, stats
     finally:
         sim.stop()
+
+
+def test_one_map_upload_at_a_time(robot_sim):
+    """Two clients' uploads interleaved used to leave the second's walls after the first's
+    simMapEnd said ok: the first owns its upload until simMapEnd or its disconnect."""
+    a, b = Line(robot_sim.port), Line(robot_sim.port)
+    try:
+        assert a.ask("simMapBegin 4 1 0.1") == "ok"
+        busy = "error busy: another client is uploading a map"
+        assert [b.ask(x) for x in ("simMapBegin 4 1 0.1", "simMapRow 0 0 f", "simMapEnd")] == [busy] * 3
+        assert a.ask("simMapRow 0 0 1") == "ok" and a.ask("simMapEnd") == "ok"  # a wall at x=3
+        assert b.ask("simMapBegin 4 1 0.1") == "ok"  # free again
+        b.close()  # and a client that leaves mid-upload frees it too
+        b = Line(robot_sim.port)
+        assert wait_until(lambda: a.ask("simMapBegin 4 1 0.1") == "ok", 10)
+    finally:
+        a.close()
+        b.close()
+
+
+def test_a_fifo_as_the_saved_parameters_is_refused_and_robot_sim_still_listens(tmp_path):
+    from conftest import RobotSim
+    os.mkfifo(tmp_path / "params.txt")
+    sim = RobotSim(extra=("--state-dir", str(tmp_path)))  # it used to hang here, before listening
+    try:
+        with RobotClient(sim.host, sim.port) as c:
+            assert c.request("paramsInfo").startswith("schema=1 stored=0")
+    finally:
+        sim.stop()
+    assert "is a FIFO" in sim.proc.stderr.read()
+
+
+def test_a_save_never_writes_through_a_planted_symlink(tmp_path):
+    from conftest import RobotSim
+    victim = tmp_path / "victim.txt"
+    victim.write_text("mine\n")
+    (tmp_path / "params.txt.tmp").symlink_to(victim)
+    sim = RobotSim(extra=("--state-dir", str(tmp_path)))
+    try:
+        with RobotClient(sim.host, sim.port) as c:
+            c.request("setParam pid_kp 5")
+            assert c.request("saveParams") == "ok"
+    finally:
+        sim.stop()
+    assert victim.read_text() == "mine\n"
+    assert (tmp_path / "params.txt").read_text().startswith("pathbot-params 1\n")
+    left = [p.name for p in tmp_path.iterdir() if p.name.startswith("params.txt.")]
+    assert left == ["params.txt.tmp"]  # the planted link, and no temporary file left behind

@@ -45,7 +45,9 @@ def test_every_parameter_is_set_saved_kept_over_a_restart_and_reset(tmp_path):
                 v = 1.0 if p.name == "feedforward" else other_value(p)
                 if p.name == "battery_cutoff":
                     v = defaults["battery_low"].value - 1.0
-                T.set_param(c, p.name, v)
+                # a geometry this far from the hardware's must be confirmed (it is refused otherwise)
+                T.set_param(c, p.name, v, confirm=p.name in ("wheel_radius_left", "wheel_radius_right",
+                                                           "track_width"))
                 wanted[p.name] = v
             got = T.param_values(c)
             for name, v in wanted.items():

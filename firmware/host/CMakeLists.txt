@@ -36,7 +36,8 @@ file(GLOB CORE_SRCS ${FW}/components/robot_core/src/*.cpp)
 file(GLOB TEST_SRCS ${FW}/test/*.cpp)
 
 if(ROBOT_FUZZ)
-    add_executable(fuzz_protocol ${FW}/test/fuzz/fuzz_protocol.cpp ${CORE_SRCS} sim_hal.cpp sim_lidar.cpp world_map.cpp map_upload.cpp input_file.cpp)
+    add_executable(fuzz_protocol ${FW}/test/fuzz/fuzz_protocol.cpp ${CORE_SRCS} sim_hal.cpp sim_lidar.cpp world_map.cpp
+                   map_upload.cpp input_file.cpp sim_commands.cpp sim_faults.cpp lockstep.cpp)
     target_include_directories(fuzz_protocol PRIVATE ${FW}/components/robot_core/include
                                ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_options(fuzz_protocol PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined)

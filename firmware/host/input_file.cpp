@@ -27,7 +27,7 @@ std::string kind_of(mode_t mode) {
 
 }  // namespace
 
-std::string read_input_file(const std::string& path, std::size_t limit) {
+std::string read_input_file(const std::string& path, std::size_t limit, bool cut) {
     Fd f{::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC)};
     if (f.fd < 0) throw std::runtime_error(path + ": " + std::strerror(errno));
     struct stat st {};
@@ -43,8 +43,11 @@ std::string read_input_file(const std::string& path, std::size_t limit) {
         if (n < 0 && errno == EINTR) continue;
         if (n < 0) throw std::runtime_error(path + ": " + std::strerror(errno));
         if (n == 0) break;
-        if (out.size() + static_cast<std::size_t>(n) > limit)
-            throw std::runtime_error(path + ": larger than " + std::to_string(limit) + " bytes");
+        if (out.size() + static_cast<std::size_t>(n) > limit) {
+            if (!cut) throw std::runtime_error(path + ": larger than " + std::to_string(limit) + " bytes");
+            out.append(buf, limit - out.size());
+            break;
+        }
         out.append(buf, static_cast<std::size_t>(n));
     }
     return out;

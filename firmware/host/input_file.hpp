@@ -8,7 +8,8 @@
 namespace sim {
 
 // The bytes of `path`, at most `limit`; std::runtime_error("PATH: reason") if it cannot be
-// opened, is not a regular file after following symlinks, or holds more than `limit`.
-std::string read_input_file(const std::string& path, std::size_t limit);
+// opened, is not a regular file after following symlinks, or holds more than `limit` (with
+// `cut`, its first `limit` bytes instead).
+std::string read_input_file(const std::string& path, std::size_t limit, bool cut = false);
 
 }  // namespace sim

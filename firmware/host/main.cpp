@@ -209,7 +209,13 @@ int main(int argc, char** argv) {
         }
     }
     sim.control_step = control_step;
-    bot.set_extension([&sim](const robot::Words& w, robot::Reply& r) { return sim::serve_sim_command(sim, w, r); });
+    bot.set_extension([&sim](int client, const robot::Words& w, robot::Reply& r) {
+        return sim::serve_sim_command(sim, client, w, r);
+    });
+    bot.set_disconnect_hook([&sim](int client) { sim.upload.release(client); });
+    if (!opt.quiet) bot.set_log([](std::string_view line) {
+        std::fprintf(stderr, "robot-sim: %.*s\n", static_cast<int>(line.size()), line.data());
+    });
 
     robot_crypto::PlatformCrypto crypto;
     robot_net::AuthSettings auth{{}, opt.seed_framing, &crypto};

@@ -25,8 +25,16 @@ public:
     // The finished map and the radius it was sent with; nullptr and the reason if not whole.
     std::unique_ptr<WorldMap> finish(std::string& error);
     double radius() const { return radius_; }
+    // The upload's owner: the client whose simMapBegin started it, until its simMapEnd or
+    // its disconnect; meanwhile another client's simMap commands are refused (error busy).
+    bool may(int client) const { return owner_ < 0 || owner_ == client; }
+    void own(int client) { owner_ = client; }
+    void release(int client) {
+        if (owner_ == client) owner_ = -1;
+    }
 
 private:
+    int owner_ = -1;
     std::unique_ptr<WorldMap> map_;
     std::vector<int> filled_;  // cells received per row
     double radius_ = 0.0;

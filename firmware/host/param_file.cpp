@@ -6,6 +6,9 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <stdexcept>
+
+#include "input_file.hpp"
 
 namespace sim {
 
@@ -34,22 +37,26 @@ bool sync_dir(const std::string& dir) {
 
 FileParamStorage::FileParamStorage(std::string dir) : dir_(std::move(dir)), path_(dir_ + "/params.txt") {}
 
-// A file bigger than any blob is read only that far: decode_params then refuses it.
+// Read as every input is (input_file: a regular file, never blocking on a FIFO, bounded):
+// a file that cannot be read is said on stderr and the built-in parameters are used.
 std::optional<std::string> FileParamStorage::read() {
-    std::FILE* f = std::fopen(path_.c_str(), "rb");
-    if (f == nullptr) return std::nullopt;
-    std::string out(robot::kMaxParamBlob + 1, '\0');
-    const std::size_t n = std::fread(out.data(), 1, out.size(), f);
-    std::fclose(f);
-    out.resize(n);
-    return out;
+    struct stat st {};
+    if (::stat(path_.c_str(), &st) != 0 && errno == ENOENT) return std::nullopt;  // nothing stored
+    try {
+        return read_input_file(path_, robot::kMaxParamBlob + 1, true);  // longer: decode refuses it
+    } catch (const std::runtime_error& e) {
+        std::fprintf(stderr, "robot-sim: saved parameters not read: %s\n", e.what());
+        return std::nullopt;
+    }
 }
 
+// A fresh temporary name (mkstemp: created, never an existing file or a symlink followed),
+// synced, then renamed over the old file: rename replaces a symlink there, never its target.
 bool FileParamStorage::write(const std::string& blob) {
-    const std::string tmp = path_ + ".tmp";
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    std::string tmp = path_ + ".XXXXXX";
+    const int fd = ::mkostemp(tmp.data(), O_CLOEXEC);
     if (fd < 0) return false;
-    const bool ok = write_all(fd, blob) && ::fsync(fd) == 0;
+    const bool ok = ::fchmod(fd, 0644) == 0 && write_all(fd, blob) && ::fsync(fd) == 0;
     ::close(fd);
     if (!ok || std::rename(tmp.c_str(), path_.c_str()) != 0) {
         std::remove(tmp.c_str());

@@ -1,6 +1,7 @@
 // robot-sim's stand-in for NVS: the parameter blob in DIR/params.txt, replaced atomically
-// (a synced temporary file renamed over the old one), so a kill at any instant leaves
-// either the old set or the new one.
+// (a synced temporary file of a fresh name renamed over the old one), so a kill at any
+// instant leaves either the old set or the new one. It is read as every input is: a FIFO
+// or a device there is refused, never waited on.
 #pragma once
 
 #include <string>

@@ -92,10 +92,13 @@ Reply map_command(SimSession& s, const Words& w) {
         n.push_back(*v);
     }
     std::string err;
+    if (!s.upload.may(s.client))  // one upload at a time: its client owns it until simMapEnd
+        return Reply::error("busy: another client is uploading a map");
     if (w[0] == "simMapBegin") {
         if (w.size() != 4 && w.size() != 5)
             return Reply::error("wrong number of arguments: simMapBegin takes W H CELL [RADIUS]");
         err = s.upload.begin(n[0], n[1], n[2], w.size() == 5 ? n[3] : s.world.radius());
+        if (err.empty()) s.upload.own(s.client);
     } else if (w[0] == "simMapRow") {
         if (w.size() != 4) return Reply::error("wrong number of arguments: simMapRow takes Y X HEX");
         err = s.upload.row(n[0], n[1], w[3]);
@@ -103,6 +106,7 @@ Reply map_command(SimSession& s, const Words& w) {
         if (w.size() != 1) return Reply::error("wrong number of arguments: simMapEnd takes 0");
         auto map = s.upload.finish(err);
         if (map) s.world.set_world(std::move(map), s.upload.radius());
+        s.upload.release(s.client);
     }
     return err.empty() ? Reply::ok() : Reply::error(err);
 }
@@ -187,9 +191,10 @@ const std::vector<SimCommand>& sim_command_table() {
     return table;
 }
 
-bool serve_sim_command(SimSession& s, const Words& w, Reply& reply) {
+bool serve_sim_command(SimSession& s, int client, const Words& w, Reply& reply) {
     for (const auto& c : sim_command_table())
         if (c.name == w[0]) {
+            s.client = client;
             reply = c.run(s, w);
             return true;
         }

@@ -40,6 +40,7 @@ struct SimSession {
     uint64_t watchdog_trips = 0;
     CrossTrack xtrack;
     MapUpload upload;
+    int client = -1;                   // whose sim command is served now
     std::atomic<uint32_t> turns{0};    // the core's newest lidar turn, after each step
 
     // --scan-pace: a client reading the lidar (the newest turn it was served) is more than
@@ -60,7 +61,7 @@ struct SimCommand {
 };
 
 const std::vector<SimCommand>& sim_command_table();
-// The robot's extension (Robot::set_extension): true when w was a sim command.
-bool serve_sim_command(SimSession& s, const robot::Words& w, robot::Reply& reply);
+// The robot's extension (Robot::set_extension): true when w was a sim command (of `client`).
+bool serve_sim_command(SimSession& s, int client, const robot::Words& w, robot::Reply& reply);
 
 }  // namespace sim

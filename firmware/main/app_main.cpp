@@ -122,6 +122,7 @@ extern "C" void app_main() {
     static robot_esp::EspClock clock;
     static robot::Robot bot(cfg, left, right, left_enc, right_enc, clock);
     static robot_esp::NvsParamStorage params;
+    bot.set_log([](std::string_view line) { ESP_LOGI(TAG, "%.*s", static_cast<int>(line.size()), line.data()); });
     bot.set_param_storage(&params);  // what saveParams kept replaces the Kconfig defaults
     for (const auto& r : bot.param_load().reset) ESP_LOGW(TAG, "parameters: reset %s", r.c_str());
     if (!bot.param_load().error.empty()) ESP_LOGW(TAG, "parameters: %s", bot.param_load().error.c_str());

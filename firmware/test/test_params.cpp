@@ -3,6 +3,7 @@
 
 #include <map>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "fixture.hpp"
@@ -179,4 +180,59 @@ TEST(ParamCommands, OtherParametersLeaveTheSessionsManualSpeed) {
     EXPECT_NE(r.cmd("getStatus").find("speed=5.000000"), std::string::npos);
     ASSERT_EQ(r.cmd("setParam top_speed 4"), "ok");  // and the top speed still bounds it
     EXPECT_NE(r.cmd("getStatus").find("speed=4.000000"), std::string::npos);
+}
+
+TEST(ParamCommands, AGeometryFarFromTheHardwaresNeedsConfirmingAndIsLogged) {
+    SimRobot r;
+    std::vector<std::string> log;
+    r.bot.set_log([&log](std::string_view line) { log.emplace_back(line); });
+    const double built_in = r.cfg.wheel_radius_left_m;
+    // inside the table's 0.005..0.5 m, but a sixth of the wheel the robot has
+    EXPECT_EQ(r.cmd("setParam wheel_radius_left 0.005").rfind("error unconfirmed: wheel_radius_left 0.005 m", 0), 0u);
+    EXPECT_EQ(r.bot.config().wheel_radius_left_m, built_in);
+    EXPECT_EQ(r.cmd("setParam track_width 1.9").rfind("error unconfirmed: track_width", 0), 0u);
+    EXPECT_EQ(r.cmd("setParam wheel_radius_left 0.034"), "ok");  // a calibration: near the hardware's
+    EXPECT_EQ(r.cmd("confirmParam wheel_radius_left 0.005"), "ok");
+    EXPECT_EQ(r.bot.config().wheel_radius_left_m, 0.005);
+    EXPECT_EQ(r.cmd("confirmParam wheel_radius_left 0.001").rfind("error out of range", 0), 0u);
+    ASSERT_EQ(log.size(), 2u);
+    EXPECT_EQ(log[1], "param wheel_radius_left 0.034 -> 0.005 (confirmed)");
+    EXPECT_EQ(r.cmd("setParam pid_kp 5"), "ok");  // other parameters need no confirming
+}
+
+TEST(ParamCommands, AGeometryCannotChangeWhileTheRobotMoves) {
+    SimRobot r;
+    r.expect({{"setSpeed 6 6", "ok"}});
+    r.run_ms(100);
+    r.expect({
+        {"setParam wheel_radius_left 0.033", "error busy: wheel_radius_left cannot change while the robot moves"},
+        {"confirmParam track_width 0.2", "error busy: track_width cannot change while the robot moves"},
+        {"setParam pid_kp 5", "ok"},  // a gain may be tuned while it drives
+        {"stop", "ok"},
+    });
+    r.run_ms(1000);  // the wheels stand again
+    EXPECT_EQ(r.cmd("setParam wheel_radius_left 0.033"), "ok");
+}
+
+TEST(ParamCommands, SavesAreOnlyOfChangesAndAtMostOnceASecond) {
+    class CountingStorage : public MemoryStorage {
+    public:
+        int writes = 0;
+        bool write(const std::string& b) override { return ++writes, MemoryStorage::write(b); }
+    } storage;
+    SimRobot r;
+    r.bot.set_param_storage(&storage);
+    EXPECT_EQ(r.cmd("setParam pid_kp 5"), "ok");
+    EXPECT_EQ(r.cmd("saveParams"), "ok");
+    for (int i = 0; i < 100; ++i) EXPECT_EQ(r.cmd("saveParams"), "ok");  // unchanged: nothing written
+    EXPECT_EQ(storage.writes, 1);
+    EXPECT_EQ(r.cmd("setParam pid_kp 6"), "ok");
+    EXPECT_EQ(r.cmd("saveParams"), "error busy: the parameters were saved less than 1 s ago");
+    r.run_ms(1000);
+    EXPECT_EQ(r.cmd("saveParams"), "ok");
+    EXPECT_EQ(storage.writes, 2);
+    SimRobot again;  // what is stored is known at boot: saving it again writes nothing
+    again.bot.set_param_storage(&storage);
+    EXPECT_EQ(again.cmd("saveParams"), "ok");
+    EXPECT_EQ(storage.writes, 2);
 }

@@ -1,6 +1,7 @@
 // libFuzzer target: arbitrary bytes through the connection framer (newline or seed framing),
 // the auth gate and its sealed session (keyed when the first byte is odd) into the robot's
-// command parser. Byte 0xFF in the input stands for a pause of the client,
+// command parser, with a parameter store (setParam, confirmParam, saveParams) and
+// robot-sim's map upload (simMapBegin, simMapRow, simMapEnd) behind it. Byte 0xFF in the input stands for a pause of the client,
 // which ends a seed-framed command; the bytes between are fed as separate reads.
 #include <cstddef>
 #include <cstdint>
@@ -9,7 +10,9 @@
 
 #include "robot_core/auth.hpp"
 #include "robot_core/robot.hpp"
+#include "robot_core/param_store.hpp"
 #include "robot_core/seed_framer.hpp"
+#include "sim_commands.hpp"
 #include "sim_hal.hpp"
 
 namespace {
@@ -35,6 +38,20 @@ private:
     unsigned counter_ = 0;
 };
 
+class MemoryParams : public robot::ParamStorage {
+public:
+    std::optional<std::string> read() override { return blob_; }
+    bool write(const std::string& b) override {
+        if (b.size() > robot::kMaxParamBlob) __builtin_trap();  // a blob the store could not hold
+        blob_ = b;
+        return true;
+    }
+    bool erase() override { return blob_.reset(), true; }
+
+private:
+    std::optional<std::string> blob_;
+};
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
@@ -42,6 +59,14 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     sim::SimWorld world(cfg, sim::MotorParams{}, 1);
     robot::Robot bot(cfg, world.left_motor, world.right_motor, world.left_encoder,
                      world.right_encoder, world.clock);
+    MemoryParams params;
+    bot.set_param_storage(&params);
+    sim::SimPositionFix fix(world, 1.0, 0.0, 1);
+    sim::SimSession session{world, bot, fix};
+    bot.set_extension([&session](int client, const robot::Words& w, robot::Reply& r) {
+        // the map upload only: the other sim commands need robot-sim's running clock
+        return w[0].rfind("simMap", 0) == 0 && sim::serve_sim_command(session, client, w, r);
+    });
     FuzzCrypto crypto;
     const bool keyed = size > 0 && (data[0] & 1);
     robot::AuthGate gate(keyed ? "k" : "", &crypto);

@@ -50,8 +50,10 @@ def param_values(client: RobotClient) -> dict[str, float]:
     return {p.name: p.value for p in params(client)}
 
 
-def set_param(client: RobotClient, name: str, value: float) -> None:
-    client._ok(f"setParam {name} {number(value)}")
+def set_param(client: RobotClient, name: str, value: float, confirm: bool = False) -> None:
+    """setParam; with ``confirm``, confirmParam: a wheel radius or track width far from the
+    robot's built-in one, which setParam refuses as unconfirmed."""
+    client._ok(f"{'confirmParam' if confirm else 'setParam'} {name} {number(value)}")
 
 
 def save_params(client: RobotClient) -> None:

@@ -105,6 +105,8 @@ const std::vector<Command>& Robot::commands() {
         {"params", 0, "params", [](R& r, int, const Words&) { return r.params_.list(); }},
         {"getParam", 1, "getParam(NAME)", [](R& r, int, const Words& w) { return r.params_.get(w[1]); }},
         {"setParam", 2, "setParam(NAME,VALUE)", [](R& r, int, const Words& w) { return r.params_.set(w[1], w[2]); }},
+        {"confirmParam", 2, "confirmParam(NAME,VALUE)",
+         [](R& r, int, const Words& w) { return r.params_.set(w[1], w[2], true); }},
         {"saveParams", 0, "saveParams", [](R& r, int, const Words&) { return r.params_.save(); }},
         {"resetParams", 0, "resetParams", [](R& r, int, const Words&) { return r.params_.reset(); }},
         {"paramsInfo", 0, "paramsInfo", [](R& r, int, const Words&) { return r.params_.info(); }},

@@ -13,6 +13,7 @@ void ParamCommands::attach(ParamStorage* storage) {
     if (storage_ == nullptr) return;
     const auto blob = storage_->read();
     if (!blob) return;
+    stored_ = *blob;
     RobotConfig cfg = robot_.defaults();
     load_ = decode_params(*blob, cfg);
     robot_.reconfigure(cfg);
@@ -30,23 +31,39 @@ Reply ParamCommands::get(std::string_view name) const {
     return {fmt(p->get(robot_.config()))};
 }
 
-Reply ParamCommands::set(std::string_view name, std::string_view value) {
+Reply ParamCommands::set(std::string_view name, std::string_view value, bool confirmed) {
     const ParamInfo* p = find_param(name);
     if (p == nullptr) return Reply::error("unknown parameter: " + std::string(name.substr(0, 40)));
     const auto v = parse_number(value);
     if (!v) return Reply::error("bad number: " + std::string(value.substr(0, 32)));
     if (auto bad = check_value(*p, *v)) return Reply::error(*bad);
+    if (is_kinematic(*p) && robot_.moving())
+        return Reply::error("busy: " + std::string(p->name) + " cannot change while the robot moves");
+    if (!confirmed)
+        if (auto far = check_physical(*p, *v, robot_.defaults())) return Reply::error(*far);
     RobotConfig cfg = robot_.config();
+    const double old = p->get(cfg);
     p->set(cfg, *v);
     if (auto bad = check_config(cfg)) return Reply::error(*bad);
     robot_.reconfigure(cfg);
+    if (p->get(cfg) != old)
+        robot_.log(std::string("param ") + p->name + " " + fmt_short(old) + " -> " + fmt_short(p->get(cfg)) +
+                   (confirmed ? " (confirmed)" : ""));
     return Reply::ok();
 }
 
 Reply ParamCommands::save() {
     if (storage_ == nullptr) return Reply::error("no parameter storage");
-    if (!storage_->write(encode_params(robot_.config()))) return Reply::error("save failed");
+    const std::string blob = encode_params(robot_.config());
+    if (blob == stored_) return Reply::ok();  // what is stored already: the flash is spared
+    const uint64_t now = robot_.now_us();
+    if (saved_once_ && now - saved_at_us_ < kSaveGapUs)
+        return Reply::error("busy: the parameters were saved less than 1 s ago");
+    if (!storage_->write(blob)) return Reply::error("save failed");
+    stored_ = blob;
+    saved_at_us_ = now, saved_once_ = true;
     load_ = {true, kParamSchema, {}, {}};
+    robot_.log("params saved");
     return Reply::ok();
 }
 
@@ -54,6 +71,8 @@ Reply ParamCommands::reset() {
     robot_.reconfigure(robot_.defaults());
     if (storage_ != nullptr && !storage_->erase()) return Reply::error("erase failed: defaults in use until restart");
     load_ = {};
+    stored_.clear();
+    robot_.log("params reset to the built-in set");
     return Reply::ok();
 }
 

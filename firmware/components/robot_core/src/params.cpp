@@ -71,6 +71,21 @@ std::optional<std::string> check_config(const RobotConfig& c) {
     return std::nullopt;
 }
 
+bool is_kinematic(const ParamInfo& p) {
+    const std::string_view n = p.name;
+    return n == "wheel_radius_left" || n == "wheel_radius_right" || n == "track_width";
+}
+
+std::optional<std::string> check_physical(const ParamInfo& p, double value, const RobotConfig& hardware) {
+    const double built_in = p.get(hardware);
+    if (!is_kinematic(p) || built_in <= 0 ||
+        (value >= built_in / kPhysicalBand && value <= built_in * kPhysicalBand))
+        return std::nullopt;
+    return "unconfirmed: " + std::string(p.name) + " " + fmt_short(value) + " " + p.unit +
+           " is far from the hardware's " + fmt_short(built_in) + " " + p.unit + "; confirmParam " +
+           p.name + " " + fmt_short(value) + " sets it";
+}
+
 std::string describe(const ParamInfo& p, const RobotConfig& cfg) {
     return std::string(p.name) + "=" + fmt(p.get(cfg)) + ":" + p.unit + ":" + fmt_short(p.min) + ":" + fmt_short(p.max);
 }

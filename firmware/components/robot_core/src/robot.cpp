@@ -73,7 +73,7 @@ Reply Robot::dispatch(int client, const std::vector<std::string_view>& w, const 
     if (c != nullptr && c->run != nullptr) return c->run(*this, client, w);
     if (extension_) {
         Reply r;
-        if (extension_(w, r)) return r;
+        if (extension_(client, w, r)) return r;
     }
     return Reply::error("unknown command: " + std::string(w[0].substr(0, 40)));
 }
@@ -197,6 +197,13 @@ void Robot::collided() {
 void Robot::client_disconnected(int client) {
     seed_clients_.erase(client);
     if (mode_ == Mode::Manual && motion_owner_ == client) halt(State::Stopped, "disconnect");
+    if (disconnect_hook_) disconnect_hook_(client);
+}
+
+bool Robot::moving() const {
+    constexpr double kStill = 0.05;  // rad/s at the wheel: the encoders' noise, standing
+    return state_ == State::Driving || state_ == State::Testing || left_.target() != 0.0 ||
+           right_.target() != 0.0 || std::fabs(left_.speed()) > kStill || std::fabs(right_.speed()) > kStill;
 }
 
 void Robot::set_gyro(RateGyro* gyro) {

@@ -22,8 +22,12 @@ public:
     // The commands' answers (the robot's command table counted their arguments).
     Reply list() const;
     Reply get(std::string_view name) const;
-    Reply set(std::string_view name, std::string_view value);
+    // setParam, and with `confirmed` confirmParam: a kinematic value far from the hardware's.
+    Reply set(std::string_view name, std::string_view value, bool confirmed = false);
+    // Written only when the set differs from the one stored, and at most once a second
+    // (the ESP32's flash wears out): sooner is `error busy`.
     Reply save();
+    static constexpr uint64_t kSaveGapUs = 1'000'000;
     Reply reset();
     Reply info() const;
 
@@ -31,6 +35,9 @@ private:
     Robot& robot_;
     ParamStorage* storage_ = nullptr;
     ParamLoad load_;
+    std::string stored_;          // the blob last read or written: saving it again writes nothing
+    uint64_t saved_at_us_ = 0;
+    bool saved_once_ = false;
 };
 
 }  // namespace robot

@@ -34,6 +34,14 @@ std::optional<std::string> check_value(const ParamInfo& p, double value);
 // What a whole set must satisfy beyond each range (the battery cutoff below the low level).
 std::optional<std::string> check_config(const RobotConfig& cfg);
 
+// The parameters of the robot's geometry (wheel radii, track width): the odometry and the
+// follower read them, so they cannot change while the robot moves, and a value far from the
+// hardware's (outside kPhysicalBand times its built-in value) needs confirmParam.
+bool is_kinematic(const ParamInfo& p);
+constexpr double kPhysicalBand = 2.0;
+// Why `value` needs confirming against the built-in set `hardware`, or nothing.
+std::optional<std::string> check_physical(const ParamInfo& p, double value, const RobotConfig& hardware);
+
 std::string fmt_exact(double v);  // every digit (%.17g): what is stored reads back the same
 std::string fmt_short(double v);  // %g: the ranges in messages and listings
 

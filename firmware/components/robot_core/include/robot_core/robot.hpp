@@ -45,8 +45,10 @@ const char* to_string(State s);
 class Robot {
 public:
     // Extra commands of a platform (robot-sim's simTruePose): return true if handled.
-    using Extension = std::function<bool(const std::vector<std::string_view>& words, Reply& reply)>;
+    using Extension = std::function<bool(int client, const std::vector<std::string_view>& words, Reply& reply)>;
     using PoseHook = std::function<void(const Pose&)>;
+    using ClientHook = std::function<void(int client)>;
+    using LogHook = std::function<void(std::string_view line)>;
 
     Robot(const RobotConfig& cfg, MotorOutput& left, MotorOutput& right,
           Encoder& left_enc, Encoder& right_enc, Clock& clock);
@@ -67,6 +69,13 @@ public:
     void collided();                 // robot-sim: the disc touched a wall; motion stops
     void set_extension(Extension e) { extension_ = std::move(e); }
     void set_pose_hook(PoseHook h) { pose_hook_ = std::move(h); }
+    void set_disconnect_hook(ClientHook h) { disconnect_hook_ = std::move(h); }  // after the core's own
+    // Where the robot tells what it changed (a parameter set): ESP_LOGI, robot-sim's stderr.
+    void set_log(LogHook h) { log_ = std::move(h); }
+    void log(std::string_view line) const { if (log_) log_(line); }
+    uint64_t now_us() const { return clock_.now_us(); }
+    // The wheels are driven or still turning: a kinematic parameter may not change now.
+    bool moving() const;
     void set_clients(int n) { clients_ = n; }
     void set_auth_required(bool on) { auth_required_ = on; }  // shown as auth=on|off
     void set_battery_sensor(BatterySensor* s);  // read now and at every step
@@ -181,6 +190,8 @@ private:
     bool booting_ = false, wifi_ = true;
     Extension extension_;
     PoseHook pose_hook_;
+    ClientHook disconnect_hook_;
+    LogHook log_;
 };
 
 // One control period as every platform runs it (app_main's timer, robot-sim's lock-step):
