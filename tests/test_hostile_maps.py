@@ -252,3 +252,52 @@ def test_a_map_that_is_the_key_file_is_refused_and_a_key_never_quoted(tmp_path, 
                         "--goal", "2,2"], capture_output=True, text=True, timeout=60)
     assert p.returncode == 2 and "is the link key file, not a map" in p.stderr, p.stderr
     assert secret[:4] not in p.stderr
+
+
+# -- property: a pathbot map of any field types is read or refused in one line --------------
+MAP_KEYS = ("cell_size", "start", "goal", "tile_size", "costs", "grid", "grid_sha256")
+ROBOT_KEYS = ("speed", "radius", "tolerance", "max_speed", "clearance", "sensor_rays", "sensor_fov",
+              "sensor_range")
+PLANNER_KEYS = ("algorithm", "heuristic", "weight", "diagonal", "corner_correction", "inflate", "objective")
+
+
+def map_values():
+    from hypothesis import strategies as st
+    from test_hostile_logs import JSONISH
+    huge = st.integers(10 ** 300, 10 ** 310) | st.just(float("inf")) | st.just(-1e308)
+    return JSONISH | huge
+
+
+def test_any_pathbot_map_is_read_or_refused_in_one_line(tmp_path):
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+    (tmp_path / "g.txt").write_text("...\n...\n")
+
+    @settings(max_examples=int(__import__("os").environ.get("PATHBOT_FUZZ_EXAMPLES", "300")),
+              deadline=None, suppress_health_check=list(HealthCheck))
+    @given(st.dictionaries(st.sampled_from(MAP_KEYS), map_values()),
+           st.dictionaries(st.sampled_from(ROBOT_KEYS), map_values()),
+           st.dictionaries(st.sampled_from(PLANNER_KEYS), map_values()))
+    def check(fields, robot, planner):
+        doc = {"map": {"grid": "g.txt", "cell_size": 0.1, **fields}, "robot": robot, "planner": planner}
+        path = tmp_path / "m.json"
+        try:
+            path.write_text(json.dumps(doc))
+        except ValueError:
+            return  # not JSON at all (a number Python cannot write)
+        try:
+            load_any(path)
+        except MapError as e:
+            assert str(e).startswith(str(path)) and "\n" not in str(e)
+    check()
+
+
+def test_the_properties_hold_in_a_bounded_address_space():
+    """Both properties (maps, session logs) in a child limited to 1 GiB of address space."""
+    code = ("import resource, sys; resource.setrlimit(resource.RLIMIT_AS, (1 << 30, 1 << 30)); "
+            "import pytest; sys.exit(pytest.main(['-q', '-p', 'no:cacheprovider', "
+            "'tests/test_hostile_maps.py::test_any_pathbot_map_is_read_or_refused_in_one_line', "
+            "'tests/test_hostile_logs.py::test_any_event_is_read_or_refused_in_one_line']))")
+    p = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=600,
+                       env={**__import__("os").environ, "PATHBOT_FUZZ_EXAMPLES": "100"})
+    assert p.returncode == 0 and "2 passed" in p.stdout, p.stdout[-2000:]
