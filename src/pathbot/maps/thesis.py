@@ -92,7 +92,7 @@ def _thesis_grid(path: Path, text: str, m: _Fields):
         candidates = grid_candidates(path, name)
         grid_path = next((c for c in candidates if c.is_file()), None)
         if grid_path is None:
-            raise MapError(path, f"map.txtFile {quote(name)} not found (looked in "
+            raise MapError(path, f"map.txtFile {quote(name, 120)} not found (looked in "
                                  f"{', '.join(str(c.parent) for c in candidates[:2])})",
                            _line_of(text, "txtFile"))
         data = read_companion(grid_path, m.obj.get(CHECKSUM_KEY), read_bytes)
