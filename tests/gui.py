@@ -77,7 +77,7 @@ class Driver:
             prev = p
         self.release(b, button)
 
-    def type_into(self, entry, text: str) -> None:
+    def type_into(self, entry, text: str, enter: bool = True) -> None:
         self.click(entry)
         for _ in range(len(entry.get_text()) + 2):
             self.key(pygame.K_BACKSPACE)
@@ -87,7 +87,8 @@ class Driver:
         for ch in text:
             pygame.event.post(pygame.event.Event(pygame.TEXTINPUT, text=ch))
             self.frames()
-        self.key(pygame.K_RETURN)
+        if enter:
+            self.key(pygame.K_RETURN)
 
     def key(self, key: int, up: bool = True, mod: int = 0, char: str = "") -> None:
         pygame.event.post(pygame.event.Event(pygame.KEYDOWN, key=key, mod=mod, unicode=char,

@@ -114,7 +114,7 @@ def test_save_in_the_close_prompt_of_an_untitled_map_asks_where(window, tmp_path
     d.click(save)
     assert app.files.file_dialog is not None and app.running  # a Save as dialog, the window open
     target = tmp_path / "mine.json"
-    d.type_into(app.files.file_dialog.file_path_text_line, str(target))
+    d.type_into(app.files.file_dialog.file_path_text_line, str(target), enter=False)  # then its OK button
     d.click(app.files.file_dialog.ok_button)
     d.frames(3)
     assert target.exists() and not app.running

@@ -103,12 +103,35 @@ def test_save_as_through_the_file_dialog(window, m02):
     dialog = app.files.file_dialog
     assert dialog is not None
     target = m02.parent / "copy.json"
-    d.type_into(dialog.file_path_text_line, str(target))
+    d.type_into(dialog.file_path_text_line, str(target), enter=False)  # then its OK button
     d.click(dialog.ok_button)
     d.frames(3)
     assert target.exists() and (m02.parent / "copy.txt").exists()
     assert pygame.display.get_caption()[0] == "pathbot — copy.json"
     assert app.document.doc.path == target
+
+
+def test_a_dialogs_keys_are_the_dialogs(window, m02):
+    """Typing a file name used to drive a connected robot (w/a/s/d) and switch modes (e, c,
+    l, the digits); Esc sent the emergency stop instead of closing the dialog; Enter did
+    nothing."""
+    app, d = window(str(m02))
+    d.frames(2)
+    d.click(app.panel.save_as)
+    assert app.files.file_dialog is not None
+    for key, char in ((pygame.K_w, "w"), (pygame.K_e, "e"), (pygame.K_c, "c"), (pygame.K_l, "l"),
+                      (pygame.K_5, "5")):
+        d.key(key, char=char)
+    assert app.editor.edit_mode and not app.follow.on and not app.status_line.show_legend
+    assert app.editor.terrain.level is None and app.robot_panel.held.cmd is None
+    d.key(pygame.K_ESCAPE)
+    assert app.files.file_dialog is None and "estop" not in app.status_line.log
+    d.click(app.panel.save_as)
+    target = m02.parent / "typed.json"
+    d.type_into(app.files.file_dialog.file_path_text_line, str(target), enter=False)
+    d.key(pygame.K_RETURN)
+    d.frames(3)
+    assert target.exists() and app.document.doc.path == target and app.files.file_dialog is None
 
 
 def test_no_save_and_autosave_flags(m02, tmp_path):

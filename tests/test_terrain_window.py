@@ -86,6 +86,22 @@ def test_keys_pick_a_cost_brush_that_paints_colours_and_steers_the_plan(window, 
     assert app.editor.terrain.level is None and "walls" in app.status
 
 
+def test_a_cost_stroke_across_a_wall_leaves_the_wall(window, m02):
+    """A cost brush used to turn every wall it crossed into a free cell (and robot-sim got
+    the holes); it changes the costs of free cells only."""
+    app, d = planned(window, m02)
+    g = app.document.doc.grid
+    wx, y = next((x, y) for y in range(1, g.height - 1) for x in range(3, g.width - 3)
+                 if not g.is_free(x, y) and g.is_free(x - 1, y) and g.is_free(x + 1, y))
+    d.key(pygame.K_5, char="5")
+    d.drag(d.cell_pos(wx - 1, y), d.cell_pos(wx + 1, y))
+    d.settle()
+    assert not g.is_free(wx, y)  # still a wall
+    assert g.cost(wx - 1, y) == 5 and g.cost(wx + 1, y) == 5
+    d.key(pygame.K_KP2, char="²")  # a digit that is not 0-9: not a brush, and no error
+    assert app.editor.terrain.level == 5
+
+
 def test_generate_makes_a_maze_of_the_panel_size(window, m02):
     app, d = window(m02)
     d.frames(2)

@@ -88,6 +88,8 @@ class Input:
         if w.tools.handle(event):
             return
         self.on_widget(event)
+        if event.type in (pygame.KEYDOWN, pygame.KEYUP) and w.files.on_key(event):
+            return  # a dialog's keys are the dialog's
         if consumed:
             return
         animation_p = event.type == pygame.KEYDOWN and event.key == pygame.K_p and w.animation.playing

@@ -99,6 +99,27 @@ class FileDialogs:
             self.say("close_cancelled")
         return True
 
+    def on_key(self, event: pygame.event.Event) -> bool:
+        """A key while a dialog or the prompt is open is theirs (True): Esc cancels, Enter
+        takes the file dialog's path; none reaches the window's keys or the robot's drive."""
+        if not self.open:
+            return False
+        if event.type != pygame.KEYDOWN:
+            return True
+        dialog = self.file_dialog
+        if event.key == pygame.K_ESCAPE and dialog is not None:
+            dialog.kill()
+            self.on_window_closed(dialog)
+        elif event.key == pygame.K_ESCAPE:
+            self.prompt.kill()
+            self.prompt, self.prompt_buttons = None, None
+            self.say("close_cancelled")
+        elif event.key in (pygame.K_RETURN, pygame.K_KP_ENTER) and dialog is not None:
+            if dialog.ok_button.is_enabled:  # as its OK button: the path picked, the dialog closed
+                press = {"ui_element": dialog.ok_button}
+                dialog.process_event(pygame.event.Event(pygame_gui.UI_BUTTON_PRESSED, press))
+        return True
+
     def on_window_closed(self, window) -> None:
         if window is self.prompt:
             self.prompt, self.prompt_buttons = None, None
