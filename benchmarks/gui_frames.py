@@ -232,6 +232,10 @@ def idle_cpu(map_path: Path, seconds: float = 5.0) -> float:
 
 
 def main() -> int:
+    import argparse
+    argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                            epilog="Prints each measure against its target; exit 1 if one is "
+                                   "missed.").parse_args()
     ok = True
     for path in (ROOT / "maps" / "m02.json", largest_map()):
         med, p95, how = measure(path, 600)

@@ -75,3 +75,33 @@ def test_bench_runs_with_options(movingai_dir, opt):
     p = run("bench", str(movingai_dir / "arena.map"), str(movingai_dir / "arena.map.scen"),
             "--limit", "5", "-q", *opt)
     assert "scenarios  5" in p.stdout
+
+
+def test_a_reader_that_stops_early_is_no_error():
+    """`pathbot plan … | head` used to end with 'error: [Errno 32] Broken pipe' and exit 2."""
+    p = subprocess.Popen([sys.executable, "-m", "pathbot.cli", "plan", "maps/campus256.json", "--ascii"],
+                         cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert p.stdout.readline().startswith(b"map")
+    p.stdout.close()
+    err = p.stderr.read().decode()
+    assert p.wait(60) == 0 and "Broken pipe" not in err and "Traceback" not in err, err
+
+
+def test_send_help_says_where_it_sends_by_default():
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "send", "--help"], cwd=ROOT,
+                       capture_output=True, text=True, timeout=60)
+    assert "default 127.0.0.1:3333" in p.stdout
+
+
+def test_the_tools_help_writes_nothing_and_no_name_is_no_default_file(tmp_path):
+    """`tools/make_gif.py --help` used to render a GIF named --help, and both tools wrote over
+    the docs' images when given no name; `benchmarks/gui_frames.py --help` ran the benchmark."""
+    for script in ("tools/make_gif.py", "tools/screenshot.py", "benchmarks/gui_frames.py"):
+        p = subprocess.run([sys.executable, str(ROOT / script), "--help"], cwd=tmp_path,
+                           capture_output=True, text=True, timeout=60)
+        assert p.returncode == 0 and "usage:" in p.stdout, (script, p.stderr)
+    for script in ("tools/make_gif.py", "tools/screenshot.py"):
+        p = subprocess.run([sys.executable, str(ROOT / script)], cwd=tmp_path, capture_output=True,
+                           text=True, timeout=60)
+        assert p.returncode == 2 and "required" in p.stderr, (script, p.stderr)
+    assert list(tmp_path.iterdir()) == []

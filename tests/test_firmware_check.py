@@ -37,11 +37,15 @@ def test_wrong_idf_struct_member_is_reported():
     assert "FAILED: compile errors" in run.stdout
 
 
-def test_no_esp_idf_is_a_plain_skip(tmp_path):
-    env = {"PATH": "/usr/bin:/bin", "IDF_PATH": str(tmp_path / "nothing")}
+def test_no_esp_idf_is_a_plain_skip_and_a_wrong_one_an_error(tmp_path):
+    env = {"PATH": "/usr/bin:/bin", "IDF_PATH": ""}
     run = subprocess.run([str(SCRIPT)], capture_output=True, text=True, env=env)
     assert run.returncode == 3
     assert run.stdout.strip() == "firmware-check: skipped (no ESP-IDF: set IDF_PATH)"
+    # a path that was given but is no ESP-IDF tree used to be "skipped", exit 0
+    run = subprocess.run(["make", "-s", "firmware-check", f"IDF={tmp_path / 'nothing'}"], cwd=ROOT,
+                         capture_output=True, text=True)
+    assert run.returncode != 0 and "is not an ESP-IDF tree" in run.stderr
     run = subprocess.run(["make", "-s", "firmware-check"], cwd=ROOT, capture_output=True, text=True,
                          env={k: v for k, v in os.environ.items() if k != "IDF_PATH"})
     assert run.returncode == 0 and "skipped (no ESP-IDF: set IDF_PATH)" in run.stdout

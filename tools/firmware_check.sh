@@ -26,10 +26,12 @@ APT_PKGS=(gcc-xtensa-lx106 libnewlib-dev ninja-build cmake python3-venv)
 say() { echo "firmware-check: $*"; }
 die() { say "$*" >&2; exit 2; }
 
-if [ -z "$IDF_TREE" ] || [ ! -f "$IDF_TREE/tools/cmake/idf.cmake" ]; then
+if [ -z "$IDF_TREE" ]; then
     say "skipped (no ESP-IDF: set IDF_PATH)"
     exit 3
 fi
+[ -f "$IDF_TREE/tools/cmake/idf.cmake" ] ||
+    die "$IDF_TREE is not an ESP-IDF tree (no tools/cmake/idf.cmake): give IDF=<the esp-idf folder>"
 IDF_TREE="$(cd "$IDF_TREE" && pwd)"
 COMPONENTS="${IDF_COMPONENTS:-$(dirname "$IDF_TREE")/managed_components}"
 [ -d "$COMPONENTS/espressif__asio" ] ||

@@ -2,11 +2,12 @@
 """Make the README's GIF: on m02, the animated search, then the simulated robot driving the
 path, through the window's own GIF recorder (headless, frames at a fixed simulated rate).
 
-Usage: tools/make_gif.py [OUT.gif] (default docs/m02.gif)
+Usage: tools/make_gif.py OUT.gif (the README's is docs/m02.gif)
 """
 
 from __future__ import annotations
 
+import argparse
 import os
 import sys
 from pathlib import Path
@@ -16,7 +17,10 @@ sys.path.insert(0, str(ROOT / "src"))
 
 
 def main() -> int:
-    out = sys.argv[1] if len(sys.argv) > 1 else str(ROOT / "docs" / "m02.gif")
+    ap = argparse.ArgumentParser(description="Write the README's GIF of m02: the animated search, "
+                                             "then the robot driving the path.")
+    ap.add_argument("out", help="the GIF to write (the README's is docs/m02.gif)")
+    out = ap.parse_args().out
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     from pathbot.app.app import App
     from pathbot.app.gif import GifSettings
@@ -25,9 +29,9 @@ def main() -> int:
     dt = 1 / 30
     try:
         app.status_line.show_legend = False  # the key L: the legend would cover a corner of the map
-        app.toggle_animation()  # Animate: on, so the plan plays its search
+        app.animation.toggle(None)  # Animate: on, so the plan plays its search
         app.plans.find_path()
-        while app.animating:
+        while app.animation.playing:
             app.frame(dt)
         for _ in range(15):
             app.frame(dt)

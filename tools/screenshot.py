@@ -2,8 +2,8 @@
 """Make the README screenshots: robot-sim driving the sent path beside the simulated disc,
 and (--localization) the localizer's particle cloud, scan and estimate, zoomed in.
 
-Usage: tools/screenshot.py [OUT.png] [--lang en|pl] [--localization] (default
-docs/screenshot.png, English; docs/localization.png with --localization); needs
+Usage: tools/screenshot.py OUT.png [--lang en|pl] [--localization] (the README's are
+docs/screenshot.png and, with --localization, docs/localization.png); needs
 build/host/robot-sim.
 """
 
@@ -22,15 +22,14 @@ sys.path.insert(0, str(ROOT / "src"))
 
 def main() -> int:
     ap = argparse.ArgumentParser(description="Write the README screenshot.")
-    ap.add_argument("out", nargs="?", default=str(ROOT / "docs" / "screenshot.png"))
+    ap.add_argument("out", help="the PNG to write (the README's are docs/screenshot.png and "
+                                "docs/localization.png)")
     from pathbot.app.lang import LANGUAGES
     ap.add_argument("--lang", choices=tuple(LANGUAGES), default="en")
     ap.add_argument("--localization", action="store_true",
                     help="the particle cloud a moment after a pose estimate, zoomed in")
     args = ap.parse_args()
     out = args.out
-    if args.localization and args.out == ap.get_default("out"):
-        out = str(ROOT / "docs" / "localization.png")
     os.environ.setdefault("SDL_VIDEODRIVER", "dummy")
     from pathbot.app.app import App
     sim = subprocess.Popen([str(ROOT / "build" / "host" / "robot-sim"), "--port", "0", "--quiet",

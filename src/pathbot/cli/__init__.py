@@ -31,7 +31,6 @@ from . import (
 COMMANDS = (plan, bench, sim, compare, explore, robots, figures, convert, send, keygen)
 
 
-
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="pathbot", description=(
         "Plan paths on grid maps, simulate a robot driving them, and send them to the robot."))
@@ -61,6 +60,10 @@ def main(argv: list[str] | None = None) -> int:
     _default_maps(args)
     try:
         return args.func(args)
+    except BrokenPipeError:  # `pathbot plan … | head`: the reader has what it wanted
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())  # so that Python's own flush at exit is quiet too
+        return 0
     except (MapError, LogError) as e:
         print(e, file=sys.stderr)  # one line: "file: reason"
         return 2

@@ -14,7 +14,8 @@ def add_parser(sub) -> None:
                        description="Plan with the map's settings, send the path, start; with "
                                    "--wait, poll until the robot arrives.")
     d.add_argument("map", nargs="?", help=MAP_HELP)
-    d.add_argument("--robot", type=address, default=("127.0.0.1", 3333), help="HOST:PORT")
+    d.add_argument("--robot", type=address, default=("127.0.0.1", 3333),
+                   help="HOST:PORT (default 127.0.0.1:3333, the robot-sim of make run)")
     d.add_argument("--wait", action="store_true", help="wait for arrival; exit 0 only on arrival")
     d.add_argument("--timeout", type=float, default=120.0,
                    help="seconds for all of it: connecting, upload and --wait (default 120)")
