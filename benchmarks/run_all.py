@@ -19,6 +19,7 @@ def benchmarks(build: Path) -> list[tuple[str, list[str]]]:
     sim = str(build / "robot-sim")
     return [
         ("planner_vs_peers", []),
+        ("scaling", []),
         ("robot_sim_load", ["--robot-sim", sim]),
         ("wheel_step_response", ["--wheel-step", str(build / "wheel-step")]),
         ("gui_frames", []),
