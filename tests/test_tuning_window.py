@@ -96,6 +96,15 @@ def test_the_faults_menu_injects_a_dead_encoder_and_the_window_says_it(window, r
     d.key_up(__import__("pygame").K_w)
     assert "robot_fault_why" in app.status_line.log
     assert "left encoder gives no pulses" in shown(app.panel.link_state)
+    # the window can restart it: clear faults clears robot-sim's and the robot's latched one
+    d.choose(app.panel.faults, "clear faults (and the robot's)")
+    assert wait_frames(d, lambda: "fault_cleared" in app.status_line.log, 60), app.status
+    assert wait_frames(d, lambda: "fault" not in shown(app.panel.link_state), 30)
+    d.key(__import__("pygame").K_w, up=False)
+    assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") == "driving", 30)
+    d.key_up(__import__("pygame").K_w)
+    d.choose(app.panel.faults, "clear faults (and the robot's)")
+    assert wait_frames(d, lambda: "no_fault" in app.status_line.log, 60), app.status
 
 
 def test_calibrate_in_the_window_fixes_a_mis_set_radius_on_robot_sim(window):

@@ -40,10 +40,15 @@ class RobotTools:
             self.plots = LivePlots(self.m, self.link)
 
     def inject(self, fault: str) -> None:
+        """robot-sim's simFault FAULT; "clear" also clears the robot's latched fault
+        (clearFault, which a real robot answers too), so that it may drive again."""
         if not fault:
             return
         if not self.link.connected:
             self.say("not_connected", error=True)
+            return
+        if fault == "clear":
+            self.link.call("clearFault", clear_fault)
             return
         self.link.call("simFault", lambda c: c._ok("simFault " + fault) or fault)
 
@@ -72,6 +77,9 @@ class RobotTools:
         if ev.kind == "done" and name == "simFault":
             self.say("fault_injected", fault=ev.data["result"])
             return True
+        if ev.kind == "done" and name == "clearFault":
+            self.say("fault_cleared" if ev.data["result"] else "no_fault")
+            return True
         if ev.kind == "done" and self.tuning is not None and self.tuning.alive:
             return self.tuning.on_done(name, ev.data["result"])
         if ev.kind == "error" and name in WHEEL_TESTS + CALIBRATION_JOBS:
@@ -88,3 +96,20 @@ class RobotTools:
             else:  # closed with its title bar's X
                 self.plots.close()
                 self.plots = None
+
+
+def clear_fault(c) -> bool:
+    """The link job of "clear faults": robot-sim's injected faults go (a real robot has none
+    to clear), then the robot's latched fault; True if there was one."""
+    from ..link import RobotError
+    try:
+        c._ok("simFault clear")
+    except RobotError:
+        pass  # not robot-sim
+    try:
+        c._ok("clearFault")
+    except RobotError as e:
+        if "no fault" not in e.reason:
+            raise
+        return False
+    return True
