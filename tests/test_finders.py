@@ -176,7 +176,7 @@ def test_limits_end_a_search_with_the_reason(algorithm):
         g.set_blocked(n // 2, y)
     r = plan(g, (0, 0), (n - 1, 0), PlanOptions(algorithm=algorithm, max_expansions=50))
     assert not r.found and r.reason == NoPath.SEARCH_LIMIT and r.reason.value == "search limit"
-    assert "50 expansions" in r.note
+    assert "50 expansions" in r.note and r.expanded == 50  # what it did, not 0
     ok = plan(g, (0, 0), (n - 1, 0), PlanOptions(algorithm=algorithm, max_expansions=10**7,
                                                   time_limit=60))
     assert ok.found
@@ -187,7 +187,7 @@ def test_a_time_limit_ends_ida_star():
     for y in range(119):
         g.set_blocked(60, y)
     r = plan(g, (0, 60), (119, 60), PlanOptions(algorithm="ida", time_limit=0.2))
-    assert r.reason == NoPath.SEARCH_LIMIT and "0.2 s" in r.note
+    assert r.reason == NoPath.SEARCH_LIMIT and "0.2 s" in r.note and r.expanded > 0
 
 
 def test_weighted_costs_steer_the_path_around_a_swamp():

@@ -71,10 +71,12 @@ def plan_length(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions,
     else:
         space = search.space(work, [work.index(*t) for t in targets], opts)
         limit = opts.time_limit or (IDA_TIME_LIMIT if algorithm == "ida" else 0.0)
+        budget = Budget(opts.max_expansions, limit)
         try:
-            path, cost, expanded = search.run(space, s, Budget(opts.max_expansions, limit), opts)
+            path, cost, expanded = search.run(space, s, budget, opts)
         except SearchLimit as e:
             result = fail(NoPath.SEARCH_LIMIT, work=work)
+            result.expanded = min(budget.count, opts.max_expansions or budget.count)  # what it did
             result.note = "; ".join(filter(None, [note, f"the search stopped after {e}"]))
             return result
     coords = work.coords
