@@ -177,3 +177,21 @@ def test_the_search_animates_with_pause_step_and_speed(window):
     px, py = app.plans.result.path[len(app.plans.result.path) // 2]
     assert app.view.index[py * app.view.index_w + px] == C.I_PATH  # the path, at the end
     assert "search done" in app.status and SPEEDS[app.animation.speed] > 0
+
+
+def test_only_the_options_a_search_reads_are_live(window):
+    """The heuristic options stayed live for Dijkstra and BFS, which do not read them."""
+    app, d = make(window)
+    p = app.panel
+    live = lambda: {n: getattr(p, n).is_enabled for n in ("heuristic", "gain", "d1", "d2")}  # noqa: E731
+    d.choose(p.heuristic, "Octile")
+    assert live() == {"heuristic": True, "gain": True, "d1": True, "d2": True}
+    d.choose(p.algorithm, "BFS")
+    assert live() == {"heuristic": False, "gain": False, "d1": False, "d2": False}
+    d.choose(p.algorithm, "Dijkstra")
+    assert live() == {"heuristic": False, "gain": False, "d1": False, "d2": False}
+    d.choose(p.algorithm, "Theta*")
+    assert live() == {"heuristic": False, "gain": True, "d1": False, "d2": False}
+    d.choose(p.algorithm, "A*")
+    d.choose(p.heuristic, "Euclidean")
+    assert live() == {"heuristic": True, "gain": True, "d1": False, "d2": False}

@@ -110,6 +110,7 @@ class App:
         self.session.build(self.manager, status_rect(self.size))
         self.status_line.build(self.manager, self.size)
         self._apply_doc()
+        self.plans.show_options()
         if record:
             self.session.toggle_record(self.link, self.document.doc)
         if gif:
@@ -133,6 +134,7 @@ class App:
         self._apply_doc()
         self.forget_map()
         self.panel.rebuild(self.document.doc.options)
+        self.plans.show_options()
         self.animation.on = False
         self.plans.find_path()  # the new map's plan, at once
 

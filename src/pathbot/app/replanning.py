@@ -9,6 +9,7 @@ from collections.abc import Callable
 import pygame
 
 from ..planning import PlanOptions, PlanResult, body_options
+from ..planning.searches import SEARCHES
 from ..planning.travel_time import model_for, path_time
 from . import colors as C
 from .lang import tr, ui
@@ -185,9 +186,22 @@ class PlannerPanel:
         self.update_readout()
         self.rebuild()
 
+    def show_options(self) -> None:
+        """The options the chosen search reads are live, the others greyed out: no heuristic
+        for BFS, no choice of it for Dijkstra or Theta*, D1 and D2 only for octile."""
+        p = self.panel
+        search = SEARCHES[p.algorithm_name()]
+        octile = search.user_heuristic and p.heuristic_name() == "octile"
+        for element, live in ((p.heuristic, search.user_heuristic), (p.gain, search.weighted),
+                              (p.d1, octile), (p.d2, octile)):
+            if live != element.is_enabled:
+                element.enable() if live else element.disable()
+
     def on_option_changed(self, element) -> None:
         """A planner option changed in the panel: re-plan so the change shows at once."""
         p = self.panel
+        if element in (p.algorithm, p.heuristic):
+            self.show_options()
         if element is p.time_scale:
             self.say("time_scale", scale=f"{p.time_scale_value():g}")
         elif element in (p.show_path, p.show_explored):

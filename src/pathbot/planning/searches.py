@@ -50,6 +50,17 @@ class Search:
     fast_prepare: Callable[[str, PlanOptions], None] | None = None  # its code, generated ahead
     needs: Needs = _anything
     uniform_only: bool = False  # optimal only where every move costs the same (BFS)
+    guided: bool = True       # a heuristic guides it (BFS: none at all)
+
+    @property
+    def user_heuristic(self) -> bool:
+        """The user's heuristic choice is the one it uses (its gain K too: ``weighted``)."""
+        return self.guided and not self.heuristic
+
+    @property
+    def weighted(self) -> bool:
+        """Gain K scales its heuristic."""
+        return self.guided and self.heuristic != "zero"
 
     def heuristic_for(self, chosen: str) -> str:
         """The heuristic it searches with when the user chose ``chosen``."""
@@ -116,7 +127,7 @@ _SEARCHES = (
     Search("jps", "JPS", lambda sp, s, b, o: best_first(sp, s, b, "astar"), True, fast=_jps_fast,
            fast_prepare=_jps_prepare, needs=_jps_needs),
     Search("bfs", "BFS", lambda sp, s, b, o: breadth_first(sp, s, b), False, needs=_bfs_needs,
-           uniform_only=True),
+           uniform_only=True, guided=False),
     Search("greedy", "Greedy best-first", lambda sp, s, b, o: best_first(sp, s, b, "greedy"), False),
     Search("bidir-astar", "Bidirectional A*", lambda sp, s, b, o: bidirectional(sp, s, b), True),
     Search("bidir-dijkstra", "Bidir. Dijkstra",
