@@ -59,6 +59,12 @@ def test_send_path_and_the_telemetry_marker_reaches_the_goal(window, sim4):
     # spot (it turned 4 cm before a corner once, 5.03 cm off seen then)
     assert err is not None and err * 0.1 < 0.03
     assert "xte" in shown(app.panel.telemetry[1])
+    # driven by hand, the robot is on no path: no cross-track error is shown
+    d.click_at(d.cell_pos(20, 20))  # focus leaves the text entries
+    d.key(pygame.K_w)
+    assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("mode") == "manual", 10)
+    wait_frames(d, lambda: False, 0.3)
+    assert "xte" not in shown(app.panel.telemetry[1])
 
 
 def test_w_key_drives_and_release_stops(window, robot_sim):

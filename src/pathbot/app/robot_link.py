@@ -281,7 +281,8 @@ class RobotPanel:
             return
         p.telemetry[0].set_text(ui("link.wheels"), text_kwargs={"left": f"{t['left']:+.2f}",
                                                                 "right": f"{t['right']:+.2f}"})
-        err = self.cross_track_error()
+        # the distance from the path sent: only while the robot drives that path (auto mode)
+        err = self.cross_track_error() if t["status"].get("mode") == "auto" else None
         xte = tr("link.xte", cm=f"{err * self.doc.cell_size * 100:.1f}") if err is not None else ""
         p.telemetry[1].set_text(ui("link.pose"), text_kwargs={
             "x": f"{t['x']:.2f}", "y": f"{t['y']:.2f}", "theta": f"{t['theta']:+.2f}", "xte": xte})
