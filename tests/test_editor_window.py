@@ -362,3 +362,16 @@ def test_the_panel_survives_shrinking_and_growing(window, m02):
         assert app.panel.find.rect.y - app.panel.rect.y == top
     finally:
         app.close()
+
+
+def test_a_map_without_start_and_goal_says_how_to_set_them(window, tmp_path):
+    """A MovingAI map has its queries in a .scen: the window used to open it silently."""
+    path = tmp_path / "room.map"
+    path.write_text("type octile\nheight 3\nwidth 4\nmap\n....\n.@@.\n....\n")
+    p = subprocess.run([sys.executable, "-m", "pathbot.cli", "sim", str(path), "--headless",
+                        "--frames", "3", "--no-save"], capture_output=True, text=True, timeout=60)
+    assert "status: room.map has no start and goal" in p.stdout, p.stdout + p.stderr
+    app, d = window()
+    d.frames(2)
+    app.document.open(str(path))
+    assert "room.map has no start and goal" in app.status and "Set start" in app.status

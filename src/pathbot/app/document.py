@@ -78,7 +78,10 @@ class Document:
         self.dirty = False
         self.load_error = None
         self.on_opened()
-        self.say("opened", path=path)
+        if doc.start is None or doc.goal is None:  # a MovingAI map: say what to do
+            self.say("no_markers", path=Path(path).name)
+        else:
+            self.say("opened", path=path)
 
     def undo(self) -> bool:
         """One edit back; False if there is none."""
