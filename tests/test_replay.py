@@ -128,6 +128,7 @@ def test_the_replay_window_plays_pauses_steps_and_seeks(sent_log):
     d = Driver(r)
     try:
         d.frames(2, dt=0.1)
+        assert pygame.display.get_caption()[0] == f"pathbot replay — {log.name}"  # not its raw key
         assert r.playing and r.t == pytest.approx(0.8)
         d.click(r.play)  # Pause
         assert not r.playing and shown(r.play) == "Play"

@@ -35,10 +35,11 @@ class Replay:
         self.tl = timeline
         self.t, self.speed, self.playing, self.running = 0.0, speed, True, True
         self.screen = pygame.display.set_mode(SIZE)
-        pygame.display.set_caption(tr("replay.caption", name=timeline.session.path.name))
         self.lang = choose(lang)
         self.manager = pygame_gui.UIManager(SIZE, starting_language=self.lang,
                                             translation_directory_paths=translation_paths())
+        # after the manager: it loads the translations the title is read from
+        pygame.display.set_caption(tr("replay.caption", name=timeline.session.path.name))
         self.manager.get_theme().load_theme(THEME)
         self.view = MapView(pygame.Rect(0, 0, SIZE[0] - INFO_W, SIZE[1] - BAR_H))
         self.font = pygame.font.Font(None, 20)
