@@ -146,3 +146,19 @@ def test_no_save_and_autosave_flags(m02, tmp_path):
     a.document.doc.grid.set_blocked(12, 3)
     a.document.dirty = True
     assert a.close() is False  # an autosave that fails says so (exit code 1 from run_window)
+
+
+def test_a_planning_process_that_dies_is_started_again_and_the_map_kept(window, m02):
+    """It used to crash the window at the next edit ("Broken pipe"), unsaved edits lost."""
+    app, d = window(str(m02))
+    d.frames(2)
+    stroke(d, app, (12, 3), (14, 3))
+    assert app.document.unsaved()
+    for y in (5, 7):  # killed while idle, and killed again
+        app.plans.worker._proc.kill()
+        app.plans.worker._proc.wait(5)
+        stroke(d, app, (12, y), (14, y))
+        d.settle()
+        assert app.running and app.document.unsaved() and not app.document.doc.grid.is_free(13, y)
+        assert "planner_restarted" in app.status_line.log and app.plans.result.found
+    assert app.plans.worker.restarts == 2

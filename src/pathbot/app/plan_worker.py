@@ -141,6 +141,8 @@ class PlanWorker:
     def __init__(self) -> None:
         self.generation = 0
         self.error: str | None = None
+        self.restarts = 0  # the planning process died and was started again this often
+        self._job: PlanJob | None = None  # the job in the process
         self._inflight: int | None = None
         self._next: PlanJob | None = None
         self._done: PlanDone | None = None
@@ -205,19 +207,43 @@ class PlanWorker:
 
     # -- the pipe -----------------------------------------------------------------------
     def _send(self, job: PlanJob) -> None:
-        self._inflight = job.generation
-        self._conn.send(job)
+        self._inflight, self._job = job.generation, job
+        try:
+            self._conn.send(job)
+        except OSError:  # the process is gone (killed, crashed): a new one takes the job
+            self._restart(job)
+
+    def _restart(self, job: PlanJob) -> None:
+        """The planning process ended: start another and give it ``job`` (or plan it in
+        this process if no process can start); ``restarts`` counts it for the window."""
+        self.restarts += 1
+        self._inflight = None
+        try:
+            self._conn.close()
+            self._proc.kill()
+            self._proc.wait(2)
+        except (OSError, subprocess.TimeoutExpired):
+            pass
+        try:
+            self._conn, self._proc = _start_process()
+            self._inflight = job.generation
+            self._conn.send(job)
+        except OSError:
+            self._proc, self._local = None, Planner()
+            self._done = self._local.run(job)
 
     def _receive(self, timeout: float) -> None:
         """Take what the process finished (waiting up to ``timeout``); send the next job."""
         if self._proc is None or self._inflight is None:
             return
-        if not self._conn.poll(timeout):
-            return
         try:
+            if not self._conn.poll(timeout):
+                return
             got = self._conn.recv()
         except (EOFError, OSError):
-            self.error, self._inflight = "the planning process ended", None
+            self.error = "the planning process ended"
+            self._restart(self._next or self._job)  # the newest request goes to the new one
+            self._next = None
             return
         self._inflight = None
         if isinstance(got, str):

@@ -31,6 +31,7 @@ class PlannerPanel:
         self.animation, self.explore = animation, explore
         self.say, self.on_plan, self.extra_goals, self.dragging = say, on_plan, extra_goals, dragging
         self.worker = PlanWorker()  # plans off the frame loop
+        self._restarts = 0
         self.result: PlanResult | None = None
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
@@ -133,10 +134,14 @@ class PlannerPanel:
         return True
 
     def update(self) -> None:
-        """Each frame: show a plan the worker finished since the last one."""
+        """Each frame: show a plan the worker finished since the last one, and say it if the
+        planning process had to be started again."""
         done = self.worker.take()
         if done is not None:
             self.install(done)
+        if self.worker.restarts != self._restarts:
+            self._restarts = self.worker.restarts
+            self.say("planner_restarted", error=True)
 
     def install(self, done) -> None:
         """Show a finished plan: result, waypoints, inflated cells, status, readout, image."""
