@@ -191,3 +191,21 @@ def test_drive_tool_connects_from_its_fields(robot_sim):
         assert "connected" in shown(w.state)
     finally:
         w.close()
+
+
+def test_a_wall_painted_on_the_path_ahead_stops_the_driving_robot(window, sim4):
+    """The robot used to keep its old path and hit the wall painted across it (collisions=1)."""
+    app, d = window("maps/m02.json", save_on_close=False)
+    d.frames(2)
+    connect(d, app, sim4)
+    d.click(app.panel.find)
+    d.click(app.panel.send_path)
+    assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
+    d.click(app.panel.robot_start)
+    assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") == "driving", 10)
+    far = app.robot_panel.sent_path[-2]  # a turn point near the goal: still ahead of the robot
+    d.drag(d.cell_pos(far[0], far[1] - 2), d.cell_pos(far[0], far[1] + 2))  # a wall across it
+    assert wait_frames(d, lambda: "robot_stopped_edit" in app.status_line.log, 5), app.status_line.log
+    assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") != "driving", 5)
+    with RobotClient(sim4.host, sim4.port) as c:
+        assert c.status()["collisions"] == "0"

@@ -12,7 +12,8 @@ from ..link import HeldDrive
 from ..link.keys import KeyFileError, key_from_text
 from ..link.protocol import format_address
 from ..link.stops import REASONS
-from ..planning import nearest_wall_point, to_metres
+from ..planning import line_of_sight, nearest_wall_point, to_metres
+from ..planning.planner import inflated_grid
 from ..session.timeline import distance_to_polyline
 from ..sim.world import walls_of
 from . import colors as C
@@ -49,6 +50,7 @@ class RobotPanel:
         self.manual_speed: float | None = None  # the Speed slider's value once moved, sent on connect
         self.world_sent: tuple | bool | None = None  # the map robot-sim has; False: not robot-sim
         self.robot_seen: tuple[str, str] | None = None  # the robot's last mode and state
+        self._checked: object = None  # the map guard_path last checked the sent path on
 
     @property
     def doc(self):
@@ -67,6 +69,7 @@ class RobotPanel:
         """Each frame: robot-sim's walls follow the map (``sync``: no stroke under way), a
         robot search's end is told, a held W/A/S/D key is sent again, the drive buttons light."""
         if sync:
+            self.guard_path()
             self.sync_world()
         found = self.finder.update()  # the end of a Find robots search
         if found:
@@ -133,6 +136,28 @@ class RobotPanel:
             place(c)
             return points
         self.robot_call("send path", send)
+
+    def guard_path(self) -> None:
+        """After an edit, a robot driving the path it was sent is stopped, and told why, if
+        the new walls (with its body's margin) stand on what is left of that path: it would
+        drive into them. Send path then plans again around them."""
+        token = self.doc.grid.content_token()
+        if token == self._checked:
+            return
+        self._checked = token
+        st = self.telemetry.get("status", {}) if self.telemetry else {}
+        if (st.get("mode") != "auto" or st.get("state") != "driving" or len(self.sent_path) < 2
+                or not self.link.connected):
+            return
+        d = self.doc
+        body = d.robot.body(d.cell_size)
+        work = inflated_grid(d.grid, body, True) if body > 0 else d.grid
+        wp = int(st.get("wp", "0")) if st.get("wp", "0").isdigit() else 0
+        ahead = self.sent_path[max(0, wp - 1):]
+        if all(line_of_sight(work, a, b, True) for a, b in zip(ahead, ahead[1:])):
+            return
+        self.link.call("stop", lambda c: c.stop())
+        self.say("robot_stopped_edit", error=True)
 
     def sync_world(self) -> None:
         """robot-sim drives in the map the window shows: after an edit, New or Open, and on
