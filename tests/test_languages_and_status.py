@@ -217,3 +217,15 @@ def test_a_and_d_turn_at_the_turn_speed_not_the_drive_speed(window, robot_sim):
     finally:
         watcher.close()
         app.close()
+
+
+def test_a_long_status_ends_with_an_ellipsis_after_a_word():
+    """At 1280x800 the status line was cut mid-word without an ellipsis."""
+    pygame.font.init()
+    from pathbot.app.status_line import fit_text
+    font = pygame.font.Font(None, 22)
+    text = "no path for the robot: the way between the walls is narrower than its body " * 3
+    cut = fit_text(font, text, 400)
+    assert cut.endswith("…") and font.size(cut)[0] <= 400 and text.startswith(cut[:-1])
+    assert text[len(cut) - 1] == " "  # after a whole word
+    assert fit_text(font, "short", 400) == "short"

@@ -72,14 +72,32 @@ class StatusLine:
         rect = status_rect(size)
         screen.fill((28, 28, 32), rect)
         color = (255, 120, 110) if self.error else (216, 216, 216)
-        img = font.render(f"[{tr('mode.' + mode)}] {self.text}"[:150], True, color)
         right = rect.w - SESSION_BUTTONS_W - LEGEND_W  # the buttons on the right
         if cursor:
             c = small_font.render(cursor, True, (160, 160, 170))
             right -= c.get_width() + 12
             screen.blit(c, (right + 6, rect.y + 8))
-        screen.blit(img, (8, rect.y + 5), pygame.Rect(0, 0, right - 14, img.get_height()))
+        text = fit_text(font, f"[{tr('mode.' + mode)}] {self.text}", right - 14)
+        screen.blit(font.render(text, True, color), (8, rect.y + 5))
         return rect
+
+
+def fit_text(font, text: str, width: int) -> str:
+    """``text`` as it fits in ``width`` pixels: whole, or cut after a word with an ellipsis."""
+    if font.size(text)[0] <= width:
+        return text
+    lo, hi = 0, len(text)
+    while lo < hi:  # the longest prefix that fits with its ellipsis
+        mid = (lo + hi + 1) // 2
+        if font.size(text[:mid] + "…")[0] <= width:
+            lo = mid
+        else:
+            hi = mid - 1
+    cut = text[:lo]
+    space = cut.rfind(" ")
+    if space > lo * 2 // 3:  # at a word's end, unless that throws away a third of it
+        cut = cut[:space]
+    return cut.rstrip(" ,;:") + "…"
 
 
 def cursor_text(view, doc) -> str:
