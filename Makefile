@@ -10,7 +10,7 @@ APT_PKGS := cmake g++ make libgtest-dev libasio-dev libmbedtls-dev xvfb xauth
 FUZZ_SECONDS ?= 60
 FUZZ_EXAMPLES ?= 20000
 
-.PHONY: all setup sysdeps venv firmware firmware-check run test test-fast pytest ctest lint bench fuzz clean
+.PHONY: all setup sysdeps venv firmware robot-sim firmware-check run test test-fast pytest ctest lint bench fuzz clean
 
 all: test
 
@@ -39,7 +39,12 @@ firmware: sysdeps
 	cmake -S firmware/host -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 	cmake --build $(BUILD) -j2
 
-run: setup
+# what make run runs, alone: robot-sim (the unit tests and the sanitized build are make test's)
+robot-sim: sysdeps
+	cmake -S firmware/host -B $(BUILD) -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+	cmake --build $(BUILD) -j2 --target robot-sim
+
+run: sysdeps venv robot-sim
 	$(PY) -m pathbot.cli sim $(MAP) --robot-sim $(ROBOT_SIM)
 
 ctest: firmware
