@@ -42,6 +42,8 @@ def test_tune_see_the_step_change_save_restart_and_find_it_kept(window, tmp_path
         assert tuning.plot_surface.get_at((300, 100)) is not None and blank.get_size() == (600, 210)
         d.click(tuning.save)
         assert wait_frames(d, lambda: "saved" in app.status, 60), app.status
+        # robot-sim's saved set is the user's, for every clone's make run: the window says where
+        assert "params_saved_sim" in app.status_line.log and "Reset to defaults" in app.status
     finally:
         sim.stop()
     sim = RobotSim(time_scale=10.0, extra=("--state-dir", str(tmp_path)))

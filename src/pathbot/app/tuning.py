@@ -5,6 +5,7 @@ and settling time. All robot work runs on the link worker; results come back as 
 from __future__ import annotations
 
 from collections.abc import Callable
+from pathlib import Path
 
 import pygame
 import pygame_gui
@@ -122,7 +123,7 @@ class TuningWindow:
         self.link.call("tuning.apply", job)
 
     def do_save(self) -> None:
-        self.link.call("tuning.save", T.save_params)
+        self.link.call("tuning.save", save_and_tell)
 
     def do_reset(self) -> None:
         def job(c):
@@ -198,6 +199,9 @@ class TuningWindow:
             n, params = result
             self._fill(params)
             self.say("params_applied", n=n)
+        elif name == "tuning.save" and result:  # robot-sim: where they went, and for whom
+            from ..link.robot_sim import robot_sim_state_dir
+            self.say("params_saved_sim", dir=str(robot_sim_state_dir()).replace(str(Path.home()), "~"))
         elif name == "tuning.save":
             self.say("params_saved")
         elif name == "tuning.reset":
@@ -222,3 +226,10 @@ def describe_self_test(r: dict[str, dict[str, str]]) -> str:
     parts = [f"{w}: {r[w].get('pulses', '?')} pulses, {r[w].get('dir', '?')}, {r[w].get('ppr', '?')}/turn"
              for w in ("L", "R") if w in r]
     return "; ".join(parts) + f" (configured {r.get('robot', {}).get('configured_ppr', '?')})"
+
+
+def save_and_tell(client) -> bool:
+    """saveParams; True if the robot is robot-sim (its saved set is the user's, not a robot's)."""
+    from ..link.calibration import is_robot_sim
+    T.save_params(client)
+    return is_robot_sim(client)
