@@ -47,3 +47,18 @@ def test_the_protocol_document_lists_exactly_the_commands_the_robot_serves():
     assert {"ping", "setPose", "path", "getScan", "correctPose", "hello", "auth"} <= served
     assert served - documented == set(), "served but not in docs/PROTOCOL.md's Commands"
     assert documented - served == set(), "in docs/PROTOCOL.md's Commands but not served"
+
+
+def test_the_documented_status_keys_are_the_robots(robot_sim):
+    """PROTOCOL.md's getStatus keys, and its example's, are those robot-sim answers, in order."""
+    import re
+
+    from pathbot.link import RobotClient
+    doc = (ROOT / "docs" / "PROTOCOL.md").read_text()
+    listed = re.search(r"keys, not the order\):\n\n`(mode=[^`]*)`", doc).group(1)
+    example = re.search(r"->> getStatus\n\[server\] (mode=.*)\n", doc).group(1)
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        served = c.request("getStatus")
+    keys = [w.split("=", 1)[0] for w in served.split()]
+    assert [w.split("=", 1)[0] for w in listed.split()] == keys
+    assert [w.split("=", 1)[0] for w in example.split()] == keys
