@@ -156,3 +156,25 @@ def test_clearance_is_read_saved_and_checked(tmp_path):
     (tmp_path / "m.json").write_text(json.dumps(data))
     with pytest.raises(MapError, match="clearance"):
         load_any(tmp_path / "m.json")
+
+
+def test_the_narrow_way_is_always_narrower_than_the_body():
+    """m01 said "the way is 0.050 m wide, the robot needs 0.014 m": its row was wide where a
+    diagonal squeeze closed it. The width reported is the widest disc there: under the need."""
+    import random
+    rng = random.Random(7)
+    seen = 0
+    for _ in range(300):
+        w, h = rng.randint(6, 14), rng.randint(6, 14)
+        g = Grid(w, h)
+        for _ in range(w * h // 4):
+            g.set_blocked(rng.randrange(w), rng.randrange(h))
+        free = [(x, y) for y in range(h) for x in range(w) if g.is_free(x, y)]
+        if len(free) < 2:
+            continue
+        body = rng.choice((0.6, 0.8, 1.0, 1.3))
+        r = plan_body(g, free[0], free[-1], PlanOptions(), body)
+        if r.reason == NoPath.TOO_NARROW and r.narrow:
+            seen += 1
+            assert r.narrow[1] < 2 * body, (g.to_rows(), free[0], free[-1], body, r.narrow)
+    assert seen > 20

@@ -218,3 +218,21 @@ def test_a_relative_thesis_map_still_saves_beside_itself(tmp_path):
     doc = load_any(tmp_path / "m.json")
     save_any(doc, tmp_path / "m.json")
     assert load_any(tmp_path / "m.json").grid == doc.grid
+
+
+def test_a_thesis_map_its_robot_does_not_fit_opens_with_the_thesiss_plan(window, tmp_path, monkeypatch):
+    """m01 opened with "no path for the robot" (Robot body on), and a width that said the way
+    was wider than the robot's need. It opens with the grid's plan and says why."""
+    import shutil
+    seed = ROOT.parent / "shared" / "seed" / "maps"
+    if not seed.is_dir():
+        pytest.skip("../shared/seed/maps is not present")
+    shutil.copytree(seed, tmp_path / "maps")
+    monkeypatch.chdir(tmp_path)  # the thesis's txtFile is relative to its project folder
+    app, d = window(tmp_path / "maps" / "m01.json")
+    app.plans.open_plan()
+    d.frames(2)
+    assert app.plans.result.found and not app.panel.inflate.get_state()
+    assert "the thesis's plan, the grid's" in app.status and "the way is 0.010 m wide" in app.status
+    d.click(app.panel.inflate)  # the robot's plan asked for again: it does not fit, and says so
+    assert not app.plans.result.found and "0.010 m wide" in app.status and "0.014 m" in app.status

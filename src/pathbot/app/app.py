@@ -136,7 +136,7 @@ class App:
         self.panel.rebuild(self.document.doc.options)
         self.plans.show_options()
         self.animation.on = False
-        self.plans.find_path()  # the new map's plan, at once
+        self.plans.open_plan()  # the new map's plan, at once
 
     def forget_map(self) -> None:
         """Another map (Open, New): the last one's robot trail, sent path and goals go."""

@@ -8,7 +8,7 @@ from collections.abc import Callable
 
 import pygame
 
-from ..planning import PlanOptions, PlanResult, body_options
+from ..planning import NoPath, PlanOptions, PlanResult, body_options
 from ..planning.searches import SEARCHES
 from ..planning.travel_time import model_for, path_time
 from . import colors as C
@@ -36,6 +36,7 @@ class PlannerPanel:
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
         self.option_warning: tuple[str, dict] | None = None
+        self.body_off = ""  # why the robot's plan is off on this (thesis) map, said with each plan
 
     @property
     def doc(self):
@@ -107,6 +108,25 @@ class PlannerPanel:
             self.install(done)
         return self.result
 
+    def open_plan(self) -> None:
+        """The plan a map opens with. A thesis map whose robot does not fit its ways with the
+        body's margin (one cell wide, as the thesis robot is) opens with the thesis's own plan,
+        the grid's, and says why the robot's plan is off, with every grid plan after it."""
+        self.body_off = ""
+        r = self.find_path()
+        thesis = self.doc.source in ("thesis", "digits")
+        if not thesis or r is None or r.reason != NoPath.TOO_NARROW or not self.panel.inflate.get_state():
+            return
+        why = ""
+        if r.narrow:
+            (x, y), width = r.narrow
+            size = self.doc.cell_size
+            why = tr("status.why_narrow", x=x, y=y, width=f"{width * size:.3f}",
+                     need=f"{2 * r.options.inflation * size:.3f}")
+        self.body_off = tr("status.thesis_grid_plan", why=why)
+        self.panel.inflate.set_state(False)
+        self.find_path()
+
     def request_plan(self, preview: bool = False, wait: bool = True) -> bool:
         """Plan off the frame loop: the plan shown stays until the new one is ready (a newer
         request drops an older one), and the status line says ``planning…`` meanwhile.
@@ -157,13 +177,15 @@ class PlannerPanel:
                 notes = [r.note] if r.note else []
                 if opts.body:  # say which plan is shown: the robot's, or the grid's
                     notes.insert(0, tr("readout.body", m=f"{opts.inflation * d.cell_size:.2f}"))
+                elif self.body_off:  # a thesis map its robot's body does not fit
+                    notes.insert(0, self.body_off)
                 self.say("path_found", n=len(self.waypoints),
-                                note=f" ({'; '.join(notes)})" if notes else "")
+                         note=f" ({'; '.join(notes)})" if notes else "")
         elif r.narrow:
             (x, y), width = r.narrow
             size = d.cell_size
-            self.say("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.2f}",
-                            need=f"{2 * opts.inflation * size:.2f}")
+            self.say("no_path_narrow", error=True, x=x, y=y, width=f"{width * size:.3f}",
+                     need=f"{2 * opts.inflation * size:.3f}")
         else:
             self.say("no_path", error=True, reason=reason_text(r.reason))
         if self.option_warning:
@@ -207,6 +229,8 @@ class PlannerPanel:
         p = self.panel
         if element in (p.algorithm, p.heuristic):
             self.show_options()
+        if element is p.inflate and p.inflate.get_state():
+            self.body_off = ""  # the user asks for the robot's plan: it is no longer off
         if element is p.time_scale:
             self.say("time_scale", scale=f"{p.time_scale_value():g}")
         elif element in (p.show_path, p.show_explored):

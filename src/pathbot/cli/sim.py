@@ -118,7 +118,7 @@ without a robot); the exit code: 0, 1 if an autosave failed, 2 without a window.
         if app.document.load_error is not None:
             print(f"error: {app.status}", file=sys.stderr)  # and the window says it too
         elif doc.start is not None and doc.goal is not None and explore is None:
-            app.plans.find_path()
+            app.plans.open_plan()
         elif explore is None:  # a MovingAI map: the status says how to set them
             app.set_status("no_markers", path=Path(map_path).name if map_path else "")  # plan at start-up
         if simulate:

@@ -100,7 +100,8 @@ def _radii(limit: float) -> list[float]:
 
 def narrowest(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions) -> tuple[Cell, float] | None:
     """The cell where the widest way from start to goal is narrowest, and the free width there
-    (cells, along its row or column, the shorter); None if the start or goal itself is closed."""
+    (cells: twice its centre's distance to the nearest wall, always under the body's); None if
+    the start or goal itself is closed."""
     radii = _radii(opts.inflation)
     lo, hi, best = 0, len(radii) - 1, None  # the largest radius that still lets a path through
     while lo <= hi:
@@ -120,22 +121,12 @@ def narrowest(grid: Grid, start: Cell, goal: Cell, opts: PlanOptions) -> tuple[C
     probe = inflate(grid, tighter, edge=True)
     closed = [c for c in result.path if not probe.is_free(*c)] or result.path[:1]
     cell = min(closed, key=lambda c: _clearance(grid, c, tighter + 1))
-    return cell, _free_width(grid, cell)
+    # the width of the way there: the widest disc centred on it, so a diagonal squeeze between
+    # two wall corners is as narrow as it is (a row's free run there can be much wider)
+    return cell, 2 * _clearance(grid, cell, tighter + 1)
 
 
 def _clearance(grid: Grid, cell: Cell, limit: float) -> float:
     """Distance from the centre of ``cell`` to the nearest wall square or the edge (at most limit)."""
     x, y = cell[0] + 0.5, cell[1] + 0.5
     return min(limit, math.dist((x, y), nearest_wall_point(grid, x, y, math.ceil(limit))))
-
-
-def _free_width(grid: Grid, cell: Cell) -> float:
-    """The shorter of the free runs through ``cell`` along its row and its column."""
-    x, y = cell
-
-    def run(dx: int, dy: int) -> int:
-        n, cx, cy = 0, x + dx, y + dy
-        while grid.is_free(cx, cy):
-            n, cx, cy = n + 1, cx + dx, cy + dy
-        return n
-    return float(min(1 + run(1, 0) + run(-1, 0), 1 + run(0, 1) + run(0, -1)))
