@@ -9,6 +9,8 @@ import time
 
 import pytest
 
+from pathbot.link import RobotClient
+
 FIRST_LINES = {  # what pathbot's clients send first, and the reply each must get
     "ping": "pong", "hello": "open", "getVersion": "pathbot", "setMode auto": "ok",
     "setDeadman 5000": "ok", "simMapBegin 4 4 0.1 0.07": "ok",
@@ -77,3 +79,20 @@ def test_the_thesis_console_still_gets_seed_framing(robot_sim):
         assert s.recv(1024) == b"pong"
         s.send(b"setMode manual")
         assert s.recv(1024) == b"ok"
+
+
+def test_the_thesis_simulators_connect_puts_robot_sim_into_auto_mode(robot_sim):
+    """Its Connect sends `ping` and `setMode auto` a few milliseconds apart, each one send, and
+    reads the replies later: they were merged into one command (`Unknow command`, manual)."""
+    with socket.create_connection(("127.0.0.1", robot_sim.port), timeout=5) as s:
+        s.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)  # a send, a segment, as a GUI's
+        s.send(b"ping")
+        time.sleep(0.01)
+        s.send(b"setMode auto")
+        s.settimeout(3)
+        got = b""
+        while len(got) < len(b"pongok"):
+            got += s.recv(1024)
+        assert got == b"pongok", got
+    with RobotClient(robot_sim.host, robot_sim.port) as c:
+        assert c.status()["mode"] == "auto"

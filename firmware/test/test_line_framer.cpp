@@ -90,8 +90,7 @@ TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
     auto sink = [&](std::string_view l, robot::FrameError e) {
         got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
     };
-    EXPECT_TRUE(f.feed("pi", 2, sink));
-    EXPECT_TRUE(f.feed("ng", 2, sink));  // still one chunk: no pause yet
+    EXPECT_TRUE(f.feed("ping", 4, sink));
     f.pause(sink);
     EXPECT_EQ(f.framing(), robot::Framing::Seed);
     EXPECT_TRUE(f.feed("setMode auto", 12, sink));
@@ -102,6 +101,33 @@ TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
     f.pause(sink);
     f.pause(sink);  // a pause with nothing waiting answers nothing
     EXPECT_EQ(got, (std::vector<std::string>{"ping", "setMode auto", "ERR", "ERR"}));
+}
+
+// The thesis simulator's Connect: `ping`, then `setMode auto`, each one send, well within the
+// first pause. The thesis robot read one command a recv; so does seed framing (they used to
+// be merged into "pingsetMode auto": Unknow command, and the robot stayed in manual mode).
+TEST(ConnectionFramer, EachReadBeforeThePauseIsOneSeedCommand) {
+    robot::ConnectionFramer f(16);
+    std::vector<std::string> got;
+    auto sink = [&](std::string_view l, robot::FrameError e) {
+        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
+    };
+    EXPECT_TRUE(f.feed("ping", 4, sink));
+    EXPECT_TRUE(f.feed("setMode auto", 12, sink));
+    EXPECT_TRUE(got.empty());  // nothing before the pause decides the framing
+    f.pause(sink);
+    EXPECT_EQ(f.framing(), robot::Framing::Seed);
+    EXPECT_TRUE(f.feed("forward", 7, sink));
+    EXPECT_TRUE(f.feed("0123456789abcdefg", 17, sink));  // one read too long: that one refused
+    EXPECT_TRUE(f.feed("noMovment", 9, sink));
+    f.pause(sink);
+    EXPECT_EQ(got, (std::vector<std::string>{"ping", "setMode auto", "forward", "ERR", "noMovment"}));
+    for (int i = 0; i < 40; ++i) f.feed("x", 1, sink);  // more reads than kept: the last ones are one
+    got.clear();
+    f.pause(sink);
+    EXPECT_EQ(got.size(), robot::ConnectionFramer::kMaxSeedReads);
+    EXPECT_EQ(got.front(), "x");
+    EXPECT_EQ(got.back(), "ERR");  // 25 reads' x's: longer than a line
 }
 
 TEST(ConnectionFramer, ABadByteBeforeTheFirstNewlineStillSpoilsThatLine) {

@@ -24,6 +24,7 @@ bool ConnectionFramer::feed(const char* data, std::size_t len, const LineFramer:
         framing_ = Framing::Line;
         std::string before;
         before.swap(chunk_);
+        ends_.clear();
         overflow_ = false;
         lines_.feed(before, sink);
         lines_.feed(data, len, sink);
@@ -34,30 +35,42 @@ bool ConnectionFramer::feed(const char* data, std::size_t len, const LineFramer:
 }
 
 void ConnectionFramer::keep(const char* data, std::size_t len) {
-    const std::size_t cap = max_line_ + 2;  // enough for LineFramer to see a line too long
+    // enough for LineFramer to see a line too long, for each of the reads kept
+    const std::size_t cap = kMaxSeedReads * (max_line_ + 2);
     for (std::size_t i = 0; i < len; ++i) {
         if (framing_ == Framing::Seed && (data[i] == '\n' || data[i] == '\r')) continue;
         if (chunk_.size() < cap) chunk_.push_back(data[i]);
         else overflow_ = true;
     }
+    if (ends_.size() < kMaxSeedReads) ends_.push_back(chunk_.size());
+    else ends_.back() = chunk_.size();  // more reads than kept: the last ones are one command
 }
 
 // Seed framing: \r and \n are ignored anywhere; then the line rules (length, control bytes).
-FrameError ConnectionFramer::check(std::string_view cmd) const {
+FrameError ConnectionFramer::check(std::string_view cmd, bool cut) const {
     for (std::size_t i = 0; i < cmd.size() && i < max_line_; ++i)
         if (is_control_byte(static_cast<unsigned char>(cmd[i]))) return FrameError::BadByte;
-    return overflow_ || cmd.size() > max_line_ ? FrameError::TooLong : FrameError::None;
+    return cut || cmd.size() > max_line_ ? FrameError::TooLong : FrameError::None;
 }
 
 void ConnectionFramer::pause(const LineFramer::Sink& sink) {
     if (framing_ == Framing::Line || !waiting()) return;
     framing_ = Framing::Seed;
-    chunk_.erase(std::remove(chunk_.begin(), chunk_.end(), '\r'), chunk_.end());  // first chunk
-    const FrameError err = check(chunk_);
-    const std::string text = err == FrameError::None ? chunk_ : std::string();
-    chunk_.clear();
+    std::string chunk;
+    chunk.swap(chunk_);
+    std::vector<std::size_t> ends;
+    ends.swap(ends_);
+    const bool cut = overflow_;
     overflow_ = false;
-    sink(text, err);
+    std::size_t from = 0;
+    for (std::size_t i = 0; i < ends.size(); ++i) {  // each read, one command
+        std::string cmd = chunk.substr(from, ends[i] - from);
+        from = ends[i];
+        cmd.erase(std::remove(cmd.begin(), cmd.end(), '\r'), cmd.end());  // the first chunk's
+        const FrameError err = check(cmd, cut && i + 1 == ends.size());
+        if (cmd.empty() && err == FrameError::None) continue;
+        sink(err == FrameError::None ? cmd : std::string(), err);
+    }
 }
 
 }  // namespace robot

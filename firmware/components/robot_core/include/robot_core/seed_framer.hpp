@@ -4,12 +4,15 @@
 // mistaken for seed commands; newlines before the first command are skipped). The thesis's clients send one command per TCP
 // write with no newline and read whatever one recv returns: a connection whose first bytes
 // stop without a newline and are then followed by a pause is served in seed framing, where
-// each pause-ended chunk is one command and replies carry no newline.
+// replies carry no newline and each read is one command, as the thesis robot read them (one
+// recv, one command): the thesis simulator's Connect sends `ping` and `setMode auto` well
+// within the first pause, and they stay two commands.
 #pragma once
 
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "robot_core/line_framer.hpp"
 
@@ -28,14 +31,15 @@ public:
     // Bytes arrived. In line framing, complete lines go to sink at once. Returns true when
     // the caller must (re)arm the pause timer: bytes wait for a pause to end their chunk.
     bool feed(const char* data, std::size_t len, const LineFramer::Sink& sink);
-    // The connection was silent for the pause: the waiting chunk is one command.
+    // The connection was silent for the pause: each read waiting is one command.
     void pause(const LineFramer::Sink& sink);
+    static constexpr std::size_t kMaxSeedReads = 16;  // reads kept before a pause, at most
     Framing framing() const { return framing_; }
     bool waiting() const { return !chunk_.empty() || overflow_; }
 
 private:
     void keep(const char* data, std::size_t len);
-    FrameError check(std::string_view cmd) const;
+    FrameError check(std::string_view cmd, bool cut) const;  // cut: bytes past the cap were lost
 
     std::size_t max_line_;
     LineFramer lines_;
@@ -43,6 +47,7 @@ private:
     // Bytes before the pause, as they came while undecided (they may yet be read as a line),
     // without \n and \r in seed framing; at most max_line_ + 2, overflow_ once more came.
     std::string chunk_;
+    std::vector<std::size_t> ends_;  // where each read ended in chunk_ (kMaxSeedReads at most)
     bool overflow_ = false;
     bool started_ = false;  // a byte other than a newline has come
 };
