@@ -195,3 +195,31 @@ def test_only_the_options_a_search_reads_are_live(window):
     d.choose(p.algorithm, "A*")
     d.choose(p.heuristic, "Euclidean")
     assert live() == {"heuristic": True, "gain": True, "d1": False, "d2": False}
+
+
+def test_keyboard_only_connect_send_start_and_tab_through_the_fields(window, robot_sim):
+    """Tab did nothing, and Connect, Send path and Start had no keys."""
+    from test_app_link import wait_frames
+    app, d = window()
+    d.frames(2)
+    p = app.panel
+    d.key(pygame.K_TAB)
+    assert p.gain.is_focused
+    d.key(pygame.K_TAB)
+    assert p.d1.is_focused and not p.gain.is_focused
+    d.key(pygame.K_TAB, mod=pygame.KMOD_SHIFT)
+    assert p.gain.is_focused
+    for _ in range(9):  # on to the robot's port
+        d.key(pygame.K_TAB)
+    assert p.port.is_focused
+    p.port.set_text(str(robot_sim.port))
+    d.click_at(d.cell_pos(20, 20))  # focus leaves the field
+    d.key(pygame.K_k, char="k")
+    assert wait_frames(d, lambda: app.robot_panel.telemetry, 5), app.status
+    d.key(pygame.K_t, char="t")
+    assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
+    d.key(pygame.K_r, char="r")
+    assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") == "driving", 5)
+    d.key(pygame.K_ESCAPE)
+    d.key(pygame.K_m, char="m")
+    assert app.robot.running  # the disc drives

@@ -53,10 +53,36 @@ class Input:
     def keys(self) -> dict[int, Callable[[], None]]:
         """The single keys (outside a text field, after the drive keys, the animation's and
         the terrain brush's)."""
-        w = self.w
+        w, rp = self.w, self.w.robot_panel
         return {pygame.K_SPACE: w.plans.request_plan, pygame.K_e: w.editor.toggle_edit,
                 pygame.K_ESCAPE: self.escape, pygame.K_l: w.status_line.toggle_legend,
-                pygame.K_f: w.follow.fit, pygame.K_c: w.follow.toggle}
+                pygame.K_f: w.follow.fit, pygame.K_c: w.follow.toggle,
+                pygame.K_k: rp.toggle_connect, pygame.K_t: rp.send_path,  # the robot panel's buttons
+                pygame.K_r: lambda: rp.robot_call("path start", lambda c: c.path_start()),
+                pygame.K_m: self.disc}
+
+    def disc(self) -> None:
+        """M: the simulated disc starts, or pauses and resumes (Start drive, Pause)."""
+        robot, drive = self.w.robot, self.w.drive
+        started = robot.running or (len(robot.trail) > 1 and not robot.arrived)
+        drive.pause() if started else drive.start()
+
+    def fields(self) -> list:
+        """The panel's text fields in their Tab order, top to bottom."""
+        p = self.w.panel
+        return [p.gain, p.d1, p.d2, p.tolerance, p.max_expansions, p.time_limit, p.new_w, p.new_h,
+                p.host, p.port, p.key]
+
+    def tab(self, back: bool) -> None:
+        """Tab: focus the next text field (Shift+Tab the one before) that takes input."""
+        fields = [f for f in self.fields() if f.is_enabled]
+        focus = self.w.manager.get_focus_set() or set()
+        at = next((i for i, f in enumerate(fields) if f in focus), -1)
+        nxt = fields[(at + (-1 if back else 1)) % len(fields)] if at >= 0 else fields[-1 if back else 0]
+        for f in fields:
+            f.unfocus()
+        self.w.manager.set_focus_set(nxt)
+        nxt.focus()
 
     def shortcuts(self, shift: bool) -> dict[int, Callable[[], None]]:
         """Ctrl+S save, Ctrl+Shift+S save as, Ctrl+O open, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo."""
@@ -90,6 +116,9 @@ class Input:
         self.on_widget(event)
         if event.type in (pygame.KEYDOWN, pygame.KEYUP) and w.files.on_key(event):
             return  # a dialog's keys are the dialog's
+        if event.type == pygame.KEYDOWN and event.key == pygame.K_TAB:
+            self.tab(bool(event.mod & pygame.KMOD_SHIFT))
+            return
         if consumed:
             return
         animation_p = event.type == pygame.KEYDOWN and event.key == pygame.K_p and w.animation.playing

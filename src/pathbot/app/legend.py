@@ -18,10 +18,14 @@ ENTRIES = [  # legend.* keys
 ]
 
 
+KEYS = 5  # legend.keys0 .. keys4: the keys, under the colours
+
+
 def draw_legend(screen: pygame.Surface, font: pygame.font.Font, area: pygame.Rect) -> None:
-    """Two columns in the view's bottom-left corner, on a translucent backing."""
+    """Two columns in the view's bottom-left corner, on a translucent backing, and the keys."""
     rows = (len(ENTRIES) + 1) // 2
-    w, h = 300, 8 + 17 * rows
+    keys = [tr(f"legend.keys{k}") for k in range(KEYS)]
+    w, h = max(300, 16 + max(font.size(t)[0] for t in keys)), 8 + 17 * rows + 6 + 15 * KEYS
     box = pygame.Surface((w, h), pygame.SRCALPHA)
     box.fill((30, 30, 36, 200))
     for i, (name, colour, kind) in enumerate(ENTRIES):
@@ -38,4 +42,6 @@ def draw_legend(screen: pygame.Surface, font: pygame.font.Font, area: pygame.Rec
         else:
             pygame.draw.circle(box, colour, (x + 6, y + 8), 6, 2)
         box.blit(font.render(tr("legend." + name), True, (225, 225, 225)), (x + 17, y))
+    for k, text in enumerate(keys):
+        box.blit(font.render(text, True, (190, 200, 215)), (8, 12 + 17 * rows + 15 * k))
     screen.blit(box, (area.x + 6, area.bottom - h - 6))
