@@ -77,6 +77,8 @@ def test_live_plots_fill_with_telemetry_and_stop_polling_when_closed(window, fas
     d.click(app.panel.plots_open)
     plots = app.tools.plots
     assert app.link.fast_interval == pytest.approx(0.05)  # 20 samples a second asked for
+    for button in (app.panel.send_path, app.panel.robot_start):  # the window leaves them in view
+        assert not plots.window.rect.colliderect(button.rect)
     d.key(__import__("pygame").K_w, up=False)
     assert wait_frames(d, lambda: len(plots.samples) >= 20 and any(s["left"] > 1 for s in plots.samples), 60)
     d.key_up(__import__("pygame").K_w)

@@ -18,7 +18,7 @@ from .plots import LEFT_WHEEL, OTHER, RIGHT_WHEEL, Series, draw_plot, value_rang
 
 WINDOW_S = 30.0
 LIVE_HZ = 20.0
-SIZE = (620, 560)  # beside the Tuning window in the 1280-pixel window
+SIZE = (620, 560)  # on the map, left of the panel
 PLOT = (588, 150)
 
 
@@ -27,7 +27,10 @@ class LivePlots:
 
     def __init__(self, manager: pygame_gui.UIManager, link: LinkWorker) -> None:
         self.link = link
-        self.window = UIWindow(pygame.Rect((650, 40), SIZE), manager, ui("plots.title"),
+        # on the map, left of the panel: its Send path and Start buttons stay in view
+        from .panel import PANEL_W
+        x = max(0, manager.window_resolution[0] - PANEL_W - SIZE[0] - 10)
+        self.window = UIWindow(pygame.Rect((x, 40), SIZE), manager, ui("plots.title"),
                                object_id="#plots")
         self.font = pygame.font.Font(None, 18)
         self.samples: deque[dict] = deque()
