@@ -22,8 +22,9 @@ def run(args: argparse.Namespace) -> int:
     folder = Path(args.folder)
     missing = [n for n in ("m05.json", "m06.json") if not (folder / n).is_file()]
     if missing:
-        print(f"error: {folder}: no {' or '.join(missing)} (the thesis's maps folder, e.g. "
-              "../shared/seed/maps)", file=sys.stderr)
+        print(f"error: {folder}: no {' or '.join(missing)}. The thesis's maps are its own, not "
+              "bundled: clone github.com/damianbie/projektInzynierskiMechatronika and give its "
+              "maps folder (pathbot figures CLONE/algorytm/maps)", file=sys.stderr)
         return 2
     for line in reproduce(folder, args.out):
         print(line)
