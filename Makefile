@@ -87,8 +87,8 @@ fuzz: setup
 	build/fuzz/fuzz_protocol -max_total_time=$(FUZZ_SECONDS) -max_len=2048 build/fuzz/corpus firmware/test/fuzz/seeds
 	mkdir -p build/fuzz/corpus_lidar
 	build/fuzz/fuzz_lidar -max_total_time=$(FUZZ_SECONDS) -max_len=8192 build/fuzz/corpus_lidar firmware/test/fuzz/seeds_lidar
-	PATHBOT_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(PY) -m pytest -q -p no:cacheprovider --timeout=0 \
-		tests/test_hostile_logs.py -k any_event  # the session-log reader, hypothesis run long
+	PATHBOT_FUZZ_RANDOM=1 PATHBOT_FUZZ_EXAMPLES=$(FUZZ_EXAMPLES) $(PY) -m pytest -q -p no:cacheprovider --timeout=0 \
+		tests/test_hostile_logs.py tests/test_hostile_maps.py -k any_  # the log and map readers, hypothesis run long
 
 clean:
 	rm -rf build $(VENV) .pytest_cache .hypothesis

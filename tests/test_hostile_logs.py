@@ -150,9 +150,10 @@ def events(draw):
     return event
 
 
-# `make fuzz` runs it long: PATHBOT_FUZZ_EXAMPLES=200000
+# `make fuzz` runs it long, on new examples each run (PATHBOT_FUZZ_EXAMPLES, PATHBOT_FUZZ_RANDOM)
 @settings(max_examples=int(os.environ.get("PATHBOT_FUZZ_EXAMPLES", "300")), deadline=None,
-          suppress_health_check=[HealthCheck.function_scoped_fixture])
+          suppress_health_check=[HealthCheck.function_scoped_fixture],
+          derandomize="PATHBOT_FUZZ_RANDOM" not in os.environ)  # make fuzz: new examples each run
 @given(st.lists(events(), max_size=6))
 def test_any_event_is_read_or_refused_in_one_line(tmp_path, evs):
     log = write(tmp_path / "prop.jsonl", MAP, *evs)

@@ -273,8 +273,10 @@ def test_any_pathbot_map_is_read_or_refused_in_one_line(tmp_path):
     from hypothesis import strategies as st
     (tmp_path / "g.txt").write_text("...\n...\n")
 
+    long_run = "PATHBOT_FUZZ_RANDOM" in __import__("os").environ  # make fuzz: new examples each run
+
     @settings(max_examples=int(__import__("os").environ.get("PATHBOT_FUZZ_EXAMPLES", "300")),
-              deadline=None, suppress_health_check=list(HealthCheck))
+              deadline=None, suppress_health_check=list(HealthCheck), derandomize=not long_run)
     @given(st.dictionaries(st.sampled_from(MAP_KEYS), map_values()),
            st.dictionaries(st.sampled_from(ROBOT_KEYS), map_values()),
            st.dictionaries(st.sampled_from(PLANNER_KEYS), map_values()))
@@ -287,8 +289,8 @@ def test_any_pathbot_map_is_read_or_refused_in_one_line(tmp_path):
             return  # not JSON at all (a number Python cannot write)
         try:
             load_any(path)
-        except MapError as e:
-            assert str(e).startswith(str(path)) and "\n" not in str(e)
+        except MapError as e:  # naming the map, or the file it names (a grid of name "0")
+            assert str(e).startswith(str(tmp_path)) and "\n" not in str(e)
     check()
 
 
