@@ -172,3 +172,16 @@ def test_calibrate_on_a_real_robot_asks_where_it_stopped(monkeypatch):
     finally:
         sim.stop()
         app.close()
+
+
+def test_the_tuning_window_fits_the_smallest_window(window, fast_sim):
+    """It was 676 pixels tall: at the 960x600 minimum its bottom rows were off the screen."""
+    app, d = window("maps/m02.json", save_on_close=False)
+    app.resize(960, 600)
+    d.frames(2)
+    connect(d, app, fast_sim)
+    app.tools.open_tuning()  # (its button is scrolled out of the short panel's view)
+    assert wait_frames(d, lambda: app.tools.tuning is not None and app.tools.tuning.entries, 60)
+    tuning = app.tools.tuning
+    assert tuning.window.rect.top >= 0 and tuning.window.rect.bottom <= 600
+    assert tuning.list.rect.bottom <= tuning.window.rect.bottom and tuning.list.rect.h > 100

@@ -38,7 +38,10 @@ class TuningWindow:
                  say: Callable[..., None], resync_world: Callable[[], None] = lambda: None) -> None:
         self.link, self.say, self.m = link, say, manager
         self.resync_world = resync_world  # robot-sim gets the map's walls again (after calibrating)
-        self.window = UIWindow(pygame.Rect((10, 30), SIZE), manager, ui("tuning.title"),
+        # as tall as the screen allows (the parameter list gives way): 960x600 shows all of it
+        self.h = min(SIZE[1], manager.window_resolution[1] - 50)  # with the window's shadow
+        top = min(30, manager.window_resolution[1] - self.h - 25)
+        self.window = UIWindow(pygame.Rect((10, top), (SIZE[0], self.h)), manager, ui("tuning.title"),
                                object_id="#tuning")
         self.font = pygame.font.Font(None, 18)
         self.params: list[T.Param] = []
@@ -70,7 +73,7 @@ class TuningWindow:
         y += PLOT[1] + 2
         self.metrics = UILabel(pygame.Rect(x, y, w, 22), ui("tuning.no_step"), m, container=c)
         y += 26
-        self.list = UIScrollingContainer(pygame.Rect(x, y, w, SIZE[1] - y - 70), m, container=c,
+        self.list = UIScrollingContainer(pygame.Rect(x, y, w, self.h - y - 70), m, container=c,
                                          allow_scroll_x=False)
         self._draw_plot()
 
