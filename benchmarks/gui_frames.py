@@ -108,7 +108,7 @@ def live_plots(app) -> tuple[float, float, float, float]:
     app.pacer.frame_times.clear()
     for _ in range(300):
         app.frame()
-    bare = max(app.pacer.frame_times[5:]) * 1000
+    bare = max(list(app.pacer.frame_times)[5:]) * 1000
     plots = app.tools.plots = LivePlots(app.manager, app.link)
     try:
         for i in range(600):
@@ -118,7 +118,7 @@ def live_plots(app) -> tuple[float, float, float, float]:
             if f % 3 == 0:
                 plots.add(sample(600 + f // 3))
             app.frame()
-        return (*app.pacer.stats(), max(app.pacer.frame_times[5:]) * 1000, bare)
+        return (*app.pacer.stats(), max(list(app.pacer.frame_times)[5:]) * 1000, bare)
     finally:
         plots.close()
         app.tools.plots = None

@@ -5,11 +5,13 @@ from __future__ import annotations
 
 import statistics
 import time
+from collections import deque
 
 import pygame
 
 IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
+FRAMES_KEPT = 100_000  # frame times kept (half an hour at 60 Hz): a long session's stay bounded
 
 
 class FramePacer:
@@ -20,7 +22,7 @@ class FramePacer:
         self.clock = pygame.time.Clock()
         self.fps = fps
         self.busy = True    # the last frame changed something: the next one runs at full rate
-        self.frame_times: list[float] = []
+        self.frame_times: deque[float] = deque(maxlen=FRAMES_KEPT)  # the newest frames' work
         self.clock_s = 0.0  # the sum of the drawn frames' dt: a GIF's clock
         self._scene: tuple = ()
         self._drawn_at = 0.0
@@ -53,7 +55,8 @@ class FramePacer:
 
     def stats(self) -> tuple[float, float]:
         """Median and 95th percentile of the frame work time, in ms (first frames skipped)."""
-        ts = sorted(self.frame_times[5:] or self.frame_times)
+        times = list(self.frame_times)
+        ts = sorted(times[5:] or times)
         if not ts:
             return 0.0, 0.0
         return statistics.median(ts) * 1000, ts[min(len(ts) - 1, int(0.95 * len(ts)))] * 1000

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections import deque
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
 
@@ -13,6 +14,9 @@ from ..localize.mcl import LOCALIZED, LOST
 from .client import RobotError
 
 NO_LIDAR = "the robot has no lidar: driving on odometry alone"
+
+
+TIMES_KEPT = 10_000
 
 
 @dataclass
@@ -24,8 +28,9 @@ class LocalizerStats:
     corrections: int = 0
     refused: int = 0           # corrections the robot refused (too old)
     scan_bytes: int = 0        # the getScan replies read, bytes (the scan stream's cost)
-    update_ms: list[float] = field(default_factory=list)  # tracking: at most max_particles
-    global_ms: list[float] = field(default_factory=list)  # the larger clouds of a global start
+    # the newest TIMES_KEPT update times (a window open for hours keeps no more), ms
+    update_ms: deque[float] = field(default_factory=lambda: deque(maxlen=TIMES_KEPT))  # tracking
+    global_ms: deque[float] = field(default_factory=lambda: deque(maxlen=TIMES_KEPT))  # a global start
 
 
 class RobotLocalizer:
