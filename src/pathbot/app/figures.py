@@ -16,9 +16,10 @@ from . import colors as C
 
 # (figure, map file, caption, options, the thesis code's cost): Figs 6.17-6.19 on map05,
 # 6.20-6.24 on map06. The last column was measured by running the thesis repository's A*
-# (damianbie/projektInzynierskiMechatronika at 9e9bddc, algorytm/aStar/a_star.py, findPath2)
-# on the same map with the figure's setting in the thesis's own units: steps cost 10 and
-# 14.14, so its "K = 1" heuristic is 1 * sqrt(dx^2 + dy^2), pathbot's K = 0.1 (THESIS_WHY).
+# (damianbie/projektInzynierskiMechatronika at 9e9bddc, the commit that made the figures,
+# algorytm/aStar/a_star.py, findPath2) on the same map with the figure's setting. At that
+# commit its steps cost 1 and 1.41 (lines 93-94; the lines with 10 and 14.14 above them are
+# commented out), so its K and its heuristics are in pathbot's units (THESIS_WHY).
 FIGURES = [
     ("6.17", "m05.json", "diagonal moves, corner correction on", dict(heuristic="euclidean"), 66.971),
     ("6.18", "m05.json", "diagonal moves, corner correction off",
@@ -36,10 +37,15 @@ FIGURES = [
 ]
 # Why the thesis code's cost differs from the optimum where it does, traced to its lines.
 THESIS_WHY = [
-    "Where the thesis code's cost is not the optimum (Figs 6.20, 6.21, 6.23), four lines of "
-    "findPath2 in algorytm/aStar/a_star.py cause it together: on Fig. 6.20, with all four "
-    "corrected the same code returns the optimum, 37.042, and with any one left as it is "
-    "37.870 or worse:",
+    "At 9e9bddc, the commit that made the figures, the thesis code's steps cost 1 and 1.41 "
+    "(algorytm/aStar/a_star.py lines 93-94; the lines with 10 and 14.14 above them are "
+    "commented out), so its K is pathbot's K and its heuristics are pathbot's.",
+    "Figs 6.21 (K = 10) and 6.23 (Manhattan with diagonal moves) have an inadmissible "
+    "heuristic: neither the thesis code nor pathbot is optimal there, by the setting itself. "
+    "Fig. 6.21's 38.80 is weighted A* in both.",
+    "On Fig. 6.20 (K = 1, admissible) the thesis code's 37.870 misses the optimum, 37.042, "
+    "because of four lines of findPath2: with all four corrected the same code returns the "
+    "optimum, and with any one left as it is 37.870 or worse:",
     "- line 27: `_findNodeOnList` returns `Node(cords)`, a new node, not the one on the open "
     "list, so a cheaper way to a cell already on the list never reaches it;",
     "- line 99: a cell seen for the first time gets `g = COST`, the one step, not the cost of "
@@ -48,10 +54,6 @@ THESIS_WHY = [
     "which compares two cells' estimates, not two ways' costs;",
     "- line 108: `h = g + heuristic` writes the whole estimate into h, so g + h counts g twice;",
     "- and there is no closed list: a cell taken off the open list can be added again.",
-    "The thesis's K is in its units (steps cost 10 and 14.14): its K = 1 is pathbot's K = 0.1, "
-    "its K = 10 pathbot's K = 1, and its Manhattan and octile are a tenth of pathbot's. So Fig. "
-    "6.21's 38.80 is the thesis code's bugs with an admissible heuristic, and pathbot's 38.80 "
-    "for K = 10 is weighted A*: the same cost for two different reasons.",
 ]
 K_VALUES = (1.0, 1.41, 10.0)
 K_QUERIES = 300  # random start/goal pairs per map for the check of K (seeded)
