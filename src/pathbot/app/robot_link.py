@@ -20,6 +20,7 @@ from . import colors as C
 from .colors import CONTACT
 from .lang import tr, ui, word
 from .panel import TURN_SPEED
+from .status_line import fit_text
 
 TURNS = ("turnLeft", "turnRight")
 LINK_TEXT = {"not connected": "link.not_connected", "connecting": "link.connecting",
@@ -251,10 +252,14 @@ class RobotPanel:
         mode, state = st.get("mode", "?"), st.get("state", "?")
         why = self.stop_words(st) if state in ("blocked", "fault", "stopped") else ""
         where = self.localization.status_words()
-        self.panel.link_state.set_text(ui("link.telemetry"), text_kwargs={
-            "ms": f"{data['rtt'] * 1000:.1f}", "mode": word("robot_mode", mode),
-            "state": (word("robot_state", state) + (f" ({why})" if why else "")
-                      + (f", {where}" if where else ""))})
+        label, width = self.panel.link_state, self.panel.link_state.rect.w - 8
+        shown = word("robot_state", state) + (f" ({why})" if why else "") + (f", {where}" if where else "")
+        text = tr("link.telemetry", ms=f"{data['rtt'] * 1000:.1f}", mode=word("robot_mode", mode),
+                  state=shown)
+        if label.font.size(text)[0] > width:  # too long: the state first (the dot says connected)
+            text = fit_text(label.font, f"{word('robot_mode', mode)} {shown}", width)
+        if text != label.text:
+            label.set_text(text)
         self._robot_news(mode, state, st)
 
     def stop_words(self, status: dict) -> str:
