@@ -37,15 +37,20 @@ def sim4():
     sim.stop()
 
 
-def test_send_path_and_the_telemetry_marker_reaches_the_goal(window, sim4):
+def driving(window, sim):
+    """The window connected to ``sim``, its path planned, sent and started by real clicks."""
     app, d = window("maps/m02.json", save_on_close=False)
-    fast_sim = sim4
     d.frames(2)
-    connect(d, app, fast_sim)
+    connect(d, app, sim)
     d.click(app.panel.find)
     d.click(app.panel.send_path)
     assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
     d.click(app.panel.robot_start)
+    return app, d
+
+
+def test_send_path_and_the_telemetry_marker_reaches_the_goal(window, sim4):
+    app, d = driving(window, sim4)
     gx, gy = (31.5 * 0.1, 17.5 * 0.1)
     assert wait_frames(d, lambda: app.status == "robot driving the path", 5), app.status
     assert wait_frames(d, lambda: app.robot_panel.telemetry.get("status", {}).get("state") == "arrived", 30)
@@ -195,13 +200,7 @@ def test_drive_tool_connects_from_its_fields(robot_sim):
 
 def test_a_wall_painted_on_the_path_ahead_stops_the_driving_robot(window, sim4):
     """The robot used to keep its old path and hit the wall painted across it (collisions=1)."""
-    app, d = window("maps/m02.json", save_on_close=False)
-    d.frames(2)
-    connect(d, app, sim4)
-    d.click(app.panel.find)
-    d.click(app.panel.send_path)
-    assert wait_frames(d, lambda: "path sent" in app.status, 5), app.status
-    d.click(app.panel.robot_start)
+    app, d = driving(window, sim4)
     assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") == "driving", 10)
     far = app.robot_panel.sent_path[-2]  # a turn point near the goal: still ahead of the robot
     d.drag(d.cell_pos(far[0], far[1] - 2), d.cell_pos(far[0], far[1] + 2))  # a wall across it

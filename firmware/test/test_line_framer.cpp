@@ -84,12 +84,25 @@ TEST(LineFramer, EmptyLinesAreLines) {
 
 #include "robot_core/seed_framer.hpp"
 
+namespace {
+
+// What a framer gave: each command's text, or "ERR" for a framing error.
+struct Got {
+    std::vector<std::string> got;
+    robot::LineFramer::Sink sink() {
+        return [this](std::string_view l, robot::FrameError e) {
+            got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
+        };
+    }
+};
+
+}  // namespace
+
 TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
     robot::ConnectionFramer f(16);
-    std::vector<std::string> got;
-    auto sink = [&](std::string_view l, robot::FrameError e) {
-        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
-    };
+    Got g;
+    auto& got = g.got;
+    const auto sink = g.sink();
     EXPECT_TRUE(f.feed("ping", 4, sink));
     f.pause(sink);
     EXPECT_EQ(f.framing(), robot::Framing::Seed);
@@ -108,10 +121,9 @@ TEST(ConnectionFramer, UnterminatedChunkThenPauseIsSeedFraming) {
 // be merged into "pingsetMode auto": Unknow command, and the robot stayed in manual mode).
 TEST(ConnectionFramer, EachReadBeforeThePauseIsOneSeedCommand) {
     robot::ConnectionFramer f(16);
-    std::vector<std::string> got;
-    auto sink = [&](std::string_view l, robot::FrameError e) {
-        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
-    };
+    Got g;
+    auto& got = g.got;
+    const auto sink = g.sink();
     EXPECT_TRUE(f.feed("ping", 4, sink));
     EXPECT_TRUE(f.feed("setMode auto", 12, sink));
     EXPECT_TRUE(got.empty());  // nothing before the pause decides the framing
@@ -132,10 +144,9 @@ TEST(ConnectionFramer, EachReadBeforeThePauseIsOneSeedCommand) {
 
 TEST(ConnectionFramer, ABadByteBeforeTheFirstNewlineStillSpoilsThatLine) {
     robot::ConnectionFramer f(64);
-    std::vector<std::string> got;
-    auto sink = [&](std::string_view l, robot::FrameError e) {
-        got.push_back(e == robot::FrameError::None ? std::string(l) : "ERR");
-    };
+    Got g;
+    auto& got = g.got;
+    const auto sink = g.sink();
     f.feed("\x01st", 3, sink);
     f.feed("op\nping\n", 8, sink);
     EXPECT_EQ(got, (std::vector<std::string>{"ERR", "ping"}));
