@@ -187,19 +187,28 @@ def test_the_window_says_why_the_robot_stopped():
         assert wait_frames(d, lambda: app.status.startswith("robot fault"), 60), app.status
         assert "motor watchdog: the control loop ran" in app.status and app.status_error
         assert "(motor watchdog" in shown(app.panel.link_state)
-        # again, and a wall painted across its way while it drives: robot-sim gets it at once
+        # a pack run down while it drives
+        send_and_start(d, app)
+        with RobotClient(sim.host, sim.port, timeout=10) as c:
+            c.request("simBattery 12.4")
+        assert wait_frames(d, lambda: app.status.startswith("robot stopped"), 60), app.status
+        assert app.status == "robot stopped: the battery reached its cutoff" and app.status_error
+        with RobotClient(sim.host, sim.port, timeout=10) as c:
+            c.request("simBattery 16.5")  # a fresh pack
+        # a wall painted across its way while it drives: the window stops it and says why
         send_and_start(d, app)
         d.drag(d.cell_pos(4, 26), d.cell_pos(10, 26))  # across the run down x = 7
-        assert wait_frames(d, lambda: app.status.startswith("robot blocked"), 120), app.status
+        assert wait_frames(d, lambda: "robot_stopped_edit" in app.status_line.log, 30), app.status
+        assert wait_frames(d, lambda: app.robot_panel.telemetry["status"].get("state") != "driving", 30)
+        # driven into that wall by hand: robot-sim has it, and the window shows where it touched
+        with RobotClient(sim.host, sim.port, timeout=10) as c:
+            c.request("simKidnap 0.75 2.45 1.5708")  # cell (7, 24), heading down towards the wall
+        d.key(__import__("pygame").K_w, up=False)
+        assert wait_frames(d, lambda: app.status.startswith("robot blocked"), 60), app.status
+        d.key_up(__import__("pygame").K_w)
         assert "touched a wall at" in app.status and app.status_error
         (cx, cy), (wx, wy) = app.robot_panel.contact()
         x, y, _ = app.robot_panel.telemetry["true"]
         assert (cx, cy) == pytest.approx((x / 0.1, y / 0.1))
         assert wy == pytest.approx(26.0) and 4 <= wx <= 11  # on the painted wall's edge
         assert math.hypot(wx - cx, wy - cy) <= 0.7 + 0.3  # the disc (0.7 cells) touches it
-        # and a pack run down while it drives
-        send_and_start(d, app)
-        with RobotClient(sim.host, sim.port, timeout=10) as c:
-            c.request("simBattery 12.4")
-        assert wait_frames(d, lambda: app.status.startswith("robot stopped"), 60), app.status
-        assert app.status == "robot stopped: the battery reached its cutoff" and app.status_error

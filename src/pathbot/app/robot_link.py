@@ -78,7 +78,7 @@ class RobotPanel:
             self.say(name, error=name in ("none_found", "search_failed"), **values)
         again = self.held.due(time.monotonic())
         if again:
-            self.send_drive(again)
+            self.send_drive(again, repeat=True)
         self.light_drive_buttons()
 
     # -- the robot link ---------------------------------------------------------------------
@@ -185,8 +185,9 @@ class RobotPanel:
             return True
         self.link.call("world", load)
 
-    def send_drive(self, cmd: str) -> None:
-        """W/S drive at the manual speed; A/D turn at the turn speed (small corrections)."""
+    def send_drive(self, cmd: str, repeat: bool = False) -> None:
+        """W/S drive at the manual speed; A/D turn at the turn speed (small corrections). A
+        held key's ``repeat`` says nothing: the robot's own news (blocked, a fault) stays."""
         self.held.sent(time.monotonic())
         if not self.link.connected:
             if cmd != "noMovment":
@@ -194,7 +195,7 @@ class RobotPanel:
             return
         turn = self.turn_speed if cmd in TURNS else None
         self.link.call(cmd, lambda c: c.drive_manual(cmd, turn_speed=turn))
-        if cmd != "noMovment":
+        if cmd != "noMovment" and not repeat:
             self.say("robot_manual")
 
     def on_link_event(self, ev) -> None:
