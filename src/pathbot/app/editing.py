@@ -128,8 +128,8 @@ class Editor:
         at = getattr(self.doc, which)
         g = self.doc.grid
         if cell != at and g.in_bounds(*cell) and not g.is_free(*cell):
-            self.say("dropped_on_wall", error=True, which=tr("marker." + which),
-                            x=at[0], y=at[1])
+            # after the plan's own line, now or when the planning process has it ready
+            self.plans.say_after_plan("dropped_on_wall", which=tr("marker." + which), x=at[0], y=at[1])
 
     def paint(self, a: tuple[int, int], b: tuple[int, int], wall: bool) -> None:
         """Paint with the terrain brush (walls or a cost), or erase, on every cell of the line

@@ -32,6 +32,7 @@ class PlannerPanel:
         self.say, self.on_plan, self.extra_goals, self.dragging = say, on_plan, extra_goals, dragging
         self.worker = PlanWorker()  # plans off the frame loop
         self._restarts = 0
+        self._after: tuple[str, dict] | None = None  # say_after_plan's, until the plan is shown
         self.result: PlanResult | None = None
         self.waypoints: list[tuple[int, int]] = []
         self.inflated: list[tuple[int, int]] = []
@@ -153,6 +154,14 @@ class PlannerPanel:
                 self.install(done)
         return True
 
+    def say_after_plan(self, name: str, /, **values: object) -> None:
+        """An error status that must not be hidden by the plan just asked for: said now if that
+        plan is shown already, else once it is."""
+        if self.worker.pending:
+            self._after = (name, values)
+        else:
+            self.say(name, error=True, **values)
+
     def update(self) -> None:
         """Each frame: show a plan the worker finished since the last one, and say it if the
         planning process had to be started again."""
@@ -190,6 +199,10 @@ class PlannerPanel:
             self.say("no_path", error=True, reason=reason_text(r.reason))
         if self.option_warning:
             self.say(self.option_warning[0], error=True, **self.option_warning[1])
+        if self._after is not None and not preview:  # a warning that belongs after this plan
+            name, values = self._after
+            self._after = None
+            self.say(name, error=True, **values)
         self.robot.load(self.waypoints or ([d.start] if d.start else []))
         self.update_readout()
         if self.animation.on and not self.dragging() and not preview:
