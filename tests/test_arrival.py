@@ -195,6 +195,8 @@ def test_the_window_says_why_the_robot_stopped():
         assert app.status == "robot stopped: the battery reached its cutoff" and app.status_error
         with RobotClient(sim.host, sim.port, timeout=10) as c:
             c.request("simBattery 16.5")  # a fresh pack
+            # the robot averages its pack over 10 control periods: wait until it reads the new one
+            assert wait_frames(d, lambda: c.status()["battery_level"] == "ok", 120)
         # a wall painted across its way while it drives: the window stops it and says why
         send_and_start(d, app)
         d.drag(d.cell_pos(4, 26), d.cell_pos(10, 26))  # across the run down x = 7
