@@ -12,7 +12,8 @@ Then on MovingAI's maze512-32-9 (from ../shared; skipped without it) a paint str
 JPS and with A*: the time from the mouse release to the frame that shows the new plan
 (target 100 ms with JPS) and the frame p95 meanwhile (target 16.7 ms while A* runs); what the
 incremental update of JPS's index and the inflated grid saves over rebuilding them; and the
-idle main-thread CPU of the window with nothing changing (target 5 % of a core).
+idle CPU of the window with nothing changing, not connected and connected to a still
+robot-sim (target 5 % of a core, every thread).
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 TARGET_MS = 16.7
+ROBOT_SIM = ROOT / "build" / "host" / "robot-sim"
 
 
 def largest_map() -> Path:
@@ -213,22 +215,36 @@ def incremental_saving() -> tuple[float, float]:
     return inc, (time.perf_counter() - t0) * 1000
 
 
-def idle_cpu(map_path: Path, seconds: float = 5.0) -> float:
-    """Percent of a core the window's main thread uses with nothing changing."""
+def idle_cpu(map_path: Path, connect: bool, seconds: float = 8.0) -> float:
+    """Percent of a core the window's whole process (every thread) uses with nothing changing;
+    ``connect``: connected to a still robot-sim with the map's walls (telemetry, scans, the
+    localizer all running)."""
     import time
 
     from pathbot.app.app import App
+    from pathbot.link.robot_sim import start_robot_sim
+    from pathbot.maps.loader import load_any
+    sim = None
     app = App(str(map_path), save_on_close=False, ask_on_close=False)
     try:
+        if connect:
+            sim, port = start_robot_sim(str(ROBOT_SIM), 0, load_any(map_path), state_dir="none")
+            app.link.connect("127.0.0.1", port, None)
         app.plans.find_path()
-        for _ in range(30):
+        t0 = time.monotonic()
+        while time.monotonic() - t0 < 3:  # connected, localized, settled
             app.frame()
-        c0, t0 = time.thread_time(), time.monotonic()
+        if connect and not app.link.connected:
+            raise RuntimeError("the window did not connect to robot-sim")
+        c0, t0 = time.process_time(), time.monotonic()
         while time.monotonic() - t0 < seconds:
             app.frame()
-        return (time.thread_time() - c0) / (time.monotonic() - t0) * 100
+        return (time.process_time() - c0) / (time.monotonic() - t0) * 100
     finally:
         app.close()
+        if sim is not None:
+            sim.terminate()
+            sim.wait(5)
 
 
 def main() -> int:
@@ -262,9 +278,13 @@ def main() -> int:
               f"rebuilt in {full:.2f} ms ({full / max(inc, 1e-6):.1f}x)")
     else:
         print(f"skipped the maze stroke: {MAZE} is not there")
-    cpu = idle_cpu(ROOT / "maps" / "m02.json")
-    ok &= cpu <= 5.0
-    print(f"m02 idle: main thread {cpu:.1f} % of a core, target 5 %  [{'ok' if cpu <= 5 else 'OVER'}]")
+    for name in ("m02", "warehouse"):
+        for connect in ((False, True) if ROBOT_SIM.exists() else (False,)):
+            cpu = idle_cpu(ROOT / "maps" / f"{name}.json", connect)
+            ok &= cpu <= 5.0
+            how = "connected to a still robot-sim" if connect else "not connected"
+            print(f"{name} idle, {how}: {cpu:.1f} % of a core (every thread), target 5 %  "
+                  f"[{'ok' if cpu <= 5 else 'OVER'}]")
     print("all targets: " + ("met" if ok else "MISSED"))
     return 0 if ok else 1
 

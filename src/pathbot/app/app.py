@@ -219,7 +219,9 @@ class App:
         events = pygame.event.get()
         for event in events:
             self.input.handle(event)
-        self.manager.update(dt)
+        ui_dt = self.pacer.ui_dt(dt, quiet=not events)
+        if ui_dt is not None:
+            self.manager.update(ui_dt)
         self.panel.settle()
         self.update(dt)
         self.update_title()

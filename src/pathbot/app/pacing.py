@@ -11,6 +11,7 @@ import pygame
 
 IDLE_FPS = 20          # the loop's rate while nothing changes (events still answered at once)
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
+IDLE_UI_EVERY = 4      # idle, the widgets' update (hover, tooltips) runs every 4th frame (5 Hz)
 FRAMES_KEPT = 100_000  # frame times kept (half an hour at 60 Hz): a long session's stay bounded
 
 
@@ -27,12 +28,24 @@ class FramePacer:
         self._scene: tuple = ()
         self._drawn_at = 0.0
         self._t0 = 0.0
+        self._ui_dt, self._ui_skipped = 0.0, 0
 
     def tick(self) -> float:
         """Wait for the next frame; the real time since the last one, in seconds."""
         real = self.clock.tick(self.fps if self.busy else IDLE_FPS) / 1000.0
         self._t0 = time.perf_counter()
         return real
+
+    def ui_dt(self, dt: float, quiet: bool) -> float | None:
+        """The time to update the widgets by this frame, or None to let them be: a quiet
+        frame (no event, nothing changing) updates them only every IDLE_UI_EVERY frames, with
+        the time passed since (a hover needs a mouse event, and that frame is not quiet)."""
+        self._ui_dt += dt
+        self._ui_skipped += 1
+        if quiet and not self.busy and self._ui_skipped < IDLE_UI_EVERY:
+            return None
+        dt, self._ui_dt, self._ui_skipped = self._ui_dt, 0.0, 0
+        return dt
 
     def due(self, changed: bool, scene: tuple) -> bool:
         """Draw this frame? Yes if something changed (``changed``, or the picture's ``scene``

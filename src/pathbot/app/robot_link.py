@@ -43,6 +43,7 @@ class RobotPanel:
         self.localization, self.tools, self.robot, self.finder = localization, tools, robot, finder
         self.say, self.link_key = say, key  # from --key-file or $PATHBOT_KEY_FILE; the Key field overrides it
         self.link_state = "not connected"  # or connecting, connected, lost
+        self._shown: tuple = ()  # what the wheels and pose lines say now
         self.telemetry: dict = {}
         self.reported_trail: list[tuple[float, float]] = []
         self.sent_path: list[tuple[int, int]] = []  # the waypoints the robot was given
@@ -255,7 +256,8 @@ class RobotPanel:
         where = self.localization.status_words()
         label, width = self.panel.link_state, self.panel.link_state.rect.w - 8
         shown = word("robot_state", state) + (f" ({why})" if why else "") + (f", {where}" if where else "")
-        text = tr("link.telemetry", ms=f"{data['rtt'] * 1000:.1f}", mode=word("robot_mode", mode),
+        rtt = data["rtt"] * 1000  # whole ms: a tenth flickers from poll to poll
+        text = tr("link.telemetry", ms="<1" if rtt < 1 else f"{rtt:.0f}", mode=word("robot_mode", mode),
                   state=shown)
         if label.font.size(text)[0] > width:  # too long: the state first (the dot says connected)
             text = fit_text(label.font, f"{word('robot_mode', mode)} {shown}", width)
@@ -305,18 +307,40 @@ class RobotPanel:
         return (cx, cy), nearest_wall_point(self.doc.grid, cx, cy)
 
     def _show_telemetry(self) -> None:
+        """The wheels and pose lines; set only when what they say changes (a label's text
+        is rendered again on every set, and a still robot's lines stay the same)."""
         p, t = self.panel, self.telemetry
         if not t:
+            lines: tuple = ()
+        else:
+            # the distance from the path sent: only while the robot drives that path (auto mode)
+            err = self.cross_track_error() if t["status"].get("mode") == "auto" else None
+            xte = tr("link.xte", cm=f"{err * self.doc.cell_size * 100:.1f}") if err is not None else ""
+            lines = ({"left": f"{t['left']:+.2f}", "right": f"{t['right']:+.2f}"},
+                     {"x": f"{t['x']:.2f}", "y": f"{t['y']:.2f}", "theta": f"{t['theta']:+.2f}", "xte": xte})
+        if lines == self._shown:
+            return
+        self._shown = lines
+        if not lines:
             p.telemetry[0].set_text("")
             p.telemetry[1].set_text("")
             return
-        p.telemetry[0].set_text(ui("link.wheels"), text_kwargs={"left": f"{t['left']:+.2f}",
-                                                                "right": f"{t['right']:+.2f}"})
-        # the distance from the path sent: only while the robot drives that path (auto mode)
-        err = self.cross_track_error() if t["status"].get("mode") == "auto" else None
-        xte = tr("link.xte", cm=f"{err * self.doc.cell_size * 100:.1f}") if err is not None else ""
-        p.telemetry[1].set_text(ui("link.pose"), text_kwargs={
-            "x": f"{t['x']:.2f}", "y": f"{t['y']:.2f}", "theta": f"{t['theta']:+.2f}", "xte": xte})
+        p.telemetry[0].set_text(ui("link.wheels"), text_kwargs=lines[0])
+        p.telemetry[1].set_text(ui("link.pose"), text_kwargs=lines[1])
+
+    def picture_key(self) -> tuple:
+        """What the window draws of the telemetry: a new poll that changes none of it (a
+        robot standing still) draws nothing again."""
+        t = self.telemetry
+        if not t:
+            return ()
+        true, battery, leds = t.get("true"), t.get("battery"), t.get("leds")
+        leds = (tuple(leds[0]), leds[1]) if leds else None
+        battery = (f"{battery[0]:.2f}", f"{battery[1]:.0f}") if battery else None  # as shown
+        return (round(t["x"], 3), round(t["y"], 3), round(t["theta"], 3), leds, battery,
+                t["status"].get("state"), t["status"].get("battery_level"),
+                tuple(round(v, 3) for v in true) if true else None,
+                self.panel.link_state.text, tuple(tuple(line.items()) for line in self._shown))
 
     def emergency_stop(self) -> None:
         """Esc: ``stop`` to the robot at once (every motion, any mode), and the disc halts."""

@@ -20,7 +20,7 @@ class Scene:
         """What the picture depends on that can change without an event: a new status,
         plan, telemetry, view, legend or cursor cell means a redraw."""
         w, v, rp = self.w, self.w.view, self.w.robot_panel
-        return (w.status_line.key, w.status_line.error, id(w.plans.result), id(rp.telemetry),
+        return (w.status_line.key, w.status_line.error, id(w.plans.result), rp.picture_key(),
                 len(rp.reported_trail), v.ox, v.oy, v.scale, id(v.image), v.dirty,
                 w.localization.version, w.localization.drag,
                 w.status_line.show_legend, w.cursor_text(), rp.link_state, w.size)
