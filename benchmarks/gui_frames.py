@@ -247,11 +247,39 @@ def idle_cpu(map_path: Path, connect: bool, seconds: float = 8.0) -> float:
             sim.wait(5)
 
 
+def busy_loops(n: int) -> list:
+    """``n`` processes that each keep a core busy (a loaded host), ended with this one."""
+    import multiprocessing
+    procs = [multiprocessing.Process(target=_spin, daemon=True) for _ in range(n)]
+    for p in procs:
+        p.start()
+    return procs
+
+
+def _spin() -> None:
+    while True:
+        pass
+
+
 def main() -> int:
     import argparse
-    argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
-                            epilog="Prints each measure against its target; exit 1 if one is "
-                                   "missed.").parse_args()
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 epilog="Prints each measure against its target; exit 1 if one is "
+                                        "missed.")
+    ap.add_argument("--load", type=int, default=0, metavar="N",
+                    help="run N busy loops beside the window while measuring (default 0)")
+    args = ap.parse_args()
+    loops = busy_loops(args.load)
+    if args.load:
+        print(f"measured with {args.load} busy loop(s) beside the window, on {os.cpu_count()} cores")
+    try:
+        return measure_all()
+    finally:
+        for p in loops:
+            p.terminate()
+
+
+def measure_all() -> int:
     ok = True
     for path in (ROOT / "maps" / "m02.json", largest_map()):
         med, p95, how = measure(path, 600)

@@ -229,3 +229,24 @@ def test_a_long_status_ends_with_an_ellipsis_after_a_word():
     assert cut.endswith("…") and font.size(cut)[0] <= 400 and text.startswith(cut[:-1])
     assert text[len(cut) - 1] == " "  # after a whole word
     assert fit_text(font, "short", 400) == "short"
+
+
+@pytest.mark.parametrize("lang", ["en", "pl"])
+def test_every_panel_button_s_label_fits_it_in_both_languages(window, lang):
+    """No label is clipped (Polish 'Rozpocznij', 'Pauza', 'Eksploruj' and 'Robot start' were),
+    also after the buttons that change their label are pressed."""
+    from pygame_gui.elements import UIButton
+
+    from pathbot.app.panel import label_width
+    app, d = window("maps/m02.json", lang=lang, save_on_close=False)
+    d.frames(2)
+
+    def clipped() -> list[str]:
+        return [shown(b) for b in vars(app.panel).values()
+                if isinstance(b, UIButton) and label_width(b) > b.rect.w]
+    assert clipped() == []
+    for b in (app.panel.explore, app.panel.animate, app.panel.edit):
+        d.click(b)  # Explore -> End, Animate: on, Edit: off
+    d.frames(2)
+    assert clipped() == []
+    assert shown(app.panel.explore) != ("Explore" if lang == "en" else "Eksploruj")

@@ -22,7 +22,7 @@ from .follow import Follow
 from .input import Input
 from .lang import choose, translation_paths
 from .localization import Localization
-from .pacing import FramePacer
+from .pacing import FramePacer, use_native_framebuffer
 from .panel import PANEL_W, Panel
 from .recording import SessionControls
 from .replanning import PlannerPanel
@@ -52,6 +52,7 @@ class App:
                  robot_address: tuple[str, int] | None = None, key: bytes | None = None,
                  ask_on_close: bool = True, lang: str | None = None, record: str | None = None,
                  gif: str | None = None, gif_settings=None) -> None:
+        use_native_framebuffer()
         pygame.display.init()
         pygame.font.init()
         pygame.display.set_caption("pathbot")
@@ -219,9 +220,7 @@ class App:
         events = pygame.event.get()
         for event in events:
             self.input.handle(event)
-        ui_dt = self.pacer.ui_dt(dt, quiet=not events)
-        if ui_dt is not None:
-            self.manager.update(ui_dt)
+        self.pacer.update_widgets(self.manager, dt, quiet=not events)
         self.panel.settle()
         self.update(dt)
         self.update_title()

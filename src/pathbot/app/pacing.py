@@ -3,6 +3,7 @@ and the frames' work times measured."""
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from collections import deque
@@ -13,6 +14,14 @@ IDLE_FPS = 20          # the loop's rate while nothing changes (events still ans
 IDLE_REDRAW_S = 0.5    # and a redraw this often all the same
 IDLE_UI_EVERY = 4      # idle, the widgets' update (hover, tooltips) runs every 4th frame (5 Hz)
 FRAMES_KEPT = 100_000  # frame times kept (half an hour at 60 Hz): a long session's stay bounded
+
+
+def use_native_framebuffer() -> None:
+    """Before the display opens: SDL shows the window's surface through X11's shared memory,
+    not a software OpenGL texture upload (under Xvfb or without a GPU that took 6.6 ms a
+    flip, and a loaded host made it 20 ms; natively 0.4 ms). SDL_FRAMEBUFFER_ACCELERATION
+    set by the user wins; where there is no native framebuffer (Wayland) SDL picks its own."""
+    os.environ.setdefault("SDL_FRAMEBUFFER_ACCELERATION", "0")
 
 
 class FramePacer:
@@ -46,6 +55,12 @@ class FramePacer:
             return None
         dt, self._ui_dt, self._ui_skipped = self._ui_dt, 0.0, 0
         return dt
+
+    def update_widgets(self, manager, dt: float, quiet: bool) -> None:
+        """pygame_gui's update for this frame, when ``ui_dt`` says it is due."""
+        ui_dt = self.ui_dt(dt, quiet)
+        if ui_dt is not None:
+            manager.update(ui_dt)
 
     def due(self, changed: bool, scene: tuple) -> bool:
         """Draw this frame? Yes if something changed (``changed``, or the picture's ``scene``

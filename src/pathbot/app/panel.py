@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pygame
 import pygame_gui
+from pygame_gui.core.utility import translate
 from pygame_gui.elements import (
     UIButton,
     UICheckBox,
@@ -32,6 +33,33 @@ FAULTS = {ui("faults.caption"): "", ui("faults.clear"): "clear", ui("faults.dead
           ui("faults.radius_L"): "radius L 1.03"}
 PANEL_W = 330                    # the panel's width in the window
 ROW = 30                         # the pitch of a row of 28-pixel widgets
+
+
+TEXT_PAD = 10  # a button's border, shadow and a little air on both sides of its label
+
+
+def label_width(button: UIButton, texts: tuple[str, ...] = ()) -> int:
+    """The width ``button``'s label needs (or the widest of ``texts``, the labels it can
+    show), in the window's language, with its padding."""
+    texts = texts or (button.text,)
+    kwargs = button.text_kwargs or {}
+    return max(button.font.size(translate(t, **kwargs))[0] for t in texts) + TEXT_PAD
+
+
+def fit_row(row: list[UIButton], labels: list[tuple[str, ...]], x0: int, width: float) -> None:
+    """Widen the buttons whose labels would be clipped, taking from the others: each gets what
+    its widest label needs and an equal share of what is left. A row that cannot hold every
+    label keeps its weights."""
+    need = [label_width(b, t) for b, t in zip(row, labels)]
+    slack = width - 4 * len(row) - sum(need)
+    if all(n <= b.rect.w for n, b in zip(need, row)) or slack < 0:
+        return
+    x = float(x0)
+    for b, n in zip(row, need):
+        w = n + slack / len(row)
+        b.set_relative_position((round(x), b.relative_rect.y))
+        b.set_dimensions((round(w), b.rect.h))
+        x += w + 4
 
 
 class Panel:
@@ -70,16 +98,16 @@ class Panel:
         # the number entries that re-plan as they are typed
         self.numbers = (self.gain, self.d1, self.d2, self.tolerance, self.max_expansions, self.time_limit)
         self.find, self.clear_path, self.animate = self.buttons("find_path", "clear_path",
-                                                                "animate_off", weights=(8, 5, 6))
+                                                                "animate_off|animate_on", weights=(8, 5, 6))
         self.readout = [self.label("") for _ in range(3)]
         self.section("simulation")
         self.sim_start, self.sim_pause, self.sim_reset, self.explore = self.buttons(
-            "start", "pause", "reset", "explore", reserve=62, weights=(7, 4, 4, 6))
+            "start", "pause|resume", "reset", "explore|end_explore", reserve=62, weights=(7, 4, 4, 6))
         self.time_scale = UIDropDownMenu(list(TIME_SCALES), "1x",
                                          pygame.Rect(self.x + self.w - 58, self.y - 32, 58, 28),
                                          self.m, container=self.c)  # the disc's time scale
         self.section("edit")
-        self.edit, self.set_start, self.set_goal = self.buttons("edit_on", "set_start", "set_goal",
+        self.edit, self.set_start, self.set_goal = self.buttons("edit_on|edit_off", "set_start", "set_goal",
                                                                 weights=(10, 10, 12))
         self.clear_walls, self.save, self.save_as, self.open = self.buttons(
             "clear_walls", "save", "save_as", "open", weights=(6, 4, 5, 4))
@@ -194,16 +222,19 @@ class Panel:
         return out
 
     def buttons(self, *texts: str, reserve: int = 0, weights: tuple[int, ...] = ()) -> list[UIButton]:
-        """A row of buttons; ``texts`` are panel.* keys, or one letter (W, A, S, D) shown as is;
-        ``weights`` share the width out unevenly."""
+        """A row of buttons; ``texts`` are panel.* keys ("explore|end_explore": the labels a
+        button can show, the first at start), or one letter (W, A, S, D) shown as is;
+        ``weights`` share the width out unevenly, widened where a label needs it (fit_row)."""
         weights = weights or (1,) * len(texts)
         unit = (self.w - reserve) / sum(weights)
+        labels = [tuple(ui("panel." + k) for k in t.split("|")) if len(t) > 1 else (t,) for t in texts]
         out, x = [], 0.0
-        for t, wt in zip(texts, weights):
+        for shown, wt in zip(labels, weights):
             out.append(UIButton(pygame.Rect(self.x + round(x), self.y, round(unit * wt) - 4, 28),
-                                ui("panel." + t) if len(t) > 1 else t, self.m, container=self.c))
+                                shown[0], self.m, container=self.c))
             x += unit * wt
         self.y += ROW
+        fit_row(out, labels, self.x, self.w - reserve)
         return out
 
     def new_map_row(self):

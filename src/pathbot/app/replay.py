@@ -16,6 +16,7 @@ from ..session.events import map_grid
 from ..session.timeline import Moment, Timeline
 from . import colors as C
 from .lang import choose, tr, translation_paths, ui
+from .pacing import use_native_framebuffer
 from .view import MapView
 
 SIZE = (1100, 720)
@@ -30,6 +31,7 @@ class Replay:
     """The replay window; ``frame(dt)`` runs one iteration (tests and GIFs call it)."""
 
     def __init__(self, timeline: Timeline, speed: float = 1.0, lang: str | None = None) -> None:
+        use_native_framebuffer()
         pygame.display.init()
         pygame.font.init()
         self.tl = timeline
