@@ -5,8 +5,11 @@ Peers (the optional ``bench`` extra): python-pathfinding (AStarFinder, octile,
 only_when_no_obstacle), networkx (astar_path_length on the same 8-connected,
 no-corner-cutting graph) and tcod (CustomGraph with the same edges, integer
 costs scaled by 10^4). Costs are checked against each other and the file's
-optimal length. Targets: pathbot A* >= 4x python-pathfinding and >= 3x
-networkx; pathbot JPS >= 20x python-pathfinding.
+optimal length. The compiled reference (``compiled_astar.py``: a plain C++ A*, binary heap,
+octile, corners not cut, g++ -O2) runs the same queries. Targets: pathbot A* >= 4x
+python-pathfinding and >= 3x networkx; pathbot JPS >= 20x python-pathfinding; and against
+the compiled A*, the median over the maps of each map's time ratio: JPS at least 2x faster,
+A* within 4x.
 """
 
 from __future__ import annotations
@@ -20,6 +23,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "src"))
+
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from compiled_astar import run_compiled  # noqa: E402
 
 from pathbot.maps.movingai import load_map, load_scenarios, matches_optimal  # noqa: E402
 from pathbot.planning import Grid, plan  # noqa: E402
@@ -150,8 +157,10 @@ def main() -> int:
     totals: dict[str, float] = {}
     prep: dict[str, tuple[float, float]] = {}
     mismatches = 0
+    per_map: list[tuple[float, float]] = []  # (A* / C++ A*, C++ A* / JPS) a map
     print(f"{'map':16} {'n':>3} " + " ".join(f"{k:>12}" for k in
-          ["pathbot A*", "pathbot JPS", *[p for p in ("pathfinding", "networkx", "tcod") if p in peers]]))
+          ["pathbot A*", "pathbot JPS", "C++ A*",
+           *[p for p in ("pathfinding", "networkx", "tcod") if p in peers]]))
     for name in args.maps:
         grid = load_map(DATA / f"{name}.map")
         scens = pick(load_scenarios(DATA / f"{name}.map.scen"), args.per_map)
@@ -162,7 +171,8 @@ def main() -> int:
         jump_index(grid)
         prep[name] = (t1 - t0, time.perf_counter() - t1)
         jobs = {"pathbot A*": partial(run_pathbot, grid, scens, "astar"),
-                "pathbot JPS": partial(run_pathbot, grid, scens, "jps")}
+                "pathbot JPS": partial(run_pathbot, grid, scens, "jps"),
+                "C++ A*": partial(run_compiled, grid, scens)}
         if "pathfinding" in peers:
             jobs["pathfinding"] = partial(run_pathfinding, grid, scens)
         if "networkx" in peers:
@@ -184,11 +194,13 @@ def main() -> int:
                     mismatches += 1
                     print(f"  cost mismatch: {label} {name} #{s.index}: {c} vs {s.optimal}")
         print(f"{name:16} {len(scens):>3} " + " ".join(f"{runs[k][1] * 1000:10.0f}ms" for k in runs))
+        ref = runs["C++ A*"][1]
+        per_map.append((runs["pathbot A*"][1] / ref, ref / runs["pathbot JPS"][1]))
     print("\ntotal planning time and ratios (peer time / pathbot time, higher is better for pathbot):")
     for label, t in totals.items():
         print(f"  {label:12} {t:8.2f} s")
     a, j = totals["pathbot A*"], totals["pathbot JPS"]
-    for peer in ("pathfinding", "networkx", "tcod"):
+    for peer in ("C++ A*", "pathfinding", "networkx", "tcod"):
         if peer in totals:
             print(f"  A*  vs {peer:11}: {totals[peer] / a:6.2f}x    JPS vs {peer:11}: "
                   f"{totals[peer] / j:6.2f}x")
@@ -212,6 +224,16 @@ def main() -> int:
             got = totals[peer] / mine
             ok &= got >= want
             print(f"target {what} >= {want:g}x: {got:.1f}x {'met' if got >= want else 'MISSED'}")
+    import statistics
+    slower = statistics.median(r[0] for r in per_map)
+    faster = statistics.median(r[1] for r in per_map)
+    print("per map, against the compiled A*: " + ", ".join(
+        f"{m} A* {a:.1f}x slower, JPS {j:.2f}x faster" for m, (a, j) in zip(args.maps, per_map)))
+    ok &= slower <= 4.0 and faster >= 2.0
+    print(f"target JPS >= 2x faster than the compiled A* (median over the maps): {faster:.2f}x "
+          f"{'met' if faster >= 2 else 'MISSED'}")
+    print(f"target A* within 4x of the compiled A* (median over the maps): {slower:.1f}x "
+          f"{'met' if slower <= 4 else 'MISSED'}")
     print(f"target no cost mismatch: {'met' if not mismatches else 'MISSED'}")
     return 0 if ok else 1
 

@@ -18,6 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 def benchmarks(build: Path) -> list[tuple[str, list[str]]]:
     sim = str(build / "robot-sim")
     return [
+        ("compiled_astar", ["--build"]),  # the reference every planner speed is a ratio to
         ("planner_vs_peers", []),
         ("scaling", []),
         ("robot_sim_load", ["--robot-sim", sim]),
