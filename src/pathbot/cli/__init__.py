@@ -19,6 +19,7 @@ from . import (
     generate,
     keygen,
     localize,
+    mapf,
     plan,
     plot,
     replay,
@@ -28,7 +29,7 @@ from . import (
 )
 
 # in the order `pathbot --help` lists them
-COMMANDS = (plan, bench, sim, compare, explore, robots, figures, convert, send, keygen)
+COMMANDS = (plan, bench, mapf, sim, compare, explore, robots, figures, convert, send, keygen)
 
 
 def build_parser() -> argparse.ArgumentParser:

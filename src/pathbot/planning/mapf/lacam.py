@@ -1,0 +1,155 @@
+"""LaCAM (Okumura, AAAI 2023): a search over configurations (every agent's vertex at one
+step) whose successors PIBT (Okumura et al., AIJ 2022) generates, each under a constraint
+that fixes some agents' next vertices. Complete: it returns a solution when one exists
+(given the time), and says so when the configurations are exhausted. Not optimal."""
+
+from __future__ import annotations
+
+import random
+import sys
+import time
+from collections import deque
+
+from .instance import Instance, Path
+
+Config = tuple[int, ...]
+
+
+class _Constraint:
+    """A low-level node: the first ``depth`` agents of the order pinned to ``where``."""
+
+    __slots__ = ("parent", "who", "where", "depth")
+
+    def __init__(self, parent: _Constraint | None = None, who: int = -1, where: int = -1) -> None:
+        self.parent, self.who, self.where = parent, who, where
+        self.depth = 0 if parent is None else parent.depth + 1
+
+    def pins(self) -> list[tuple[int, int]]:
+        out, c = [], self
+        while c is not None and c.parent is not None:
+            out.append((c.who, c.where))
+            c = c.parent
+        return out
+
+
+class _Node:
+    """A high-level node: a configuration, the order its agents are pinned in, and the
+    constraints not yet tried."""
+
+    __slots__ = ("config", "parent", "priority", "order", "tree")
+
+    def __init__(self, config: Config, parent: _Node | None, priority: list[float]) -> None:
+        self.config, self.parent, self.priority = config, parent, priority
+        self.order = sorted(range(len(config)), key=lambda i: -priority[i])
+        self.tree: deque[_Constraint] = deque([_Constraint()])
+
+
+class _Pibt:
+    """PIBT's one step: each agent, by priority, takes its best free neighbour and pushes the
+    agent there to move on (priority inheritance), backtracking when that agent cannot."""
+
+    def __init__(self, inst: Instance, rng: random.Random) -> None:
+        self.inst, self.rng = inst, rng
+        self.dist = [inst.dist(i) for i in range(inst.agents)]
+        self.now: dict[int, int] = {}
+        self.nxt: dict[int, int] = {}
+        self.frm: Config = ()
+        self.to: list[int] = []
+
+    def step(self, frm: Config, pins: list[tuple[int, int]], order: list[int]) -> Config | None:
+        self.frm, self.to = frm, [-1] * len(frm)
+        self.now = {v: i for i, v in enumerate(frm)}
+        self.nxt = {}
+        for i, v in pins:
+            if v in self.nxt:
+                return None  # two pinned to one vertex
+            j = self.now.get(v)
+            if j is not None and self.to[j] == frm[i]:
+                return None  # a pinned swap
+            self.to[i], self.nxt[v] = v, i
+        for i in order:
+            if self.to[i] == -1 and not self._move(i):
+                return None
+        return tuple(self.to)
+
+    def _move(self, i: int) -> bool:
+        here = self.frm[i]
+        cand = [here, *self.inst.neighbours[here]]
+        self.rng.shuffle(cand)
+        d = self.dist[i]
+        cand.sort(key=d.__getitem__)
+        for v in cand:
+            if v in self.nxt:
+                continue
+            j = self.now.get(v)
+            if j is not None and self.to[j] == here:
+                continue  # a swap with j
+            self.to[i], self.nxt[v] = v, i
+            if j is not None and j != i and self.to[j] == -1 and not self._move(j):
+                continue
+            return True
+        self.to[i], self.nxt[here] = here, i
+        return False
+
+
+def solve(inst: Instance, deadline: float, seed: int = 0) -> tuple[list[Path] | None, str]:
+    """(paths, "") or (None, why): the time limit, or no solution exists."""
+    sys.setrecursionlimit(max(sys.getrecursionlimit(), 4 * inst.agents + 100))
+    rng = random.Random(seed)
+    pibt = _Pibt(inst, rng)
+    goal = tuple(inst.goals)
+    n = inst.agents
+
+    def priorities(node: _Node | None, config: Config) -> list[float]:
+        """PIBT's priorities: each step an agent is not at its goal it gains 1, at its goal it
+        drops back to its fraction (the start's distance, far first), so none waits forever."""
+        if node is None:
+            span = float(len(inst.cells) + 1)
+            return [pibt.dist[i][config[i]] / span for i in range(n)]
+        return [p - int(p) if config[i] == goal[i] else p + 1 for i, p in enumerate(node.priority)]
+    start = tuple(inst.starts)
+    root = _Node(start, None, priorities(None, start))
+    open_: list[_Node] = [root]
+    explored: dict[Config, _Node] = {start: root}
+    steps = 0
+    while open_:
+        steps += 1
+        if steps & 255 == 0 and time.perf_counter() > deadline:
+            return None, f"LaCAM: the time limit ({len(explored)} configurations searched)"
+        node = open_[-1]
+        if node.config == goal:
+            return _paths(node, n), ""
+        if not node.tree:
+            open_.pop()
+            continue
+        c = node.tree.popleft()
+        if c.depth < n:  # the next agent in the order, pinned to each vertex it could take
+            i = node.order[c.depth]
+            here = node.config[i]
+            where = [here, *inst.neighbours[here]]
+            rng.shuffle(where)
+            node.tree.extend(_Constraint(c, i, v) for v in where)
+        nxt = pibt.step(node.config, c.pins(), node.order)
+        if nxt is None:
+            continue
+        seen = explored.get(nxt)
+        if seen is not None:
+            open_.append(seen)  # LaCAM: search on from it again
+            continue
+        new = _Node(nxt, node, priorities(node, nxt))
+        explored[nxt] = new
+        open_.append(new)
+    return None, "LaCAM: no solution (every reachable configuration was searched)"
+
+
+def _paths(node: _Node, n: int) -> list[Path]:
+    configs = []
+    while node is not None:
+        configs.append(node.config)
+        node = node.parent
+    configs.reverse()
+    paths = [[c[i] for c in configs] for i in range(n)]
+    for p in paths:  # trailing waits at the goal are not steps
+        while len(p) > 1 and p[-2] == p[-1]:
+            p.pop()
+    return paths
