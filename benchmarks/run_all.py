@@ -21,6 +21,7 @@ def benchmarks(build: Path) -> list[tuple[str, list[str]]]:
         ("compiled_astar", ["--build"]),  # the reference every planner speed is a ratio to
         ("planner_vs_peers", []),
         ("scaling", []),
+        ("mapf", []),
         ("robot_sim_load", ["--robot-sim", sim]),
         ("wheel_step_response", ["--wheel-step", str(build / "wheel-step")]),
         ("gui_frames", []),

@@ -25,6 +25,7 @@ ELSEWHERE = {
     "pathbot bench ../shared/benchmarks/movingai/den312d.map ": "tests/test_movingai.py",  # ../shared
     "cd firmware": "tests/test_firmware_check.py", "idf.py ": "tests/test_firmware_check.py",
 }
+SHARED = ROOT.parent / "shared"
 # a window command run for a few frames without a display, as the window tests run it
 HEADLESS = {"pathbot sim": ["--headless", "--frames", "30"]}
 
@@ -67,6 +68,9 @@ def test_the_readmes_commands_run_as_shown(tmp_path):
         for cmd in readme_commands():
             if elsewhere(cmd):
                 continue
+            if "../shared/" in cmd and not SHARED.is_dir():
+                continue  # the benchmark maps beside the checkout: not on every machine
+            cmd = cmd.replace("../shared/", f"{SHARED}/")  # run here, in the fresh folder
             args = shlex.split(cmd.replace("127.0.0.1:3333", sim.address))[1:]
             args += HEADLESS.get(" ".join(cmd.split()[:2]), [])
             p = subprocess.run([sys.executable, "-m", "pathbot.cli", *args], cwd=tmp_path,

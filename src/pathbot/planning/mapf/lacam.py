@@ -48,9 +48,12 @@ class _Pibt:
     """PIBT's one step: each agent, by priority, takes its best free neighbour and pushes the
     agent there to move on (priority inheritance), backtracking when that agent cannot."""
 
+    JITTER = 4096  # ties between equally near candidates are broken by a random table
+
     def __init__(self, inst: Instance, rng: random.Random) -> None:
         self.inst, self.rng = inst, rng
         self.dist = [inst.dist(i) for i in range(inst.agents)]
+        self.jitter = [rng.random() * 0.5 for _ in range(self.JITTER)]  # under 1: a tie-break only
         self.now: dict[int, int] = {}
         self.nxt: dict[int, int] = {}
         self.frm: Config = ()
@@ -75,9 +78,8 @@ class _Pibt:
     def _move(self, i: int) -> bool:
         here = self.frm[i]
         cand = [here, *self.inst.neighbours[here]]
-        self.rng.shuffle(cand)
-        d = self.dist[i]
-        cand.sort(key=d.__getitem__)
+        d, jit, salt = self.dist[i], self.jitter, self.rng.getrandbits(12)
+        cand.sort(key=lambda u: d[u] + jit[(u + salt) & 4095])  # nearest first, ties at random
         for v in cand:
             if v in self.nxt:
                 continue
