@@ -28,6 +28,7 @@ class LinkEvent:
 TICK_BACKOFF = 2.5  # a ticker with nothing to report for QUIET_TICKS in a row runs this many
 QUIET_TICKS = 10    # times slower (a localizer whose robot stands still) until it reports again
 
+
 class LinkWorker:
     """One thread, one connection, a job queue, and telemetry polling while connected."""
 
