@@ -80,17 +80,77 @@ class _Pibt:
         cand = [here, *self.inst.neighbours[here]]
         d, jit, salt = self.dist[i], self.jitter, self.rng.getrandbits(12)
         cand.sort(key=lambda u: d[u] + jit[(u + salt) & 4095])  # nearest first, ties at random
-        for v in cand:
+        swapper = self._swap_partner(i, cand[0])
+        if swapper is not None:
+            cand.reverse()  # back away first, pulling the other along (LaCAM's swap)
+        for k, v in enumerate(cand):
             if v in self.nxt:
                 continue
             j = self.now.get(v)
             if j is not None and self.to[j] == here:
                 continue  # a swap with j
             self.to[i], self.nxt[v] = v, i
-            if j is not None and j != i and self.to[j] == -1 and not self._move(j):
+            if j is not None and v != here and self.to[j] == -1 and not self._move(j):
                 continue
+            if k == 0 and swapper is not None and self.to[swapper] == -1 and here not in self.nxt:
+                self.to[swapper], self.nxt[here] = here, swapper  # pulled into i's vertex
             return True
         self.to[i], self.nxt[here] = here, i
+        return False
+
+    # -- the swap of Okumura's LaCAM3 (after push and swap): two agents in a corridor, each
+    # in the other's way, go back to the nearest branch where they can pass
+    def _swap_partner(self, i: int, best: int) -> int | None:
+        """The agent i should pull along backwards, or None: the one on its best next
+        vertex when they must pass each other, or (to clear the way) one beside it."""
+        frm, now = self.frm, self.now
+        here = frm[i]
+        j = now.get(best)
+        if (j is not None and j != i and self.to[j] == -1 and self._required(i, j, here, frm[j])
+                and self._possible(frm[j], here)):
+            return j
+        if best != here:
+            for u in self.inst.neighbours[here]:
+                k = now.get(u)
+                if (k is not None and best != frm[k] and self._required(k, i, here, best)
+                        and self._possible(best, here)):
+                    return k
+        return None
+
+    def _open_ways(self, v: int, came: int) -> tuple[int, int]:
+        """How many ways lead on from ``v`` (not back to ``came``, not into a dead end where
+        an agent sits at its goal), and one of them."""
+        n, nxt, goals, nbrs = 0, -1, self.inst.goals, self.inst.neighbours
+        for u in nbrs[v]:
+            a = self.now.get(u)
+            if u == came or (len(nbrs[u]) == 1 and a is not None and goals[a] == u):
+                continue
+            n, nxt = n + 1, u
+        return n, nxt
+
+    def _required(self, pusher: int, puller: int, v_pusher: int, v_puller: int) -> bool:
+        """Whether pusher and puller must swap: along the corridor towards pusher's goal
+        there is no branch to pass at, and each is in the other's way."""
+        dp, dq = self.dist[pusher], self.dist[puller]
+        while dp[v_puller] < dp[v_pusher]:
+            n, ahead = self._open_ways(v_puller, v_pusher)
+            if n >= 2:
+                return False  # a branch: they can pass there without a swap
+            if n <= 0:
+                break
+            v_pusher, v_puller = v_puller, ahead
+        return dq[v_pusher] < dq[v_puller] and (dp[v_pusher] == 0 or dp[v_puller] < dp[v_pusher])
+
+    def _possible(self, v_pusher: int, v_puller: int) -> bool:
+        """Whether pulling back from ``v_puller`` reaches a branch to pass at."""
+        origin = v_pusher
+        while v_puller != origin:
+            n, ahead = self._open_ways(v_puller, v_pusher)
+            if n >= 2:
+                return True
+            if n <= 0:
+                return False
+            v_pusher, v_puller = v_puller, ahead
         return False
 
 
