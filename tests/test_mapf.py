@@ -69,10 +69,10 @@ def instances(draw, max_agents: int = 3):
     w, h = draw(st.integers(2, 4)), draw(st.integers(2, 4))
     walls = [[draw(st.booleans()) and draw(st.booleans()) for _ in range(w)] for _ in range(h)]
     free = [(x, y) for y in range(h) for x in range(w) if not walls[y][x]]
-    n = draw(st.integers(1, min(max_agents, max(1, len(free) - 1))))
-    if len(free) < n + 1:
+    if len(free) < 4:  # room for two agents and a cell to pass by
         walls = [[False] * w for _ in range(h)]
         free = [(x, y) for y in range(h) for x in range(w)]
+    n = draw(st.integers(2, min(max_agents, len(free) - 1)))
     starts = draw(st.permutations(free))[:n]
     goals = draw(st.permutations(free))[:n]
     return walls, list(starts), list(goals)
