@@ -181,3 +181,14 @@ def test_lacam_solves_the_movingai_mapf_scenarios_conflict_free(name, agents):
     inst = from_grid(grid, [s.start for s in scens], [s.goal for s in scens])
     alone = sum(inst.dist(i)[inst.starts[i]] for i in range(inst.agents))
     assert r.sum_of_costs >= alone  # never better than each agent alone
+
+
+def test_pathbot_mapf_without_a_scenario_places_agents_at_random_the_same_for_a_seed():
+    def run(seed: str) -> str:
+        p = subprocess.run([sys.executable, "-m", "pathbot.cli", "mapf", "maps/warehouse.json", "-n", "20",
+                            "--seed", seed], cwd=ROOT, capture_output=True, text=True, timeout=120)
+        assert p.returncode == 0, p.stderr
+        assert "placed at random (seed " + seed in p.stdout and "solved        20 of 20" in p.stdout
+        return p.stdout.split("sum_of_costs")[1]
+    assert run("3") == run("3")
+    assert run("3") != run("4")
