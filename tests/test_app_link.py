@@ -211,17 +211,19 @@ def test_a_wall_painted_on_the_path_ahead_stops_the_driving_robot(window, sim4):
 
 
 def test_a_still_robot_s_telemetry_redraws_nothing(window, robot_sim):
-    """Polls of a robot that stands still change little that is drawn: the window stays
-    mostly idle (it redrew on every poll, 4 times a second, before)."""
+    """Polls of a robot that stands still change nothing drawn but its corrected pose (the
+    window redrew on every poll, whatever changed, before)."""
     app, d = window("maps/m02.json", save_on_close=False)
     d.frames(2)
     connect(d, app, robot_sim)
 
     def picture():
         k = list(app.scene.key())
-        rp = list(k[3])  # the robot panel's part: the rtt line may change on a loaded host
-        rp[-2] = None
-        k[3], k[10] = tuple(rp), None  # and the localizer's once-a-second update
+        # the robot panel's part without the pose, which the localizer corrects by a
+        # millimetre or so every scan, and the rtt line, which may change on a loaded host
+        rp = list(k[3])
+        rp[0] = rp[1] = rp[2] = rp[7] = rp[-2] = rp[-1] = None
+        k[3], k[4], k[10] = tuple(rp), None, None  # and the trail and the localizer's shots
         return tuple(k)
     seen, polls, last = set(), 0, id(app.robot_panel.telemetry)
     while polls < 15:
@@ -230,6 +232,4 @@ def test_a_still_robot_s_telemetry_redraws_nothing(window, robot_sim):
             polls, last = polls + 1, id(app.robot_panel.telemetry)
             if polls > 3:  # after the connection's news (robot placed, localized)
                 seen.add(repr(picture()))
-    # 12 polls in 3 s: what changes is the localizer's once-a-second correction of the pose
-    # by a millimetre or two, and the battery's shown hundredth of a volt
-    assert len(seen) <= 6, seen
+    assert len(seen) <= 2, seen  # the battery's shown hundredth of a volt may tick once

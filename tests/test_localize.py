@@ -224,24 +224,3 @@ def test_the_lost_watch_stops_a_robot_adrift_not_one_that_fits_only_partly():
     seq = [_est("lost")] * (LOST_SCANS - 1) + [_est("localized")] + [_est("lost")]
     assert not any(w.turn(e) for e in seq)  # one good turn starts the count again
 
-
-def test_a_still_localized_robot_is_weighed_once_in_ten_turns_and_a_moving_one_every_turn():
-    world = World()
-    mcl = MonteCarlo(LikelihoodField(world.walls, world.s), seed=5)
-    here = (0.55, 1.25, 0.0)
-    mcl.start_at(here)
-    assert mcl.needs_update(world.scan(here, (0.0, 0.0, 0.0)))  # a new cloud: every turn counts
-    for _ in range(3):
-        mcl.update(world.scan(here, (0.0, 0.0, 0.0)))
-    assert mcl.estimate.status == "localized"
-    still = []
-    for _ in range(20):  # as the localizer does: a turn that needs an update gets one
-        still.append(mcl.needs_update(scan := world.scan(here, (0.0, 0.0, 0.0))))
-        if still[-1]:
-            mcl.update(scan)
-    assert still.count(True) == 2 and still[9] and still[19]  # the tenth turn, and the twentieth
-    assert mcl.needs_update(world.scan((0.56, 1.25, 0.0), (0.01, 0.0, 0.0)))  # 1 cm on
-    assert mcl.needs_update(world.scan(here, (0.0, 0.0, math.radians(2))))   # 2 degrees round
-    assert not mcl.needs_update(world.scan(here, (0.002, 0.0, math.radians(0.3))))
-    mcl.start_global()  # looking for the robot: every turn counts again
-    assert mcl.needs_update(world.scan(here, (0.0, 0.0, 0.0)))

@@ -25,7 +25,6 @@ class LocalizerStats:
 
     updates: int = 0
     skipped: int = 0           # scans the robot made that were never read (the laptop was busy)
-    still: int = 0             # scans read but not weighed: the robot stood still (needs_update)
     corrections: int = 0
     refused: int = 0           # corrections the robot refused (too old)
     scan_bytes: int = 0        # the getScan replies read, bytes (the scan stream's cost)
@@ -114,9 +113,6 @@ class RobotLocalizer:
         if self.last_seq is not None and scan.seq > self.last_seq + 1:
             self.stats.skipped += scan.seq - self.last_seq - 1
         self.last_seq = scan.seq
-        if not self.mcl.needs_update(scan):
-            self.stats.still += 1
-            return None
         t0 = time.perf_counter()
         tracking = len(self.mcl.particles) <= self.mcl.p.max_particles
         est = self.mcl.update(scan)

@@ -25,10 +25,6 @@ class LinkEvent:
     data: dict[str, Any] = field(default_factory=dict)
 
 
-TICK_BACKOFF = 2.5  # a ticker with nothing to report for QUIET_TICKS in a row runs this many
-QUIET_TICKS = 10    # times slower (a localizer whose robot stands still) until it reports again
-
-
 class LinkWorker:
     """One thread, one connection, a job queue, and telemetry polling while connected."""
 
@@ -37,10 +33,8 @@ class LinkWorker:
         # getTelemetry this often (seconds) while a live plot is open; None: not polled
         self.fast_interval: float | None = None
         # (interval, name, fn): fn(client) this often on the worker thread (the localizer);
-        # a result that is not None is reported as a ``tick`` event with that name; after
-        # QUIET_TICKS with nothing to report it runs TICK_BACKOFF times less often
+        # a result that is not None is reported as a ``tick`` event with that name
         self.ticker: tuple[float, str, Callable[[RobotClient], Any]] | None = None
-        self._quiet_ticks = 0
         self.timeout = timeout
         self._sampler: TelemetrySampler | None = None  # asks robot-sim only for its true pose
         self._jobs: queue.Queue = queue.Queue()
@@ -121,8 +115,7 @@ class LinkWorker:
                 next_fast = time.monotonic() + fast
             if self._client is not None and ticker and time.monotonic() >= next_tick:
                 self._safely("tick", ticker)
-                slow = TICK_BACKOFF if self._quiet_ticks >= QUIET_TICKS else 1.0
-                next_tick = time.monotonic() + ticker[0] * slow
+                next_tick = time.monotonic() + ticker[0]
             if self._client is not None and time.monotonic() >= next_poll:
                 self._safely("poll", None)  # telemetry, also between a stream of jobs
                 next_poll = time.monotonic() + self.poll_interval
@@ -167,7 +160,6 @@ class LinkWorker:
         elif job == "tick" and self._client is not None:
             _, name, fn = arg
             result = fn(self._client)
-            self._quiet_ticks = 0 if result is not None else min(self._quiet_ticks + 1, QUIET_TICKS)
             if result is not None:
                 self._emit("tick", name=name, result=result)
         elif job == "sample" and self._client is not None:

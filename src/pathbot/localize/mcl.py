@@ -49,9 +49,6 @@ class MclParams:
     lost_scans: int = 3              # lost this many scans in a row: start again globally
     localized_xy: float = 0.05       # m and rad: the spread that counts as localized
     localized_theta: float = math.radians(4)
-    update_min_d: float = 0.005      # m and rad: a localized robot that moved less since the last
-    update_min_a: float = math.radians(1)  # update (AMCL's update_min_d/a) is weighed ...
-    still_every: int = 10            # ... only every this many turns (a second at 10 Hz)
 
 
 @dataclass(frozen=True)
@@ -97,7 +94,6 @@ class MonteCarlo:
         self.searching = False  # a global start's first scan is searched for over the map
         self.lost = 0       # lost scans in a row
         self.restarts = 0   # global restarts after being lost
-        self.still = 0      # turns passed over since the last update (needs_update)
 
     # -- starts ---------------------------------------------------------------------------
     def start_at(self, pose: tuple[float, float, float], sd_xy: float = 0.05,
@@ -134,18 +130,6 @@ class MonteCarlo:
                                 self.rng.uniform(-math.pi, math.pi, n)])
 
     # -- the update -----------------------------------------------------------------------
-    def needs_update(self, scan: Scan) -> bool:
-        """Whether ``scan`` is worth an update: always while the filter settles or searches;
-        once localized, after a move past update_min_d/a, or every still_every turns (a robot
-        carried off while it stands is still noticed). A still robot costs a tenth."""
-        e, raw = self.estimate, self.last_raw
-        if e is None or raw is None or e.status != LOCALIZED or e.settling or self.searching:
-            return True
-        self.still += 1
-        moved = math.hypot(scan.raw[0] - raw[0], scan.raw[1] - raw[1]) >= self.p.update_min_d
-        turned = abs(math.remainder(scan.raw[2] - raw[2], math.tau)) >= self.p.update_min_a
-        return moved or turned or self.still >= self.p.still_every
-
     def update(self, scan: Scan) -> Estimate:
         """Move by the odometry since the last scan, weigh by this one, resample."""
         if len(self.particles) == 0:
@@ -153,7 +137,6 @@ class MonteCarlo:
         if self.last_raw is not None:
             sample_odometry(self.particles, self.last_raw, scan.raw, self.p.alphas, self.rng)
         self.last_raw = scan.raw
-        self.still = 0
         angles, ranges = scan.beams(self.p.beams, self.p.max_range)
         if self.searching and len(ranges) >= MIN_RETURNS:
             self._search(angles, ranges)
