@@ -37,9 +37,6 @@ class Instance:
             self._dist[goal] = bfs(self.neighbours, goal)
         return self._dist[goal]
 
-    def cell(self, v: int) -> Cell:
-        return self.cells[v]
-
 
 UNREACHABLE = 1 << 30
 
